@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_lattice_step bench_lattice_step.cpp)
+target_link_libraries(bench_lattice_step PRIVATE fracdem_kernel_private benchmark::benchmark)

@@ -1,0 +1,28 @@
+# The kernel library (libfracdem.so) and the fracdem runner.
+add_library(fracdem_kernel SHARED
+  src/atomic_file.cpp
+  src/describe.cpp
+  src/diagnostics.cpp
+  src/json.cpp
+  src/param_parse.cpp
+  src/plugin_catalog.cpp
+  src/scene.cpp
+  src/schema.cpp
+  src/simulation.cpp
+  src/builtin/loadings.cpp
+  src/builtin/viscous_damping.cpp)
+add_library(fracdem::kernel ALIAS fracdem_kernel)
+set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem)
+target_include_directories(fracdem_kernel
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fracdem_kernel PUBLIC OpenMP::OpenMP_CXX PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+
+# Private kernel headers, for the runner, the tests and the benchmarks only.
+add_library(fracdem_kernel_private INTERFACE)
+target_include_directories(fracdem_kernel_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
+
+add_executable(fracdem runner/main.cpp)
+target_link_libraries(fracdem PRIVATE fracdem_kernel_private)
+set_target_properties(fracdem PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")

@@ -1,0 +1,161 @@
+#pragma once
+// The extension points. A plugin is one class deriving from one of the bases
+// below plus one FRACDEM_PLUGIN(...) line; the kernel calls each plugin once
+// per step (never per bond or per contact).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fracdem/bond_table.hpp"
+#include "fracdem/schema.hpp"
+#include "fracdem/version.hpp"
+#include "fracdem/world.hpp"
+
+namespace fracdem {
+
+// What a plugin asks of the kernel; the pipeline is derived from these.
+struct Needs {
+  bool rotations = false;  // rotational degrees of freedom (θ, ω, torque, inertia)
+};
+
+class Plugin {
+ public:
+  virtual ~Plugin() = default;
+  virtual Needs needs() const { return {}; }
+};
+
+// Bond (seed Eqs. 1–3): a cohesive element between two particles.
+class BondLaw : public Plugin {
+ public:
+  // Called once after the table's topology and rest lengths are set.
+  virtual void init(World& world, BondTable& table) { (void)world; (void)table; }
+  // Writes strain, axial_force and the force (and torque) slots of every bond.
+  // A broken bond must get zero slots.
+  virtual void compute(const ParticleState& p, BondTable& table) = 0;
+  // Elastic energy stored in the intact bonds (called on observation steps only).
+  virtual double energy(const ParticleState& p, const BondTable& table) const = 0;
+};
+
+// FractureLaw (seed Eq. 10): decides which bonds break after a step.
+class FractureLaw : public Plugin {
+ public:
+  virtual void init(World& world) { (void)world; }
+  // Breaks what must break (World::break_bond) and returns how many broke.
+  virtual std::size_t check(World& world) = 0;
+};
+
+// Integrator (seed Eqs. 8–9, Table 1 stages II and IV).
+class Integrator : public Plugin {
+ public:
+  virtual double initial_dt() const = 0;
+  // Called once, after the forces of the initial state have been evaluated.
+  virtual void init(World& world) { (void)world; }
+  virtual void predict(World& world) = 0;  // advance positions to t + dt
+  virtual void correct(World& world) = 0;  // use the forces at t + dt
+  // The step the integrator wants next; fixed-step schemes return world.dt.
+  virtual double next_dt(const World& world) { return world.dt; }
+};
+
+// Builds particles and candidate bonds (stage I of seed Table 1).
+struct GeneratedBond {
+  std::uint32_t i, j;
+  std::uint16_t family;  // index into GeneratedModel::families
+};
+struct GeneratedModel {
+  ParticleState particles;  // x, y, radius, mass filled in
+  std::vector<std::string> families;
+  std::vector<GeneratedBond> bonds;
+  double section_x = 1.0, section_y = 1.0;  // see World
+};
+class Generator : public Plugin {
+ public:
+  virtual void generate(std::uint64_t seed, GeneratedModel& model) = 0;
+};
+
+// Adds forces that are not bonds or contacts: damping, gravity.
+class ForceField : public Plugin {
+ public:
+  virtual void init(World& world) { (void)world; }
+  virtual void add_forces(World& world) = 0;
+};
+
+// Prescribes the motion of a group of particles (stage II.4, boundary conditions).
+class Loading : public Plugin {
+ public:
+  // Selects the particles; called once on the built world.
+  virtual void init(World& world) = 0;
+  // Sets position and velocity of the prescribed components at time t.
+  virtual void apply(World& world, double t) = 0;
+  const std::vector<std::uint32_t>& members() const { return members_; }
+
+ protected:
+  std::vector<std::uint32_t> members_;
+};
+
+// Observables of the current state, computed by the kernel on observation steps.
+struct Observables {
+  std::vector<std::string> names;
+  std::vector<double> values;
+  double get(const std::string& name) const {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) return values[k];
+    return 0.0;
+  }
+};
+
+struct OutputContext {
+  const World& world;
+  const Observables& observables;
+  std::string out_dir;
+  std::vector<std::string> bond_law_names;  // per table, for the "type" field
+};
+
+class Output : public Plugin {
+ public:
+  virtual std::int64_t every() const = 0;
+  virtual void open(const OutputContext& ctx) { (void)ctx; }
+  virtual void write(const OutputContext& ctx) = 0;
+  // Called on every exit, an error included: leave complete, valid files.
+  virtual void close(const OutputContext& ctx) noexcept { (void)ctx; }
+};
+
+namespace family {
+inline constexpr const char* bond = "bond";
+inline constexpr const char* contact = "contact";
+inline constexpr const char* fracture = "fracture";
+inline constexpr const char* integrator = "integrator";
+inline constexpr const char* generator = "generator";
+inline constexpr const char* loading = "loading";
+inline constexpr const char* damping = "damping";
+inline constexpr const char* output = "output";
+}  // namespace family
+
+// What a plugin library exports through its one C entry point. abi_version
+// comes first so the loader can read it even from a library whose later
+// layout differs.
+struct PluginDescriptor {
+  int abi_version;
+  const char* family;
+  const char* name;
+  const char* version;
+  const char* summary;
+  void (*describe)(Schema&);
+  Plugin* (*create)(const Params&);
+};
+
+}  // namespace fracdem
+
+#define FRACDEM_PLUGIN_ENTRY_NAME "fracdem_plugin_entry"
+
+// One registration line per plugin library:
+//   FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.0.0", CentralSpring, "…")
+// CLASS needs `static void describe(fracdem::Schema&)` and a constructor from Params.
+#define FRACDEM_PLUGIN(FAMILY, NAME, VERSION, CLASS, SUMMARY)                                  \
+  extern "C" __attribute__((visibility("default"))) const ::fracdem::PluginDescriptor*         \
+  fracdem_plugin_entry() {                                                                     \
+    static const ::fracdem::PluginDescriptor d{                                                \
+        ::fracdem::kAbiVersion, FAMILY, NAME, VERSION, SUMMARY, &CLASS::describe,              \
+        [](const ::fracdem::Params& p) -> ::fracdem::Plugin* { return new CLASS(p); }};        \
+    return &d;                                                                                 \
+  }

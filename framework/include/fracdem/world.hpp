@@ -1,0 +1,59 @@
+#pragma once
+// Everything a step works on: particles, the bond tables of every bond law,
+// the clock and the record of breaks. Plugins receive it by reference.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fracdem/bond_table.hpp"
+#include "fracdem/state.hpp"
+
+namespace fracdem {
+
+enum class BreakCause : std::uint8_t { Strain = 1, Rotation = 2, Both = 3, Other = 4 };
+const char* to_string(BreakCause c);
+
+struct BreakEvent {
+  std::int64_t step;
+  double time;
+  std::uint64_t element;  // BondTable::id
+  std::uint32_t table;    // index into World::bonds
+  std::uint32_t bond;     // index inside that table
+  double x, y;            // bond midpoint at the break
+  BreakCause cause;
+};
+
+struct World {
+  ParticleState particles;
+  std::vector<BondTable> bonds;  // one table per bond law, in scene order
+
+  double time = 0;
+  double dt = 0;
+  std::int64_t step = 0;
+  std::uint64_t seed = 0;
+
+  // Every break, in the order found. Reserved to the total bond count when the
+  // scene is built, so recording a break never allocates in the step loop.
+  std::vector<BreakEvent> breaks;
+
+  // Extent of the represented material perpendicular to x and to y (plane
+  // model, unit thickness): the cross-sections that turn forces into stresses.
+  double section_x = 1.0, section_y = 1.0;
+
+  std::size_t broken_count() const { return breaks.size(); }
+
+  // Marks bond b of table t broken and records why. Thread-unsafe by design:
+  // fracture laws decide in parallel and record serially, in bond order.
+  void break_bond(std::uint32_t t, std::uint32_t b, BreakCause cause) {
+    BondTable& tab = bonds[t];
+    if (tab.broken[b]) return;
+    tab.broken[b] = 1;
+    const auto& p = particles;
+    breaks.push_back(BreakEvent{step, time, tab.id[b], t, b, 0.5 * (p.x[tab.i[b]] + p.x[tab.j[b]]),
+                                0.5 * (p.y[tab.i[b]] + p.y[tab.j[b]]), cause});
+  }
+};
+
+}  // namespace fracdem

@@ -1,0 +1,209 @@
+// The fracdem command line: run, check, plugins.
+
+#include <omp.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "describe.hpp"
+#include "scene.hpp"
+#include "simulation.hpp"
+
+namespace fs = std::filesystem;
+using namespace fracdem;
+
+namespace {
+
+// Exit statuses, documented in docs/user-guide.md.
+constexpr int kExitOk = 0, kExitUsage = 1, kExitBadScene = 2, kExitRunFailed = 3, kExitInterrupted = 130;
+
+std::atomic<bool> g_interrupt{false};
+
+extern "C" void on_signal(int sig) {
+  if (g_interrupt.exchange(true)) {
+    std::signal(sig, SIG_DFL);  // a second signal ends the process at once
+    std::raise(sig);
+  }
+}
+
+const char* kUsage =
+    "usage:\n"
+    "  fracdem run SCENE [--out DIR] [--set key.path=value]... [--threads N] [--seed S]\n"
+    "                    [--dry-run] [--profile] [--quiet]\n"
+    "  fracdem check SCENE [--set key.path=value]...\n"
+    "  fracdem plugins [--describe NAME] [--markdown]\n"
+    "  fracdem --version\n";
+
+struct Args {
+  std::string command, scene, out, describe;
+  SceneOptions scene_opts;
+  int threads = 1;
+  bool dry_run = false, profile = false, quiet = false, markdown = false;
+};
+
+bool parse(int argc, char** argv, Args& a, std::string& err) {
+  if (argc < 2) { err = "missing command"; return false; }
+  a.command = argv[1];
+  for (int k = 2; k < argc; ++k) {
+    std::string s = argv[k];
+    auto value = [&](const char* name) -> std::string {
+      const std::string eq = std::string(name) + "=";
+      if (s.rfind(eq, 0) == 0) return s.substr(eq.size());
+      if (k + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
+      return argv[++k];
+    };
+    try {
+      if (s == "--out" || s.rfind("--out=", 0) == 0) a.out = value("--out");
+      else if (s == "--set" || s.rfind("--set=", 0) == 0) a.scene_opts.set.push_back(value("--set"));
+      else if (s == "--threads" || s.rfind("--threads=", 0) == 0) {
+        const std::string v = value("--threads");
+        char* end = nullptr;
+        const long t = std::strtol(v.c_str(), &end, 10);
+        if (!end || *end || t < 1 || t > 1024) { err = "--threads expects a whole number >= 1, found '" + v + "'"; return false; }
+        a.threads = static_cast<int>(t);
+      } else if (s == "--seed" || s.rfind("--seed=", 0) == 0) {
+        const std::string v = value("--seed");
+        char* end = nullptr;
+        const unsigned long long sd = std::strtoull(v.c_str(), &end, 10);
+        if (!end || *end || v.empty() || v[0] == '-') { err = "--seed expects a whole number >= 0, found '" + v + "'"; return false; }
+        a.scene_opts.seed = sd;
+      } else if (s == "--describe" || s.rfind("--describe=", 0) == 0) a.describe = value("--describe");
+      else if (s == "--dry-run") a.dry_run = true;
+      else if (s == "--profile") a.profile = true;
+      else if (s == "--quiet") a.quiet = true;
+      else if (s == "--markdown") a.markdown = true;
+      else if (!s.empty() && s[0] == '-') { err = "unknown option '" + s + "'"; return false; }
+      else if (a.scene.empty()) a.scene = s;
+      else { err = "unexpected argument '" + s + "'"; return false; }
+    } catch (const std::exception& e) {
+      err = e.what();
+      return false;
+    }
+  }
+  return true;
+}
+
+int cmd_plugins(const Args& a) {
+  PluginCatalog catalog;
+  std::vector<std::string> errors;
+  auto all = catalog.load_all(errors);
+  for (auto& e : errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
+  if (a.markdown) {
+    std::fputs(parameter_reference_markdown(all).c_str(), stdout);
+    return errors.empty() ? kExitOk : kExitBadScene;
+  }
+  if (!a.describe.empty()) {
+    bool found = false;
+    for (auto* p : all)
+      if (a.describe == p->name() || a.describe == p->family() + "/" + p->name()) {
+        std::fputs(describe_plugin(*p).c_str(), stdout);
+        found = true;
+      }
+    if (a.describe == "stop" || a.describe == "measure") {
+      std::fputs(describe_kernel_block(a.describe).c_str(), stdout);
+      found = true;
+    }
+    if (!found) {
+      std::fprintf(stderr, "fracdem: error: no plugin named '%s'; run 'fracdem plugins' for the list\n",
+                   a.describe.c_str());
+      return kExitUsage;
+    }
+    return kExitOk;
+  }
+  std::printf("plugin folders: %s\n", join(catalog.dirs()).c_str());
+  std::string fam;
+  for (auto* p : all) {
+    if (p->family() != fam) std::printf("%s%s:\n", fam.empty() ? "" : "\n", (fam = p->family()).c_str());
+    std::printf("  %-20s %-8s %s\n    %s\n", p->name().c_str(), p->descriptor->version, p->descriptor->summary,
+                p->library.c_str());
+  }
+  return errors.empty() ? kExitOk : kExitBadScene;
+}
+
+int cmd_run(const Args& a, bool check_only) {
+  if (a.scene.empty()) {
+    std::fprintf(stderr, "fracdem: error: missing SCENE\n%s", kUsage);
+    return kExitUsage;
+  }
+  PluginCatalog catalog;
+  Diagnostics diag;
+  Scene scene = load_scene(a.scene, a.scene_opts, catalog, diag);
+  if (!diag.empty()) {
+    std::fputs(diag.format().c_str(), stderr);
+    std::fprintf(stderr, "fracdem: %zu error%s in %s; nothing was run\n", diag.size(), diag.size() == 1 ? "" : "s",
+                 a.scene.c_str());
+    return kExitBadScene;
+  }
+  omp_set_num_threads(a.threads);
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(scene, catalog);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", a.scene.c_str(), e.what());
+    return kExitBadScene;
+  }
+  if (check_only) {
+    std::printf("%s: ok (%zu particles)\n", a.scene.c_str(), sim->world().particles.n);
+    return kExitOk;
+  }
+  if (a.dry_run) {
+    std::fputs(sim->describe_pipeline().c_str(), stdout);
+    return kExitOk;
+  }
+  RunOptions ro;
+  ro.out_dir = a.out.empty() ? (fs::path("runs") / fs::path(a.scene).stem()).string() : a.out;
+  ro.threads = a.threads;
+  ro.quiet = a.quiet;
+  ro.profile = a.profile;
+  ro.interrupt = &g_interrupt;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  RunResult r = sim->run(ro);
+  const auto& w = sim->world();
+  if (r.status == RunStatus::Failed) {
+    std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", a.scene.c_str(),
+                 r.stop_reason.c_str(), static_cast<long long>(w.step), ro.out_dir.c_str());
+    return kExitRunFailed;
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "fracdem: %s after %lld steps (t = %.6g), %zu broken bonds, %.2f s wall, %.0f steps/s; output in %s\n",
+                 r.stop_reason.c_str(), static_cast<long long>(w.step), w.time, w.broken_count(), r.wall_seconds,
+                 r.wall_seconds > 0 ? w.step / r.wall_seconds : 0.0, ro.out_dir.c_str());
+  return r.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  std::string err;
+  if (argc >= 2 && (std::strcmp(argv[1], "--version") == 0)) {
+    std::printf("fracdem %s (kernel ABI %d)\n", kVersion, kAbiVersion);
+    return kExitOk;
+  }
+  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::fputs(kUsage, stdout);
+    return kExitOk;
+  }
+  if (!parse(argc, argv, a, err)) {
+    std::fprintf(stderr, "fracdem: error: %s\n%s", err.c_str(), kUsage);
+    return kExitUsage;
+  }
+  try {
+    if (a.command == "run") return cmd_run(a, false);
+    if (a.command == "check") return cmd_run(a, true);
+    if (a.command == "plugins") return cmd_plugins(a);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fracdem: error: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  std::fprintf(stderr, "fracdem: error: unknown command '%s'\n%s", a.command.c_str(), kUsage);
+  return kExitUsage;
+}

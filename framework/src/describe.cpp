@@ -1,0 +1,79 @@
+#include "describe.hpp"
+
+#include "param_parse.hpp"
+#include "scene.hpp"
+
+namespace fracdem {
+
+static std::string default_text(const ParamSpec& s) {
+  if (s.required) return "required";
+  if (s.default_value) return value_text(*s.default_value);
+  return "optional";
+}
+
+static std::string schema_text(const Schema& schema) {
+  std::string o;
+  for (auto& s : schema.params()) {
+    o += "  " + s.name + ": " + expected_text(s) + "; " + default_text(s) + "\n      " + s.doc + "\n";
+  }
+  for (auto& g : schema.one_of()) o += "  (give exactly one of: " + join(g) + ")\n";
+  return o;
+}
+
+std::string describe_plugin(const PluginInfo& p) {
+  std::string o = p.family() + "/" + p.name() + " " + p.descriptor->version + ": " + p.descriptor->summary + "\n";
+  o += "  library: " + p.library + "\nparameters:\n";
+  if (p.schema.params().empty()) o += "  (none)\n";
+  return o + schema_text(p.schema);
+}
+
+std::string describe_kernel_block(const std::string& name) {
+  Schema s;
+  if (name == "stop") describe_stop(s);
+  else describe_measure(s);
+  return name + " (kernel block)\nparameters:\n" + schema_text(s);
+}
+
+static std::string md_escape(std::string s) {
+  std::string o;
+  for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+static std::string md_table(const Schema& schema) {
+  std::string o = "| key | type | unit | default | description |\n|---|---|---|---|---|\n";
+  for (auto& s : schema.params()) {
+    std::string type = expected_text(s);
+    if (!s.unit.empty() && s.unit != "1") {
+      const std::string u = " (" + s.unit + ")";
+      if (type.size() >= u.size() && type.compare(type.size() - u.size(), u.size(), u) == 0)
+        type.resize(type.size() - u.size());
+    }
+    o += "| `" + s.name + "` | " + md_escape(type) + " | " + md_escape(s.unit.empty() ? "-" : s.unit) + " | " +
+         md_escape(default_text(s)) + " | " + md_escape(s.doc) + " |\n";
+  }
+  for (auto& g : schema.one_of()) o += "\nGive exactly one of: `" + join(g, "`, `") + "`.\n";
+  return o;
+}
+
+std::string parameter_reference_markdown(const std::vector<const PluginInfo*>& plugins) {
+  std::string o =
+      "# Parameter reference\n\n"
+      "Generated from the plugin schemas by `fracdem plugins --markdown`; a test checks that this file\n"
+      "matches them. Do not edit by hand: rebuild and run `scripts/gen-docs`.\n";
+  std::string fam;
+  for (auto* p : plugins) {
+    if (p->family() != fam) o += "\n## " + (fam = p->family()) + "\n";
+    o += "\n### `" + p->name() + "` (" + p->descriptor->version + ")\n\n" + md_escape(p->descriptor->summary) +
+         "\n\n" + (p->schema.params().empty() ? std::string("No parameters.\n") : md_table(p->schema));
+  }
+  for (const char* k : {"stop", "measure"}) {
+    Schema s;
+    if (std::string(k) == "stop") describe_stop(s);
+    else describe_measure(s);
+    o += "\n## kernel block `" + std::string(k) + "`\n\n" + md_table(s);
+  }
+  return o;
+}
+
+}  // namespace fracdem

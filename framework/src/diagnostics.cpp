@@ -1,0 +1,56 @@
+#include "diagnostics.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace fracdem {
+
+std::string Diagnostic::format() const {
+  std::string s = where.file;
+  if (where.line > 0) s += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  s += ": error: ";
+  if (!path.empty()) s += path + ": ";
+  return s + message;
+}
+
+std::string Diagnostics::format() const {
+  std::string s;
+  for (auto& d : items_) s += d.format() + "\n";
+  return s;
+}
+
+static std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = static_cast<std::size_t>(-1);
+  for (auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  // Accept up to a third of the word's length in edits (at least 2): catches
+  // typos without proposing unrelated names.
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string s;
+  for (std::size_t k = 0; k < items.size(); ++k) s += (k ? sep : "") + items[k];
+  return s;
+}
+
+}  // namespace fracdem

@@ -1,0 +1,450 @@
+#include "scene.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "param_parse.hpp"
+
+namespace fs = std::filesystem;
+
+namespace fracdem {
+
+void describe_stop(Schema& s) {
+  s.integer("max_steps").min(1).doc("stop after this many steps");
+  s.number("max_time").unit("s").positive().doc("stop when the simulated time reaches this");
+  s.boolean("broken_in_two").fallback(false).doc(
+      "stop once no path of intact bonds joins the lowest and highest loading groups");
+  s.integer("check_every").fallback(std::int64_t{100}).min(1).doc(
+      "steps between connectivity checks for broken_in_two (only steps after a break are checked)");
+}
+
+void describe_measure(Schema& s) {
+  s.string("axis").fallback(std::string("x")).choices({"x", "y"}).doc(
+      "load axis: strain is the relative displacement of the two outermost loading groups along it, "
+      "stress the force on the upper group over the section");
+}
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "model", "bonds", "fracture",
+                                           "contacts", "integrator", "loading", "damping", "output", "stop",
+                                           "measure"};
+
+class Loader {
+ public:
+  Loader(std::string file, PluginCatalog& cat, Diagnostics& diag, std::vector<Override> ov)
+      : file_(std::move(file)), catalog_(cat), diag_(diag), overrides_(std::move(ov)) {}
+
+  Location loc(const YAML::Node& n, const std::string& path) const {
+    for (auto& o : overrides_)
+      if (path == o.path || path.rfind(o.path + ".", 0) == 0 || path.rfind(o.path + "[", 0) == 0)
+        return Location{"--set " + o.text, 0, 0};
+    Location l{file_, 0, 0};
+    const YAML::Mark m = n.Mark();
+    if (m.line >= 0) l.line = m.line + 1, l.column = m.column + 1;
+    return l;
+  }
+  void error(const YAML::Node& n, const std::string& path, const std::string& msg) {
+    diag_.error(loc(n, path), path, msg);
+  }
+  Report reporter() {
+    return [this](const YAML::Node& at, const std::string& path, const std::string& msg) { error(at, path, msg); };
+  }
+
+  bool check_duplicates(const YAML::Node& map, const std::string& path) {
+    std::set<std::string> keys;
+    bool dup = false;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (!keys.insert(k).second) {
+        error(it->first, path.empty() ? k : path + "." + k, "duplicate key '" + k + "' (each key may appear once)");
+        dup = true;
+      }
+    }
+    return dup;
+  }
+
+  // Validates a map against a schema; `reserved` keys are the kernel's and skipped.
+  Params params(const YAML::Node& map, const Schema& schema, const std::string& path, const std::string& owner,
+                const std::vector<std::string>& reserved) {
+    Params p(path);
+    check_duplicates(map, path);
+    std::vector<std::string> valid;
+    for (auto& s : schema.params()) valid.push_back(s.name);
+    std::set<std::string> given;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      const std::string kp = path + "." + k;
+      if (std::find(reserved.begin(), reserved.end(), k) != reserved.end()) continue;
+      const ParamSpec* spec = schema.find(k);
+      if (!spec) {
+        std::vector<std::string> all = valid;
+        all.insert(all.end(), reserved.begin(), reserved.end());
+        std::string msg = "unknown key '" + k + "' for " + owner;
+        const std::string near = nearest_name(k, all);
+        if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+        msg += all.empty() ? "; it takes no parameters" : "; valid keys: " + join(all);
+        error(it->first, kp, msg);
+        continue;
+      }
+      if (!given.insert(k).second) continue;  // duplicate, reported above
+      if (auto v = parse_param(*spec, it->second, kp, reporter())) p.set(k, *v);
+    }
+    for (auto& s : schema.params()) {
+      if (given.count(s.name)) continue;
+      if (s.required)
+        error(map, path, "missing required parameter '" + s.name + "' of " + owner + ": " + s.doc +
+                             " (expected " + expected_text(s) + ")");
+      else if (s.default_value)
+        p.set(s.name, *s.default_value);
+    }
+    for (auto& group : schema.one_of()) {
+      std::vector<std::string> present;
+      for (auto& n : group)
+        if (given.count(n)) present.push_back(n);
+      if (present.size() != 1)
+        error(map, path, "expected exactly one of " + join(group, ", ") + " for " + owner + ", found " +
+                             (present.empty() ? std::string("none") : join(present, " and ")));
+    }
+    for (auto& [name, others] : schema.together_rules()) {
+      if (!given.count(name)) continue;
+      for (auto& o : others)
+        if (!given.count(o))
+          error(map, path, "'" + name + "' needs '" + o + "' as well for " + owner + ": " +
+                               (schema.find(o) ? schema.find(o)->doc : std::string()));
+    }
+    return p;
+  }
+
+  // A plugin block: a map whose `type` names the plugin.
+  std::optional<Block> block(const YAML::Node& n, const std::string& fam, const std::string& path,
+                             const std::vector<std::string>& reserved = {}) {
+    if (!n.IsMap()) {
+      error(n, path, "expected a map with a 'type' key naming a " + fam + " plugin, found " + describe_node(n));
+      return std::nullopt;
+    }
+    YAML::Node type_node(YAML::NodeType::Undefined);
+    for (auto it = n.begin(); it != n.end(); ++it)
+      if (it->first.Scalar() == "type") type_node = it->second;
+    if (!type_node.IsDefined()) {
+      auto names = catalog_.available(fam);
+      error(n, path, "missing 'type': expected the name of a " + fam + " plugin (" +
+                         (names.empty() ? std::string("none available") : join(names)) + ")");
+      return std::nullopt;
+    }
+    if (!type_node.IsScalar()) {
+      error(type_node, path + ".type", "expected the name of a " + fam + " plugin, found " + describe_node(type_node));
+      return std::nullopt;
+    }
+    Block b;
+    b.family = fam;
+    b.type = type_node.Scalar();
+    b.path = path;
+    try {
+      b.plugin = &catalog_.get(fam, b.type);
+    } catch (const PluginError& e) {
+      error(type_node, path + ".type", e.what());
+      check_duplicates(n, path);
+      return std::nullopt;
+    }
+    std::vector<std::string> res = reserved;
+    res.push_back("type");
+    b.params = params(n, b.plugin->schema, path, fam + " plugin '" + b.type + "'", res);
+    return b;
+  }
+
+  std::vector<Block> block_list(const YAML::Node& n, const std::string& fam, const std::string& key,
+                                const std::vector<std::string>& reserved = {}) {
+    std::vector<Block> out;
+    if (!n.IsDefined() || n.IsNull()) return out;
+    if (n.IsMap()) {  // a single block is accepted where a list is expected
+      if (auto b = block(n, fam, key + "[0]", reserved)) out.push_back(*b);
+      return out;
+    }
+    if (!n.IsSequence()) {
+      error(n, key, "expected a list of " + fam + " blocks, found " + describe_node(n));
+      return out;
+    }
+    for (std::size_t k = 0; k < n.size(); ++k)
+      if (auto b = block(n[k], fam, key + "[" + std::to_string(k) + "]", reserved)) out.push_back(*b);
+    return out;
+  }
+
+  std::string file_;
+  PluginCatalog& catalog_;
+  Diagnostics& diag_;
+  std::vector<Override> overrides_;
+};
+
+// "bonds.0.E", "bonds[0].E" -> segments {bonds, [0], E}
+std::vector<std::string> split_path(const std::string& p) {
+  std::vector<std::string> segs;
+  std::string cur;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const char c = p[k];
+    if (c == '.' || c == '[' || c == ']') {
+      if (!cur.empty()) segs.push_back(cur), cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) segs.push_back(cur);
+  return segs;
+}
+
+bool is_index(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
+
+// Applies one --set; returns "" or a message.
+std::string apply_override(YAML::Node& root, const std::string& text, Override& out) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) return "expected key.path=value, found '" + text + "'";
+  const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  auto segs = split_path(key);
+  if (segs.empty()) return "expected key.path=value, found '" + text + "'";
+  YAML::Node val;
+  try {
+    val = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    return "the value '" + value + "' is not valid YAML: " + e.msg;
+  }
+  std::string canon;
+  YAML::Node cur = root;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const bool last = k + 1 == segs.size();
+    const std::string& s = segs[k];
+    if (cur.IsSequence()) {
+      if (!is_index(s)) return "'" + canon + "' is a list: expected an index, found '" + s + "'";
+      const std::size_t idx = std::stoul(s);
+      if (idx >= cur.size())
+        return "'" + canon + "' has " + std::to_string(cur.size()) + " entries, no index " + s;
+      canon += "[" + s + "]";
+      if (last) { cur[idx] = val; break; }
+      YAML::Node next = cur[idx];
+      cur.reset(next);
+    } else {
+      if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap())
+        return "'" + canon + "' is a single value, it has no key '" + s + "'";
+      canon += (canon.empty() ? "" : ".") + s;
+      if (last) { cur[s] = val; break; }
+      YAML::Node next = cur[s];
+      cur.reset(next);
+    }
+  }
+  out.text = text;
+  out.path = canon;
+  return "";
+}
+
+void set_path(Scene& scene, const std::string& base_dir) {
+  for (auto& p : scene.plugin_path) {
+    fs::path q(p);
+    if (q.is_relative()) p = (fs::path(base_dir) / q).lexically_normal().string();
+  }
+}
+
+}  // namespace
+
+std::string emit_yaml(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << n;
+  return std::string(e.c_str()) + "\n";
+}
+
+static YAML::Node block_yaml(const Block& b, const Schema& schema) {
+  YAML::Node n;
+  n["type"] = b.type;
+  if (!b.bond_family.empty()) n["family"] = b.bond_family;
+  for (auto& s : schema.params()) {
+    auto it = b.params.values().find(s.name);
+    if (it != b.params.values().end()) n[s.name] = to_yaml(it->second);
+  }
+  return n;
+}
+
+static YAML::Node params_yaml(const Params& p, const Schema& schema) {
+  YAML::Node n(YAML::NodeType::Map);
+  for (auto& s : schema.params()) {
+    auto it = p.values().find(s.name);
+    if (it != p.values().end()) n[s.name] = to_yaml(it->second);
+  }
+  return n;
+}
+
+Scene load_scene_text(const std::string& text, const std::string& name, const SceneOptions& opts,
+                      PluginCatalog& catalog, Diagnostics& diag) {
+  Scene scene;
+  scene.file = name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    diag.error(Location{name, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+    return scene;
+  } catch (const YAML::Exception& e) {
+    diag.error(Location{name, 0, 0}, "", "malformed YAML: " + e.msg);
+    return scene;
+  }
+  if (!root.IsMap()) {
+    diag.error(Location{name, 1, 1}, "", "expected a map of scene blocks (fracdem, model, bonds, integrator, ...), found " +
+                                             describe_node(root));
+    return scene;
+  }
+  std::vector<Override> overrides;
+  for (auto& s : opts.set) {
+    Override o;
+    const std::string err = apply_override(root, s, o);
+    if (!err.empty()) diag.error(Location{"--set " + s, 0, 0}, "", err);
+    else overrides.push_back(o);
+  }
+  Loader L(name, catalog, diag, overrides);
+  L.check_duplicates(root, "");
+
+  // Unknown top-level keys.
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end()) {
+      std::string msg = "unknown top-level key '" + k + "'";
+      const std::string near = nearest_name(k, kTopKeys);
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      L.error(it->first, k, msg + "; valid keys: " + join(kTopKeys));
+    }
+  }
+  auto get = [&](const std::string& k) {
+    YAML::Node found(YAML::NodeType::Undefined);
+    for (auto it = root.begin(); it != root.end(); ++it)
+      if (it->first.Scalar() == k) { found = it->second; break; }
+    return found;
+  };
+
+  // Format version.
+  {
+    YAML::Node v = get("fracdem");
+    ParamSpec s;
+    s.name = "fracdem";
+    s.type = ParamType::Integer;
+    s.min = 1;
+    s.max = 1;
+    if (!v.IsDefined())
+      diag.error(Location{name, 1, 1}, "fracdem", "missing the scene format version: add 'fracdem: 1' at the top");
+    else if (auto val = parse_param(s, v, "fracdem", L.reporter()))
+      scene.format_version = static_cast<int>(std::get<std::int64_t>(*val));
+  }
+  // Seed.
+  if (YAML::Node v = get("seed"); v.IsDefined()) {
+    ParamSpec s;
+    s.type = ParamType::Integer;
+    s.min = 0;
+    if (auto val = parse_param(s, v, "seed", L.reporter())) scene.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(*val));
+  }
+  if (opts.seed) scene.seed = *opts.seed;
+  // Plugin path, before any plugin is looked up.
+  if (YAML::Node v = get("plugin_path"); v.IsDefined()) {
+    if (v.IsScalar()) scene.plugin_path.push_back(v.Scalar());
+    else if (v.IsSequence()) {
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (v[k].IsScalar()) scene.plugin_path.push_back(v[k].Scalar());
+        else L.error(v[k], "plugin_path[" + std::to_string(k) + "]", "expected a folder name, found " + describe_node(v[k]));
+      }
+    } else {
+      L.error(v, "plugin_path", "expected a folder or a list of folders, found " + describe_node(v));
+    }
+    set_path(scene, fs::path(name).parent_path().string());
+    for (auto& d : scene.plugin_path) catalog.append_dir(d);
+  }
+
+  // Plugin blocks.
+  if (YAML::Node v = get("model"); !v.IsDefined())
+    diag.error(Location{name, 1, 1}, "model", "missing 'model': expected a generator block such as {type: triangular_lattice, ...}");
+  else if (auto b = L.block(v, family::generator, "model"))
+    scene.model = *b;
+  if (YAML::Node v = get("integrator"); !v.IsDefined())
+    diag.error(Location{name, 1, 1}, "integrator", "missing 'integrator': expected a block such as {type: velocity_verlet, dt: 0.05}");
+  else if (auto b = L.block(v, family::integrator, "integrator"))
+    scene.integrator = *b;
+  if (YAML::Node v = get("damping"); v.IsDefined() && !v.IsNull())
+    if (auto b = L.block(v, family::damping, "damping")) scene.damping = *b;
+
+  scene.bonds = L.block_list(get("bonds"), family::bond, "bonds", {"family"});
+  scene.fracture = L.block_list(get("fracture"), family::fracture, "fracture");
+  scene.contacts = L.block_list(get("contacts"), family::contact, "contacts");
+  scene.loading = L.block_list(get("loading"), family::loading, "loading");
+  scene.output = L.block_list(get("output"), family::output, "output");
+
+  // Bond family selectors.
+  {
+    YAML::Node bonds = get("bonds");
+    for (auto& b : scene.bonds) {
+      const std::size_t idx = std::stoul(b.path.substr(6, b.path.size() - 7));
+      YAML::Node bn = bonds.IsSequence() ? bonds[idx] : bonds;
+      for (auto it = bn.begin(); it != bn.end(); ++it)
+        if (it->first.Scalar() == "family") {
+          if (it->second.IsScalar()) b.bond_family = it->second.Scalar();
+          else L.error(it->second, b.path + ".family", "expected the name of a bond family, found " + describe_node(it->second));
+        }
+    }
+  }
+
+  // Kernel blocks.
+  Schema stop_schema, measure_schema;
+  describe_stop(stop_schema);
+  describe_measure(measure_schema);
+  if (YAML::Node v = get("stop"); !v.IsDefined()) {
+    diag.error(Location{name, 1, 1}, "stop", "missing 'stop': expected a map with max_steps or max_time (and optionally broken_in_two)");
+  } else if (!v.IsMap()) {
+    L.error(v, "stop", "expected a map with max_steps or max_time, found " + describe_node(v));
+  } else {
+    scene.stop = L.params(v, stop_schema, "stop", "the stop block", {});
+    if (!scene.stop.has("max_steps") && !scene.stop.has("max_time"))
+      L.error(v, "stop", "expected max_steps or max_time (or both), found neither: a run needs an end");
+  }
+  if (YAML::Node v = get("measure"); v.IsDefined()) {
+    if (!v.IsMap()) L.error(v, "measure", "expected a map such as {axis: x}, found " + describe_node(v));
+    else scene.measure = L.params(v, measure_schema, "measure", "the measure block", {});
+  } else {
+    scene.measure.set("axis", std::string("x"));
+  }
+
+  if (!diag.empty()) return scene;
+
+  // The resolved scene, every default filled in, rerunnable as it stands.
+  YAML::Node r;
+  r["fracdem"] = scene.format_version;
+  r["seed"] = scene.seed;
+  if (!scene.plugin_path.empty()) r["plugin_path"] = scene.plugin_path;
+  r["model"] = block_yaml(scene.model, scene.model.plugin->schema);
+  auto list = [&](const char* key, const std::vector<Block>& blocks) {
+    YAML::Node l(YAML::NodeType::Sequence);
+    for (auto& b : blocks) l.push_back(block_yaml(b, b.plugin->schema));
+    r[key] = l;
+  };
+  list("bonds", scene.bonds);
+  list("fracture", scene.fracture);
+  list("contacts", scene.contacts);
+  r["integrator"] = block_yaml(scene.integrator, scene.integrator.plugin->schema);
+  list("loading", scene.loading);
+  if (scene.damping) r["damping"] = block_yaml(*scene.damping, scene.damping->plugin->schema);
+  list("output", scene.output);
+  r["stop"] = params_yaml(scene.stop, stop_schema);
+  r["measure"] = params_yaml(scene.measure, measure_schema);
+  scene.resolved = r;
+  return scene;
+}
+
+Scene load_scene(const std::string& file, const SceneOptions& opts, PluginCatalog& catalog, Diagnostics& diag) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    diag.error(Location{file, 0, 0}, "", "cannot open the scene file: " + std::string(std::strerror(errno)));
+    return Scene{};
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return load_scene_text(ss.str(), file, opts, catalog, diag);
+}
+
+}  // namespace fracdem

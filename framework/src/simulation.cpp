@@ -1,0 +1,502 @@
+#include "simulation.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "fracdem/gather.hpp"
+#include "json.hpp"
+
+namespace fs = std::filesystem;
+
+namespace fracdem {
+
+namespace {
+
+template <class T>
+std::unique_ptr<T> create(const Block& b) {
+  Plugin* raw = b.plugin->descriptor->create(b.params);
+  auto* typed = dynamic_cast<T*>(raw);
+  if (!typed) {
+    delete raw;
+    throw BuildError(b.path + ": plugin '" + b.type + "' from " + b.plugin->library +
+                     " does not implement the " + b.family + " interface");
+  }
+  return std::unique_ptr<T>(typed);
+}
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, PluginCatalog& catalog) : scene_(scene), catalog_(catalog) {
+  build_world();
+  build_pipeline();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::build_world() {
+  world_.seed = scene_.seed;
+  generator_ = create<Generator>(scene_.model);
+  for (auto& b : scene_.bonds) {
+    bond_laws_.push_back(create<BondLaw>(b));
+    bond_names_.push_back(b.type);
+  }
+  for (auto& b : scene_.fracture) fracture_.push_back(create<FractureLaw>(b));
+  if (!scene_.contacts.empty())
+    throw BuildError(scene_.contacts[0].path + ": contact laws are not supported by this kernel version yet");
+  integrator_ = create<Integrator>(scene_.integrator);
+  for (auto& b : scene_.loading) loadings_.push_back(create<Loading>(b));
+  if (scene_.damping) damping_ = create<ForceField>(*scene_.damping);
+  for (auto& b : scene_.output) outputs_.push_back(create<Output>(b));
+
+  bool rotations = false;
+  auto need = [&](const Plugin& p) { rotations |= p.needs().rotations; };
+  for (auto& p : bond_laws_) need(*p);
+  for (auto& p : fracture_) need(*p);
+  need(*integrator_);
+
+  GeneratedModel model;
+  generator_->generate(world_.seed, model);
+  world_.particles = std::move(model.particles);
+  if (rotations) world_.particles.enable_rotations();
+  auto& P = world_.particles;
+  P.x0 = P.x;
+  P.y0 = P.y;
+  if (rotations) P.theta0 = P.theta;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    if (!(P.mass[p] > 0)) throw BuildError(scene_.model.path + ": particle " + std::to_string(p) + " has mass " +
+                                           std::to_string(P.mass[p]) + "; every particle needs a positive mass");
+    P.inv_mass_x[p] = P.inv_mass_y[p] = 1.0 / P.mass[p];
+    if (rotations) P.inv_inertia[p] = P.inertia[p] > 0 ? 1.0 / P.inertia[p] : 0.0;
+  }
+  world_.section_x = model.section_x;
+  world_.section_y = model.section_y;
+
+  // Assign each generated bond family to exactly one bond law.
+  std::vector<int> law_of_family(model.families.size(), -1);
+  for (std::size_t l = 0; l < scene_.bonds.size(); ++l) {
+    const auto& fam = scene_.bonds[l].bond_family;
+    if (fam.empty()) {
+      if (scene_.bonds.size() > 1)
+        throw BuildError(scene_.bonds[l].path + ": with several bond laws each needs 'family:' naming the bonds it "
+                         "takes; the model makes: " + join(model.families));
+      std::fill(law_of_family.begin(), law_of_family.end(), static_cast<int>(l));
+      continue;
+    }
+    auto it = std::find(model.families.begin(), model.families.end(), fam);
+    if (it == model.families.end())
+      throw BuildError(scene_.bonds[l].path + ".family: the model makes no bond family '" + fam + "'; it makes: " +
+                       join(model.families));
+    const std::size_t f = it - model.families.begin();
+    if (law_of_family[f] >= 0)
+      throw BuildError(scene_.bonds[l].path + ".family: family '" + fam + "' already goes to " +
+                       scene_.bonds[law_of_family[f]].path);
+    law_of_family[f] = static_cast<int>(l);
+  }
+  world_.bonds.resize(bond_laws_.size());
+  for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
+    world_.bonds[l].law = bond_names_[l];
+    world_.bonds[l].family = scene_.bonds[l].bond_family;
+  }
+  for (std::size_t k = 0; k < model.bonds.size(); ++k) {
+    const auto& gb = model.bonds[k];
+    const int l = law_of_family[gb.family];
+    if (l < 0)
+      throw BuildError(scene_.file + ": the model makes bonds of family '" + model.families[gb.family] +
+                       "' but no bond law takes them: add a bond block with 'family: " + model.families[gb.family] + "'");
+    const double dx = P.x[gb.j] - P.x[gb.i], dy = P.y[gb.j] - P.y[gb.i];
+    world_.bonds[l].add(gb.i, gb.j, k, std::sqrt(dx * dx + dy * dy));
+  }
+  std::size_t total = 0;
+  for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
+    world_.bonds[l].finalize(P.n, rotations);
+    bond_laws_[l]->init(world_, world_.bonds[l]);
+    total += world_.bonds[l].size();
+  }
+  world_.breaks.reserve(total);
+  for (auto& f : fracture_) f->init(world_);
+  for (auto& ld : loadings_) ld->init(world_);
+  if (damping_) damping_->init(world_);
+  world_.dt = integrator_->initial_dt();
+
+  // Strain and stress come from the outermost loading groups along the axis.
+  axis_ = scene_.measure.has("axis") && scene_.measure.string("axis") == "y" ? 1 : 0;
+  double cmin = 1e300, cmax = -1e300;
+  for (std::size_t k = 0; k < loadings_.size(); ++k) {
+    const auto& m = loadings_[k]->members();
+    if (m.empty()) continue;
+    double c = 0;
+    for (auto p : m) c += axis_ ? P.y0[p] : P.x0[p];
+    c /= m.size();
+    if (c < cmin) cmin = c, lo_load_ = static_cast<int>(k);
+    if (c > cmax) cmax = c, hi_load_ = static_cast<int>(k);
+  }
+  if (lo_load_ == hi_load_) lo_load_ = hi_load_ = -1;
+  gauge_length_ = lo_load_ >= 0 ? cmax - cmin : 0.0;
+}
+
+void Simulation::build_pipeline() {
+  auto lib = [](const Block& b) { return b.type + " (" + b.plugin->library + ")"; };
+  stages_.push_back({"II predictor", lib(scene_.integrator), [this] { integrator_->predict(world_); }});
+  if (!loadings_.empty()) {
+    std::string d;
+    for (auto& b : scene_.loading) d += (d.empty() ? "" : ", ") + b.type;
+    stages_.push_back({"II.4 boundary conditions", d, [this] {
+                         for (auto& l : loadings_) l->apply(world_, world_.time);
+                       }});
+  }
+  std::string forces;
+  for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
+  if (scene_.damping) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping);
+  stages_.push_back({"III forces", forces.empty() ? "none" : forces, [this] { compute_forces(); }});
+  stages_.push_back({"IV corrector", lib(scene_.integrator), [this] { integrator_->correct(world_); }});
+  if (!fracture_.empty()) {
+    std::string d;
+    for (auto& b : scene_.fracture) d += (d.empty() ? "" : ", ") + lib(b);
+    stages_.push_back({"V fracture criterion", d, [this] {
+                         for (auto& f : fracture_) f->check(world_);
+                       }});
+  }
+}
+
+void Simulation::compute_forces() {
+  auto& P = world_.particles;
+  std::fill(P.fx.begin(), P.fx.end(), 0.0);
+  std::fill(P.fy.begin(), P.fy.end(), 0.0);
+  if (P.has_rotations) std::fill(P.torque.begin(), P.torque.end(), 0.0);
+  for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
+    bond_laws_[l]->compute(P, world_.bonds[l]);
+    gather_bond_forces(world_.bonds[l], P);
+  }
+  if (damping_) damping_->add_forces(world_);
+}
+
+void Simulation::prepare() {
+  if (prepared_) return;
+  for (auto& l : loadings_) l->apply(world_, world_.time);
+  compute_forces();
+  integrator_->init(world_);
+  prepared_ = true;
+}
+
+void Simulation::step() {
+  prepare();
+  // Stage II advances the clock: boundary conditions and forces are at t + dt.
+  stages_[0].run();
+  world_.time += world_.dt;
+  for (std::size_t s = 1; s < stages_.size(); ++s) stages_[s].run();
+  ++world_.step;
+  world_.dt = integrator_->next_dt(world_);
+}
+
+double Simulation::kinetic_energy() const {
+  const auto& P = world_.particles;
+  double e = 0;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    e += 0.5 * P.mass[p] * (P.vx[p] * P.vx[p] + P.vy[p] * P.vy[p]);
+    if (P.has_rotations) e += 0.5 * P.inertia[p] * P.omega[p] * P.omega[p];
+  }
+  return e;
+}
+
+double Simulation::potential_energy() const {
+  double e = 0;
+  for (std::size_t l = 0; l < bond_laws_.size(); ++l) e += bond_laws_[l]->energy(world_.particles, world_.bonds[l]);
+  return e;
+}
+
+Observables Simulation::observe() const {
+  Observables o;
+  const auto& P = world_.particles;
+  double strain = 0, stress = 0, load = 0;
+  if (lo_load_ >= 0) {
+    auto mean_u = [&](const Loading& l) {
+      double u = 0;
+      for (auto p : l.members()) u += axis_ ? P.y[p] - P.y0[p] : P.x[p] - P.x0[p];
+      return u / l.members().size();
+    };
+    strain = (mean_u(*loadings_[hi_load_]) - mean_u(*loadings_[lo_load_])) / gauge_length_;
+    // The material pulls the upper group back: its reaction is minus the force on it.
+    for (auto p : loadings_[hi_load_]->members()) load -= axis_ ? P.fy[p] : P.fx[p];
+    stress = load / (axis_ ? world_.section_y : world_.section_x);
+  }
+  std::size_t bonds = 0;
+  for (auto& t : world_.bonds) bonds += t.size();
+  o.names = {"time", "step", "dt", "strain", "stress", "load", "broken_bonds", "intact_bonds", "kinetic_energy",
+             "potential_energy"};
+  o.values = {world_.time,
+              static_cast<double>(world_.step),
+              world_.dt,
+              strain,
+              stress,
+              load,
+              static_cast<double>(world_.broken_count()),
+              static_cast<double>(bonds - world_.broken_count()),
+              kinetic_energy(),
+              potential_energy()};
+  return o;
+}
+
+bool Simulation::broken_in_two() const {
+  if (lo_load_ < 0) return false;
+  UnionFind uf(world_.particles.n);
+  for (auto& t : world_.bonds)
+    for (std::size_t b = 0; b < t.size(); ++b)
+      if (!t.broken[b]) uf.unite(t.i[b], t.j[b]);
+  UnionFind& u = uf;
+  std::vector<std::uint8_t> lo_root(world_.particles.n, 0);
+  for (auto p : loadings_[lo_load_]->members()) lo_root[u.find(p)] = 1;
+  for (auto p : loadings_[hi_load_]->members())
+    if (lo_root[u.find(p)]) return false;
+  return true;
+}
+
+void Simulation::check_finite() const {
+  const auto& P = world_.particles;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    if (!std::isfinite(P.x[p]) || !std::isfinite(P.y[p]) || !std::isfinite(P.vx[p]) || !std::isfinite(P.vy[p]) ||
+        !std::isfinite(P.fx[p]) || !std::isfinite(P.fy[p])) {
+      std::ostringstream os;
+      os << "the state became non-finite at step " << world_.step << " (t = " << world_.time << "): particle " << p
+         << " has position (" << P.x[p] << ", " << P.y[p] << "), velocity (" << P.vx[p] << ", " << P.vy[p]
+         << "), force (" << P.fx[p] << ", " << P.fy[p] << "). Likely cause: the time step " << world_.dt
+         << " is too large for the stiffest bond (reduce integrator.dt)";
+      throw InstabilityError(os.str());
+    }
+  }
+}
+
+std::string Simulation::describe_pipeline() const {
+  std::ostringstream os;
+  const auto& P = world_.particles;
+  std::size_t bonds = 0;
+  for (auto& t : world_.bonds) bonds += t.size();
+  os << "scene: " << scene_.file << "\n";
+  os << "model: " << scene_.model.type << " (" << scene_.model.plugin->library << "): " << P.n << " particles, "
+     << bonds << " bonds\n";
+  for (std::size_t l = 0; l < world_.bonds.size(); ++l)
+    os << "  bond table " << l << ": " << bond_names_[l] << ", " << world_.bonds[l].size() << " bonds\n";
+  os << "pipeline (seed Table 1), one call per plugin per step:\n";
+  for (auto& s : stages_) os << "  " << s.name << ": " << s.detail << "\n";
+  os << "  VI updates: stop conditions";
+  if (scene_.stop.boolean("broken_in_two")) os << ", connectivity (broken_in_two)";
+  os << "\n";
+  if (!outputs_.empty()) {
+    os << "  VII observe:";
+    for (std::size_t k = 0; k < outputs_.size(); ++k)
+      os << (k ? "," : "") << " " << scene_.output[k].type << " every " << outputs_[k]->every();
+    os << "\n";
+  } else {
+    os << "  (no output stage: the scene asks for none)\n";
+  }
+  os << "not in the pipeline:";
+  if (scene_.contacts.empty()) os << " contact detection (no contact law);";
+  if (fracture_.empty()) os << " fracture criterion (no fracture law);";
+  if (loadings_.empty()) os << " boundary conditions (no loading);";
+  os << "\n";
+  os << "state columns: x y x0 y0 vx vy fx fy mass inv_mass_x inv_mass_y radius group";
+  if (P.has_rotations) os << " theta theta0 omega torque inertia inv_inertia";
+  os << "\n";
+  os << "rotational degrees of freedom: "
+     << (P.has_rotations ? "integrated (a plugin needs them)" : "not integrated (no plugin needs them)") << "\n";
+  os << "bond columns: i j id rest_length broken strain axial_force fxi fyi"
+     << (P.has_rotations ? " phi_i phi_j ti tj" : "") << "\n";
+  os << "time step: " << world_.dt << " (" << scene_.integrator.type << ")\n";
+  if (lo_load_ >= 0)
+    os << "strain: loading groups " << scene_.loading[lo_load_].path << " and " << scene_.loading[hi_load_].path
+       << " along " << (axis_ ? "y" : "x") << ", gauge length " << gauge_length_ << "\n";
+  else
+    os << "strain and stress: not measured (needs two loading groups)\n";
+  return os.str();
+}
+
+std::string Simulation::run_json(const RunResult* r, double wall, const std::string& status) const {
+  std::ostringstream os;
+  os << "{\n  \"fracdem_version\": " << json_string(kVersion) << ",\n  \"abi_version\": " << kAbiVersion
+     << ",\n  \"status\": " << json_string(status);
+  if (r) os << ",\n  \"stop_reason\": " << json_string(r->stop_reason);
+  os << ",\n  \"scene_file\": " << json_string(scene_.file) << ",\n  \"seed\": " << world_.seed
+     << ",\n  \"threads\": " << omp_get_max_threads() << ",\n  \"particles\": " << world_.particles.n
+     << ",\n  \"steps\": " << world_.step << ",\n  \"time\": " << json_number(world_.time)
+     << ",\n  \"wall_seconds\": " << json_number(wall)
+     << ",\n  \"steps_per_second\": " << json_number(wall > 0 ? world_.step / wall : 0.0)
+     << ",\n  \"broken_bonds\": " << world_.broken_count() << ",\n  \"plugins\": [";
+  std::vector<const Block*> blocks = {&scene_.model, &scene_.integrator};
+  for (auto* list : {&scene_.bonds, &scene_.fracture, &scene_.loading, &scene_.output})
+    for (auto& b : *list) blocks.push_back(&b);
+  if (scene_.damping) blocks.push_back(&*scene_.damping);
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const auto* b = blocks[k];
+    os << (k ? ",\n" : "\n") << "    {\"family\": " << json_string(b->family) << ", \"name\": " << json_string(b->type)
+       << ", \"version\": " << json_string(b->plugin->descriptor->version)
+       << ", \"library\": " << json_string(b->plugin->library) << "}";
+  }
+  os << "\n  ],\n  \"scene\": " << yaml_to_json(scene_.resolved, 2) << "\n}\n";
+  return os.str();
+}
+
+RunResult Simulation::run(const RunOptions& opts) {
+  omp_set_num_threads(std::max(1, opts.threads));
+  RunResult result;
+  const auto t0 = Clock::now();
+  const bool write = !opts.out_dir.empty();
+  if (write) {
+    fs::create_directories(opts.out_dir);
+    write_file_atomic(opts.out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
+    write_file_atomic(opts.out_dir + "/run.json", run_json(nullptr, 0, "running"));
+  }
+  Observables obs;
+  OutputContext octx{world_, obs, opts.out_dir, bond_names_};
+  std::size_t opened = 0;
+  auto close_all = [&] {
+    for (std::size_t k = 0; k < opened; ++k) outputs_[k]->close(octx);
+  };
+  std::int64_t last_written = -1;
+  auto write_outputs = [&](bool force) {
+    if (outputs_.empty() || !write) return;
+    bool any = false;
+    for (auto& o : outputs_) any |= force || world_.step % o->every() == 0;
+    if (!any || last_written == world_.step) return;
+    obs = observe();
+    for (auto& o : outputs_)
+      if (force || world_.step % o->every() == 0) o->write(octx);
+    last_written = world_.step;
+  };
+
+  const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
+  const double max_time = scene_.stop.has("max_time") ? scene_.stop.number("max_time") : -1;
+  const bool stop_in_two = scene_.stop.boolean("broken_in_two");
+  const std::int64_t check_every = scene_.stop.integer("check_every");
+  std::int64_t next_check = 0;
+  const bool tty = isatty(STDERR_FILENO);
+  auto last_progress = t0;
+  const std::int64_t finite_every = 16;
+  Stage observe_stage{"VII observe", "", {}};
+  Stage updates_stage{"VI updates", "", {}};
+
+  try {
+    if (write)
+      for (auto& o : outputs_) {
+        o->open(octx);
+        ++opened;
+      }
+    prepare();
+    check_finite();
+    write_outputs(true);
+    for (;;) {
+      if (max_steps >= 0 && world_.step >= max_steps) { result.stop_reason = "max_steps reached"; break; }
+      if (max_time > 0 && world_.time >= max_time * (1 - 1e-12)) { result.stop_reason = "max_time reached"; break; }
+      if (opts.interrupt && opts.interrupt->load()) {
+        result.status = RunStatus::Interrupted;
+        result.stop_reason = "interrupted by a signal";
+        break;
+      }
+      if (opts.profile) {
+        auto ts = Clock::now();
+        stages_[0].run();
+        stages_[0].seconds += seconds_since(ts);
+        world_.time += world_.dt;
+        for (std::size_t s = 1; s < stages_.size(); ++s) {
+          ts = Clock::now();
+          stages_[s].run();
+          stages_[s].seconds += seconds_since(ts);
+        }
+        ++world_.step;
+        world_.dt = integrator_->next_dt(world_);
+      } else {
+        step();
+      }
+      auto tu = Clock::now();
+      if (world_.step % finite_every == 0) check_finite();
+      bool split = false;
+      if (stop_in_two && world_.broken_count() != breaks_seen_ && world_.step >= next_check) {
+        breaks_seen_ = world_.broken_count();
+        next_check = world_.step + check_every;
+        split = broken_in_two();
+      }
+      updates_stage.seconds += seconds_since(tu);
+      auto to = Clock::now();
+      write_outputs(false);
+      observe_stage.seconds += seconds_since(to);
+      if (split) { result.stop_reason = "broken in two"; break; }
+
+      if (!opts.quiet && (world_.step & 63) == 0) {
+        const auto now = Clock::now();
+        const double el = std::chrono::duration<double>(now - t0).count();
+        if (el > 1.0 && std::chrono::duration<double>(now - last_progress).count() > (tty ? 0.5 : 10.0)) {
+          last_progress = now;
+          const double rate = world_.step / el;
+          double left = -1;
+          if (max_steps > 0) left = (max_steps - world_.step) / rate;
+          if (max_time > 0 && world_.dt > 0) {
+            const double l2 = (max_time - world_.time) / world_.dt / rate;
+            left = left < 0 ? l2 : std::min(left, l2);
+          }
+          const Observables o = observe();
+          std::fprintf(stderr, "%sstep %lld  t %.4g  strain %.4g  broken %zu  %.0f steps/s  ETA %s%s",
+                       tty ? "\r" : "", static_cast<long long>(world_.step), world_.time, o.get("strain"),
+                       world_.broken_count(), rate,
+                       left < 0 ? "?" : (std::to_string(static_cast<long>(left) / 60) + "m" +
+                                         std::to_string(static_cast<long>(left) % 60) + "s").c_str(),
+                       tty ? "   " : "\n");
+        }
+      }
+    }
+    write_outputs(true);
+    close_all();
+    opened = 0;
+  } catch (const std::exception& e) {
+    result.status = RunStatus::Failed;
+    result.stop_reason = e.what();
+    // Keep what was written readable: write the state that failed, close every output.
+    try {
+      write_outputs(true);
+    } catch (...) {
+    }
+    close_all();
+  }
+  result.steps = world_.step;
+  result.wall_seconds = seconds_since(t0);
+  if (!opts.quiet && result.wall_seconds > 1.0 && tty) std::fprintf(stderr, "\n");
+  if (write) {
+    const char* st = result.status == RunStatus::Completed ? "completed"
+                     : result.status == RunStatus::Interrupted ? "interrupted" : "failed";
+    write_file_atomic(opts.out_dir + "/run.json", run_json(&result, result.wall_seconds, st));
+  }
+  if (opts.profile) {
+    std::fprintf(stderr, "profile (%lld steps, %.3f s wall):\n", static_cast<long long>(world_.step),
+                 result.wall_seconds);
+    auto line = [&](const Stage& s) {
+      std::fprintf(stderr, "  %-28s %9.3f s  %5.1f %%  %s\n", s.name.c_str(), s.seconds,
+                   100.0 * s.seconds / std::max(result.wall_seconds, 1e-12), s.detail.c_str());
+    };
+    for (auto& s : stages_) line(s);
+    line(updates_stage);
+    line(observe_stage);
+  }
+  return result;
+}
+
+}  // namespace fracdem

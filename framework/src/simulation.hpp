@@ -1,0 +1,103 @@
+#pragma once
+// Builds a World from a validated Scene and runs the step pipeline of seed
+// Table 1 with exactly the stages the scene's plugins need.
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fracdem/plugin.hpp"
+#include "scene.hpp"
+
+namespace fracdem {
+
+class BuildError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A run that cannot go on (non-finite state): names the step and the particle.
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  std::string out_dir;      // empty: write nothing
+  int threads = 1;
+  bool quiet = false;       // no progress line
+  bool profile = false;     // time per stage at the end
+  const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler
+};
+
+enum class RunStatus { Completed, Interrupted, Failed };
+
+struct RunResult {
+  RunStatus status = RunStatus::Completed;
+  std::string stop_reason;  // which stop condition ended the run, or the error
+  std::int64_t steps = 0;
+  double wall_seconds = 0;
+};
+
+struct Stage {
+  std::string name;    // Table 1 stage, e.g. "III forces"
+  std::string detail;  // plugin and library behind it
+  std::function<void()> run;
+  double seconds = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(const Scene& scene, PluginCatalog& catalog);
+  ~Simulation();
+
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  const Scene& scene() const { return scene_; }
+
+  // Applies boundary conditions at t = 0, evaluates the initial forces and
+  // starts the integrator. run() and step() call it if nobody has.
+  void prepare();
+  void step();  // one pass through the pipeline
+  void compute_forces();
+  Observables observe() const;
+  double potential_energy() const;
+  double kinetic_energy() const;
+  // True when no path of intact bonds joins the lowest and highest loading groups.
+  bool broken_in_two() const;
+
+  RunResult run(const RunOptions& opts);
+
+  std::string describe_pipeline() const;  // what `--dry-run` prints
+  const std::vector<Stage>& stages() const { return stages_; }
+  const std::vector<std::string>& bond_law_names() const { return bond_names_; }
+  std::string run_json(const RunResult* result, double wall, const std::string& status) const;
+
+ private:
+  void build_world();
+  void build_pipeline();
+  void check_finite() const;
+
+  const Scene& scene_;
+  PluginCatalog& catalog_;
+  World world_;
+  std::unique_ptr<Generator> generator_;
+  std::vector<std::unique_ptr<BondLaw>> bond_laws_;
+  std::vector<std::string> bond_names_;
+  std::vector<std::unique_ptr<FractureLaw>> fracture_;
+  std::unique_ptr<Integrator> integrator_;
+  std::vector<std::unique_ptr<Loading>> loadings_;
+  std::unique_ptr<ForceField> damping_;
+  std::vector<std::unique_ptr<Output>> outputs_;
+  std::vector<Stage> stages_;
+  int lo_load_ = -1, hi_load_ = -1;  // loading groups that measure strain and stress
+  int axis_ = 0;
+  double gauge_length_ = 0;
+  bool prepared_ = false;
+  std::size_t breaks_seen_ = 0;
+};
+
+}  // namespace fracdem

@@ -1,0 +1,77 @@
+// Central spring (seed Eq. 1, PHYSICS.md §1.1): F_i = k (l - l0) n, k = E A / l0.
+// Uses the current length, so any rigid rotation, however large, gives zero force.
+
+#include <cmath>
+
+#include "fracdem/plugin.hpp"
+
+namespace {
+
+class CentralSpring final : public fracdem::BondLaw {
+ public:
+  explicit CentralSpring(const fracdem::Params& p) {
+    if (p.has("k")) k_ = p.number("k");
+    else E_ = p.number("E"), width_ = p.number("width");
+  }
+
+  static void describe(fracdem::Schema& s) {
+    s.number("k").unit("N/m").positive().doc("spring stiffness (per unit thickness); give k, or E with width");
+    s.number("E").unit("Pa").positive().doc("Young's modulus of the bond material; k = E width / l0");
+    s.number("width").unit("m").positive().doc("bond width h (cross-section A = h at unit thickness); with E");
+    s.exactly_one_of({"k", "E"});
+    s.together("E", {"width"});
+  }
+
+  void init(fracdem::World&, fracdem::BondTable& t) override {
+    k_of_.resize(t.size());
+    for (std::size_t b = 0; b < t.size(); ++b) k_of_[b] = k_ > 0 ? k_ : E_ * width_ / t.rest_length[b];
+  }
+
+  void compute(const fracdem::ParticleState& P, fracdem::BondTable& t) override {
+    const long m = static_cast<long>(t.size());
+    const std::uint32_t* I = t.i.data();
+    const std::uint32_t* J = t.j.data();
+    const double* l0 = t.rest_length.data();
+    const double* k = k_of_.data();
+    const std::uint8_t* broken = t.broken.data();
+    const double* x = P.x.data();
+    const double* y = P.y.data();
+    double* strain = t.strain.data();
+    double* axial = t.axial_force.data();
+    double* fxi = t.fxi.data();
+    double* fyi = t.fyi.data();
+#pragma omp parallel for schedule(static)
+    for (long b = 0; b < m; ++b) {
+      const double dx = x[J[b]] - x[I[b]];
+      const double dy = y[J[b]] - y[I[b]];
+      const double l = std::sqrt(dx * dx + dy * dy);
+      const double eps = (l - l0[b]) / l0[b];
+      const double f = broken[b] ? 0.0 : k[b] * (l - l0[b]);  // tension > 0 pulls i towards j
+      strain[b] = eps;
+      axial[b] = f;
+      const double s = f / l;
+      fxi[b] = s * dx;
+      fyi[b] = s * dy;
+    }
+  }
+
+  double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {
+    double e = 0;
+    for (std::size_t b = 0; b < t.size(); ++b) {
+      if (t.broken[b]) continue;
+      const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
+      const double d = std::sqrt(dx * dx + dy * dy) - t.rest_length[b];
+      e += 0.5 * k_of_[b] * d * d;
+    }
+    return e;
+  }
+
+ private:
+  double k_ = 0, E_ = 0, width_ = 0;
+  std::vector<double> k_of_;
+};
+
+}  // namespace
+
+FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.0.0", CentralSpring,
+               "central (axial) spring, seed Eq. 1, PHYSICS.md §1.1")

@@ -1,0 +1,109 @@
+// Breaking rule of seed Eq. 10 (PHYSICS.md §1.3):
+//   p = (ε⁺/ε_max)² + max(|φ_i|, |φ_j|)/θ_max ≥ 1 breaks the element, ε⁺ = max(ε, 0).
+// Thresholds per element, constant or Weibull (seed Eq. 7, §1.4), drawn from the
+// counter-based generator keyed on (seed, element id): independent of thread
+// count and of the order bonds were created in.
+
+#include <algorithm>
+#include <cmath>
+
+#include "fracdem/plugin.hpp"
+#include "fracdem/random.hpp"
+
+namespace {
+
+using fracdem::Distribution;
+
+// Random streams, so ε_max and θ_max of one element are independent.
+constexpr std::uint64_t kStreamStrain = 0x5354524149ULL;    // "STRAI"
+constexpr std::uint64_t kStreamRotation = 0x524f5441ULL;    // "ROTA"
+
+double draw(const Distribution& d, std::uint64_t seed, std::uint64_t id, std::uint64_t stream) {
+  if (d.kind == Distribution::Constant) return d.value;
+  return fracdem::weibull_sample(fracdem::uniform01(seed, id, stream), d.scale, d.shape);
+}
+
+class StrainRotation final : public fracdem::FractureLaw {
+ public:
+  explicit StrainRotation(const fracdem::Params& p) : eps_(p.distribution("eps_max")) {
+    if (p.has("theta_max")) theta_ = p.distribution("theta_max"), has_theta_ = true;
+  }
+
+  static void describe(fracdem::Schema& s) {
+    s.distribution("eps_max").unit("1").positive().required().doc(
+        "tensile strain threshold ε_max per element (constant or Weibull)");
+    s.distribution("theta_max").unit("rad").positive().doc(
+        "end-rotation threshold θ_max per element; omit to break on strain only (always so for central springs)");
+  }
+
+  void init(fracdem::World& w) override {
+    tables_.resize(w.bonds.size());
+    for (std::size_t t = 0; t < w.bonds.size(); ++t) {
+      const auto& tab = w.bonds[t];
+      auto& th = tables_[t];
+      th.inv_eps.resize(tab.size());
+      th.inv_theta.assign(tab.size(), 0.0);
+      th.flag.assign(tab.size(), 0);
+      const long m = static_cast<long>(tab.size());
+#pragma omp parallel for schedule(static)
+      for (long b = 0; b < m; ++b) {
+        th.inv_eps[b] = 1.0 / draw(eps_, w.seed, tab.id[b], kStreamStrain);
+        if (has_theta_) th.inv_theta[b] = 1.0 / draw(theta_, w.seed, tab.id[b], kStreamRotation);
+      }
+    }
+  }
+
+  // Thresholds actually drawn, for tests and output.
+  double eps_max(std::size_t table, std::size_t b) const { return 1.0 / tables_[table].inv_eps[b]; }
+
+  std::size_t check(fracdem::World& w) override {
+    std::size_t total = 0;
+    for (std::size_t t = 0; t < w.bonds.size(); ++t) {
+      auto& tab = w.bonds[t];
+      auto& th = tables_[t];
+      const bool rot = has_theta_ && !tab.phi_i.empty();
+      const long m = static_cast<long>(tab.size());
+      const double* strain = tab.strain.data();
+      const std::uint8_t* broken = tab.broken.data();
+      const double* ie = th.inv_eps.data();
+      const double* it = th.inv_theta.data();
+      std::uint8_t* flag = th.flag.data();
+      long count = 0;
+      // Decide in parallel (each bond its own flag), record serially in bond order.
+#pragma omp parallel for schedule(static) reduction(+ : count)
+      for (long b = 0; b < m; ++b) {
+        const double e = std::max(strain[b], 0.0) * ie[b];
+        const double ps = e * e;
+        const double pr = rot ? std::max(std::fabs(tab.phi_i[b]), std::fabs(tab.phi_j[b])) * it[b] : 0.0;
+        std::uint8_t f = 0;
+        if (!broken[b] && ps + pr >= 1.0) {
+          // Cause: the term that alone reaches the threshold, or both together.
+          f = ps >= 1.0 ? (pr >= 1.0 ? 3 : 1) : (pr >= 1.0 ? 2 : 3);
+          if (!rot) f = 1;
+          ++count;
+        }
+        flag[b] = f;
+      }
+      if (count == 0) continue;
+      for (long b = 0; b < m; ++b)
+        if (flag[b]) w.break_bond(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(b),
+                                  static_cast<fracdem::BreakCause>(flag[b]));
+      total += static_cast<std::size_t>(count);
+    }
+    return total;
+  }
+
+ private:
+  struct Thresholds {
+    std::vector<double> inv_eps, inv_theta;
+    std::vector<std::uint8_t> flag;
+  };
+  Distribution eps_, theta_;
+  bool has_theta_ = false;
+  std::vector<Thresholds> tables_;
+};
+
+}  // namespace
+
+FRACDEM_PLUGIN(fracdem::family::fracture, "strain_rotation", "1.0.0", StrainRotation,
+               "breaking rule (ε⁺/ε_max)² + max|φ|/θ_max ≥ 1, seed Eq. 10, PHYSICS.md §1.3")

@@ -1,0 +1,207 @@
+// VTK output for ParaView: particles_NNNNNN.vtp (vertices with id, radius,
+// displacement, velocity, force, rotation) and bonds_NNNNNN.vtp (lines with
+// type, strain, force, broken), VTK XML, compressed binary, written with VTK's
+// own writers. scene.pvd indexes them and is rewritten atomically after every
+// frame, so it is valid whenever the run stops.
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fracdem/plugin.hpp"
+
+namespace {
+
+std::string frame_name(const char* stem, std::int64_t step) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s_%06lld.vtp", stem, static_cast<long long>(step));
+  return buf;
+}
+
+void write_pvd_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+    o << text;
+    o.flush();
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+}
+
+vtkNew<vtkDoubleArray> vec3(const char* name, std::size_t n) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  return a;
+}
+
+vtkNew<vtkDoubleArray> scalar(const char* name, std::size_t n) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  return a;
+}
+
+class VtkOutput final : public fracdem::Output {
+ public:
+  explicit VtkOutput(const fracdem::Params& p) : every_(p.integer("every")), bonds_(p.boolean("bonds")) {}
+
+  static void describe(fracdem::Schema& s) {
+    s.integer("every").min(1).fallback(std::int64_t{1000}).doc("steps between VTK frames");
+    s.boolean("bonds").fallback(true).doc("also write bonds_NNNNNN.vtp (lines with strain, force, broken)");
+  }
+  std::int64_t every() const override { return every_; }
+
+  void open(const fracdem::OutputContext& ctx) override {
+    pvd_ = ctx.out_dir + "/scene.pvd";
+    write_index();
+  }
+
+  void write(const fracdem::OutputContext& ctx) override {
+    const auto& w = ctx.world;
+    const auto& P = w.particles;
+    const std::size_t n = P.n;
+
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    pts->SetNumberOfPoints(static_cast<vtkIdType>(n));
+    for (std::size_t p = 0; p < n; ++p) pts->SetPoint(static_cast<vtkIdType>(p), P.x[p], P.y[p], 0.0);
+
+    vtkNew<vtkPolyData> particles;
+    particles->SetPoints(pts);
+    vtkNew<vtkCellArray> verts;
+    for (std::size_t p = 0; p < n; ++p) {
+      const vtkIdType id = static_cast<vtkIdType>(p);
+      verts->InsertNextCell(1, &id);
+    }
+    particles->SetVerts(verts);
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName("id");
+    ids->SetNumberOfTuples(static_cast<vtkIdType>(n));
+    auto radius = scalar("radius", n), rotation = scalar("rotation", n);
+    auto disp = vec3("displacement", n), vel = vec3("velocity", n), force = vec3("force", n);
+    for (std::size_t p = 0; p < n; ++p) {
+      const vtkIdType q = static_cast<vtkIdType>(p);
+      ids->SetValue(q, q);
+      radius->SetValue(q, P.radius[p]);
+      rotation->SetValue(q, P.has_rotations ? P.theta[p] - P.theta0[p] : 0.0);
+      disp->SetTuple3(q, P.x[p] - P.x0[p], P.y[p] - P.y0[p], 0.0);
+      vel->SetTuple3(q, P.vx[p], P.vy[p], 0.0);
+      force->SetTuple3(q, P.fx[p], P.fy[p], 0.0);
+    }
+    auto* pd = particles->GetPointData();
+    pd->AddArray(ids);
+    pd->AddArray(radius);
+    pd->AddArray(disp);
+    pd->AddArray(vel);
+    pd->AddArray(force);
+    pd->AddArray(rotation);
+    const std::string pfile = frame_name("particles", w.step);
+    write_polydata(particles, ctx.out_dir + "/" + pfile);
+
+    std::string bfile;
+    if (bonds_) {
+      std::size_t m = 0;
+      for (auto& t : w.bonds) m += t.size();
+      vtkNew<vtkPolyData> bonds;
+      bonds->SetPoints(pts);
+      vtkNew<vtkCellArray> lines;
+      vtkNew<vtkIntArray> type;
+      type->SetName("type");
+      type->SetNumberOfTuples(static_cast<vtkIdType>(m));
+      vtkNew<vtkUnsignedCharArray> broken;
+      broken->SetName("broken");
+      broken->SetNumberOfTuples(static_cast<vtkIdType>(m));
+      auto strain = scalar("strain", m), axial = scalar("force", m);
+      vtkIdType c = 0;
+      for (std::size_t t = 0; t < w.bonds.size(); ++t) {
+        const auto& tab = w.bonds[t];
+        for (std::size_t b = 0; b < tab.size(); ++b, ++c) {
+          const vtkIdType ends[2] = {static_cast<vtkIdType>(tab.i[b]), static_cast<vtkIdType>(tab.j[b])};
+          lines->InsertNextCell(2, ends);
+          type->SetValue(c, static_cast<int>(t));
+          broken->SetValue(c, tab.broken[b]);
+          strain->SetValue(c, tab.strain[b]);
+          axial->SetValue(c, tab.broken[b] ? 0.0 : tab.axial_force[b]);
+        }
+      }
+      bonds->SetLines(lines);
+      auto* cd = bonds->GetCellData();
+      cd->AddArray(type);
+      cd->AddArray(strain);
+      cd->AddArray(axial);
+      cd->AddArray(broken);
+      bfile = frame_name("bonds", w.step);
+      write_polydata(bonds, ctx.out_dir + "/" + bfile);
+    }
+    frames_.push_back(Frame{w.time, pfile, bfile});
+    write_index();
+  }
+
+  void close(const fracdem::OutputContext&) noexcept override {
+    try {
+      if (!pvd_.empty()) write_index();
+    } catch (...) {
+    }
+  }
+
+ private:
+  struct Frame {
+    double time;
+    std::string particles, bonds;
+  };
+
+  static void write_polydata(vtkPolyData* pd, const std::string& path) {
+    vtkNew<vtkXMLPolyDataWriter> wr;
+    wr->SetFileName(path.c_str());
+    wr->SetInputData(pd);
+    wr->SetDataModeToBinary();
+    wr->SetCompressorTypeToZLib();
+    if (wr->Write() != 1) throw std::runtime_error("VTK could not write " + path);
+  }
+
+  void write_index() {
+    std::string s =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        "  <Collection>\n";
+    char buf[512];
+    for (auto& f : frames_) {
+      std::snprintf(buf, sizeof buf, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" name=\"particles\" file=\"%s\"/>\n",
+                    f.time, f.particles.c_str());
+      s += buf;
+      if (!f.bonds.empty()) {
+        std::snprintf(buf, sizeof buf, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"1\" name=\"bonds\" file=\"%s\"/>\n",
+                      f.time, f.bonds.c_str());
+        s += buf;
+      }
+    }
+    s += "  </Collection>\n</VTKFile>\n";
+    write_pvd_atomic(pvd_, s);
+  }
+
+  std::int64_t every_;
+  bool bonds_;
+  std::string pvd_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+FRACDEM_PLUGIN(fracdem::family::output, "vtk", "1.0.0", VtkOutput,
+               "VTK XML frames (particles, bonds) and a scene.pvd time series for ParaView")
