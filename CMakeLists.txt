@@ -19,7 +19,8 @@ option(FRACDEM_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 if(FRACDEM_NATIVE)
   add_compile_options(-march=native)
 endif()
-add_compile_options(-Wall -Wextra)
+# No errno from sqrt and friends: lets the compiler keep the hot loops branch-free.
+add_compile_options(-Wall -Wextra -fno-math-errno)
 
 # Build tree mirrors the installed one: bin/, lib/, lib/fracdem/plugins/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -22,16 +22,16 @@ fracture:
 
 integrator:
   type: velocity_verlet
-  dt: 0.1                 # ω_max Δt = √6 · 0.1 = 0.24, far below Verlet's limit of 2
+  dt: 0.25                # ω_max Δt = √6 · 0.25 = 0.61, well below Verlet's limit of 2
 
 loading:
   - type: velocity
     group: {x_below: 0.25}        # left column (even rows at x = 0)
-    v: [-1.0e-3, 0]
+    v: [-2.0e-3, 0]
     dofs: x                       # y free: the ends may contract
   - type: velocity
     group: {x_above: 199.25}      # right column (odd rows end at x = 199.5)
-    v: [1.0e-3, 0]
+    v: [2.0e-3, 0]
     dofs: x
 
 damping:
@@ -40,7 +40,7 @@ damping:
 
 output:
   - {type: csv, every: 100}
-  - {type: vtk, every: 2000}
+  - {type: vtk, every: 1000}
 
 stop:
   broken_in_two: true

@@ -55,7 +55,7 @@ std::string expected_text(const ParamSpec& s) {
 
 static bool scalar_number(const YAML::Node& n, double& out) {
   if (!n.IsScalar()) return false;
-  return YAML::convert<double>::decode(n, out) && !std::isnan(out);
+  return YAML::convert<double>::decode(n, out) && std::isfinite(out);  // .inf and .nan are no numbers here
 }
 
 static bool in_bounds(const ParamSpec& s, double v) {

@@ -41,9 +41,10 @@ class Loader {
       : file_(std::move(file)), catalog_(cat), diag_(diag), overrides_(std::move(ov)) {}
 
   Location loc(const YAML::Node& n, const std::string& path) const {
-    for (auto& o : overrides_)
-      if (path == o.path || path.rfind(o.path + ".", 0) == 0 || path.rfind(o.path + "[", 0) == 0)
-        return Location{"--set " + o.text, 0, 0};
+    // The last matching override is the one whose value is there now.
+    for (auto o = overrides_.rbegin(); o != overrides_.rend(); ++o)
+      if (path == o->path || path.rfind(o->path + ".", 0) == 0 || path.rfind(o->path + "[", 0) == 0)
+        return Location{"--set " + o->text, 0, 0};
     Location l{file_, 0, 0};
     const YAML::Mark m = n.Mark();
     if (m.line >= 0) l.line = m.line + 1, l.column = m.column + 1;

@@ -175,9 +175,7 @@ void Simulation::build_pipeline() {
   if (!fracture_.empty()) {
     std::string d;
     for (auto& b : scene_.fracture) d += (d.empty() ? "" : ", ") + lib(b);
-    stages_.push_back({"V fracture criterion", d, [this] {
-                         for (auto& f : fracture_) f->check(world_);
-                       }});
+    stages_.push_back({"V fracture criterion", d, [this] { check_fracture(); }});
   }
 }
 
@@ -191,6 +189,12 @@ void Simulation::compute_forces() {
     gather_bond_forces(world_.bonds[l], P);
   }
   if (damping_) damping_->add_forces(world_);
+}
+
+std::size_t Simulation::check_fracture() {
+  std::size_t n = 0;
+  for (auto& f : fracture_) n += f->check(world_);
+  return n;
 }
 
 void Simulation::prepare() {

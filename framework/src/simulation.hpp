@@ -63,6 +63,7 @@ class Simulation {
   void prepare();
   void step();  // one pass through the pipeline
   void compute_forces();
+  std::size_t check_fracture();  // stage V alone; returns the number of new breaks
   Observables observe() const;
   double potential_energy() const;
   double kinetic_energy() const;

@@ -1,0 +1,7 @@
+fracdem_add_test(test_central_spring SOURCES test_central_spring.cpp)
+fracdem_add_test(test_weibull SOURCES test_weibull.cpp)
+fracdem_add_test(test_integrators SOURCES test_integrators.cpp)
+fracdem_add_test(test_lattice_elasticity SOURCES test_lattice_elasticity.cpp)
+foreach(t test_central_spring test_weibull test_integrators test_lattice_elasticity)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endforeach()

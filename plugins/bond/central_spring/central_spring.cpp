@@ -24,7 +24,11 @@ class CentralSpring final : public fracdem::BondLaw {
 
   void init(fracdem::World&, fracdem::BondTable& t) override {
     k_of_.resize(t.size());
-    for (std::size_t b = 0; b < t.size(); ++b) k_of_[b] = k_ > 0 ? k_ : E_ * width_ / t.rest_length[b];
+    inv_l0_.resize(t.size());
+    for (std::size_t b = 0; b < t.size(); ++b) {
+      k_of_[b] = k_ > 0 ? k_ : E_ * width_ / t.rest_length[b];
+      inv_l0_[b] = 1.0 / t.rest_length[b];
+    }
   }
 
   void compute(const fracdem::ParticleState& P, fracdem::BondTable& t) override {
@@ -33,6 +37,7 @@ class CentralSpring final : public fracdem::BondLaw {
     const std::uint32_t* J = t.j.data();
     const double* l0 = t.rest_length.data();
     const double* k = k_of_.data();
+    const double* inv_l0 = inv_l0_.data();
     const std::uint8_t* broken = t.broken.data();
     const double* x = P.x.data();
     const double* y = P.y.data();
@@ -45,8 +50,9 @@ class CentralSpring final : public fracdem::BondLaw {
       const double dx = x[J[b]] - x[I[b]];
       const double dy = y[J[b]] - y[I[b]];
       const double l = std::sqrt(dx * dx + dy * dy);
-      const double eps = (l - l0[b]) / l0[b];
-      const double f = broken[b] ? 0.0 : k[b] * (l - l0[b]);  // tension > 0 pulls i towards j
+      const double eps = (l - l0[b]) * inv_l0[b];
+      // Branch-free: a broken bond multiplies its stiffness by 0.
+      const double f = k[b] * (1.0 - broken[b]) * (l - l0[b]);  // tension > 0 pulls i towards j
       strain[b] = eps;
       axial[b] = f;
       const double s = f / l;
@@ -68,7 +74,7 @@ class CentralSpring final : public fracdem::BondLaw {
 
  private:
   double k_ = 0, E_ = 0, width_ = 0;
-  std::vector<double> k_of_;
+  std::vector<double> k_of_, inv_l0_;
 };
 
 }  // namespace

@@ -70,19 +70,30 @@ class StrainRotation final : public fracdem::FractureLaw {
       std::uint8_t* flag = th.flag.data();
       long count = 0;
       // Decide in parallel (each bond its own flag), record serially in bond order.
+      if (!rot) {
+        // Strain term only: (ε⁺/ε_max)² ≥ 1 is ε ≥ ε_max; compression never breaks.
 #pragma omp parallel for schedule(static) reduction(+ : count)
-      for (long b = 0; b < m; ++b) {
-        const double e = std::max(strain[b], 0.0) * ie[b];
-        const double ps = e * e;
-        const double pr = rot ? std::max(std::fabs(tab.phi_i[b]), std::fabs(tab.phi_j[b])) * it[b] : 0.0;
-        std::uint8_t f = 0;
-        if (!broken[b] && ps + pr >= 1.0) {
-          // Cause: the term that alone reaches the threshold, or both together.
-          f = ps >= 1.0 ? (pr >= 1.0 ? 3 : 1) : (pr >= 1.0 ? 2 : 3);
-          if (!rot) f = 1;
-          ++count;
+        for (long b = 0; b < m; ++b) {
+          const std::uint8_t f = (broken[b] == 0) & (strain[b] * ie[b] >= 1.0);
+          flag[b] = f;
+          count += f;
         }
-        flag[b] = f;
+      } else {
+        const double* phi_i = tab.phi_i.data();
+        const double* phi_j = tab.phi_j.data();
+#pragma omp parallel for schedule(static) reduction(+ : count)
+        for (long b = 0; b < m; ++b) {
+          const double e = std::max(strain[b], 0.0) * ie[b];
+          const double ps = e * e;
+          const double pr = std::max(std::fabs(phi_i[b]), std::fabs(phi_j[b])) * it[b];
+          std::uint8_t f = 0;
+          if (!broken[b] && ps + pr >= 1.0) {
+            // Cause: the term that alone reaches the threshold, or both together.
+            f = ps >= 1.0 ? (pr >= 1.0 ? 3 : 1) : (pr >= 1.0 ? 2 : 3);
+            ++count;
+          }
+          flag[b] = f;
+        }
       }
       if (count == 0) continue;
       for (long b = 0; b < m; ++b)

@@ -1,0 +1,69 @@
+// Elastic constants of the triangular spring lattice (PHYSICS.md §1.1):
+// Poisson ratio 1/3 and plane modulus E_2D = 2k/√3, within 2 %.
+// The lattice is stretched by a ramped displacement of its end columns (x only,
+// so the ends may contract) and relaxed with viscous damping to rest; strains
+// are measured in the interior, away from the non-affine boundary layer.
+
+#include <cmath>
+
+#include "harness.hpp"
+
+using fracdem::test::build;
+using fracdem::test::lattice;
+
+namespace {
+
+// Least-squares slope of u against x over the particles in the window.
+double slope(const std::vector<double>& x, const std::vector<double>& u) {
+  double sx = 0, su = 0, sxx = 0, sxu = 0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], su += u[k], sxx += x[k] * x[k], sxu += x[k] * u[k];
+  return (n * sxu - sx * su) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+TEST(LatticeElasticity, PoissonRatioOneThirdAndModulusTwoKOverRootThree) {
+  const int nx = 40, ny = 24;
+  const double k = 2.0, eps = 1e-4, L = nx - 0.5;
+  auto b = build(lattice(nx, ny, k) +
+                 "integrator: {type: velocity_verlet, dt: 0.2}\n"
+                 "loading:\n"
+                 "  - {type: displacement, group: {x_below: 0.25}, u: [0, 0], ramp_time: 1, dofs: x}\n"
+                 "  - {type: displacement, group: {x_above: " + std::to_string(nx - 1.0 - 0.25) + "}, u: [" +
+                 std::to_string(eps * L) + ", 0], ramp_time: 200, dofs: x}\n"
+                 "damping: {type: viscous, gamma: 0.05}\n"
+                 "stop: {max_steps: 1}\n");
+  auto& sim = *b.sim;
+  auto& P = b.world().particles;
+  sim.prepare();
+  double ke = 1;
+  int steps = 0;
+  // Relax until the kinetic energy is 1e-14 of the stored energy (k ε² s² per bond ~ 1e-8).
+  for (; steps < 200000 && (steps < 2000 || ke > 1e-14 * sim.potential_energy()); ++steps) {
+    sim.step();
+    if (steps % 100 == 0) ke = sim.kinetic_energy();
+  }
+  ASSERT_LT(ke, 1e-14 * sim.potential_energy()) << "did not relax in " << steps << " steps";
+
+  std::vector<double> xs, ux, ys, uy;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    if (P.x0[p] < 0.25 * L || P.x0[p] > 0.75 * L) continue;  // interior half
+    xs.push_back(P.x0[p]);
+    ux.push_back(P.x[p] - P.x0[p]);
+    ys.push_back(P.y0[p]);
+    uy.push_back(P.y[p] - P.y0[p]);
+  }
+  const double exx = slope(xs, ux), eyy = slope(ys, uy);
+  const auto obs = sim.observe();
+  const double nu = -eyy / exx;
+  const double E = obs.get("stress") / exx;  // stress = reaction / (ny √3/2)
+  RecordProperty("poisson_ratio", std::to_string(nu));
+  RecordProperty("modulus_over_2k_root3", std::to_string(E / (2 * k / std::sqrt(3.0))));
+  std::printf("relaxed in %d steps: nu = %.5f (1/3), E = %.5f (2k/sqrt3 = %.5f), exx = %.4g\n", steps, nu, E,
+              2 * k / std::sqrt(3.0), exx);
+  EXPECT_NEAR(nu, 1.0 / 3.0, 0.02 / 3.0) << "exx " << exx << " eyy " << eyy;
+  EXPECT_NEAR(E, 2 * k / std::sqrt(3.0), 0.02 * 2 * k / std::sqrt(3.0));
+  // The interior strain is the applied one up to the boundary layer at the grips.
+  EXPECT_NEAR(exx, eps, 0.1 * eps);
+}

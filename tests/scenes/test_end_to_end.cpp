@@ -1,0 +1,175 @@
+// End to end through the runner: a small lattice breaks in two; the .pvd and
+// .vtp files read back with VTK's readers; CSV and run.json are complete;
+// results are byte-identical for 1 and 2 threads; an unstable run stops with a
+// message naming step and particle and leaves valid files.
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "harness.hpp"
+
+namespace fs = std::filesystem;
+using fracdem::test::fracdem_binary;
+using fracdem::test::run_command;
+using fracdem::test::source_dir;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fracdem_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kScene = source_dir() + "/tests/scenes/small_tension.yaml";
+constexpr int kNx = 30, kNy = 16;
+// Bonds of an nx × ny triangular lattice: (nx-1) ny horizontal + (ny-1)(2 nx - 1) inclined.
+constexpr int kBonds = (kNx - 1) * kNy + (kNy - 1) * (2 * kNx - 1);
+
+struct SceneRun {
+  fs::path dir;
+  int status = -1;
+  std::string log;
+};
+
+SceneRun run_scene(const std::string& name, const std::string& args) {
+  SceneRun r;
+  r.dir = fresh_dir(name);
+  r.log = run_command(fracdem_binary() + " run " + kScene + " --quiet --out " + r.dir.string() + " " + args, r.status);
+  return r;
+}
+
+vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& p) {
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(p.string().c_str());
+  r->Update();
+  return r->GetOutput();
+}
+
+}  // namespace
+
+TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
+  const SceneRun r = run_scene("e2e", "--threads 1");
+  ASSERT_EQ(r.status, 0) << r.log;
+
+  // scene.pvd lists particles and bonds frames; every file it names exists.
+  const std::string pvd = slurp(r.dir / "scene.pvd");
+  std::regex ds("file=\"([a-z]+_[0-9]{6}\\.vtp)\"");
+  std::vector<std::string> files;
+  for (std::sregex_iterator it(pvd.begin(), pvd.end(), ds), end; it != end; ++it) files.push_back((*it)[1]);
+  ASSERT_GE(files.size(), 4u) << pvd;
+  for (auto& f : files) EXPECT_TRUE(fs::exists(r.dir / f)) << f;
+  const std::string last_particles = files[files.size() - 2], last_bonds = files.back();
+  ASSERT_EQ(last_bonds.rfind("bonds_", 0), 0u);
+
+  auto particles = read_vtp(r.dir / last_particles);
+  EXPECT_EQ(particles->GetNumberOfPoints(), kNx * kNy);
+  for (const char* a : {"id", "radius", "displacement", "velocity", "force", "rotation"})
+    EXPECT_NE(particles->GetPointData()->GetArray(a), nullptr) << a;
+  EXPECT_EQ(particles->GetPointData()->GetArray("displacement")->GetNumberOfComponents(), 3);
+
+  auto bonds = read_vtp(r.dir / last_bonds);
+  EXPECT_EQ(bonds->GetNumberOfLines(), kBonds);
+  for (const char* a : {"type", "strain", "force", "broken"})
+    EXPECT_NE(bonds->GetCellData()->GetArray(a), nullptr) << a;
+  vtkDataArray* broken = bonds->GetCellData()->GetArray("broken");
+  int nbroken = 0;
+  for (vtkIdType c = 0; c < broken->GetNumberOfTuples(); ++c) nbroken += broken->GetTuple1(c) != 0;
+  EXPECT_GT(nbroken, 0);
+
+  // observables.csv: header with the promised columns; last row agrees with the VTK count.
+  std::ifstream csv(r.dir / "observables.csv");
+  std::string header, line, last;
+  std::getline(csv, header);
+  for (const char* c : {"time", "step", "strain", "stress", "broken_bonds", "kinetic_energy", "potential_energy"})
+    EXPECT_NE(("," + header + ",").find(std::string(",") + c + ","), std::string::npos) << c << " in " << header;
+  int rows = 0;
+  while (std::getline(csv, line)) last = line, ++rows;
+  EXPECT_GT(rows, 10);
+  std::vector<std::string> cols, vals;
+  for (std::stringstream h(header); std::getline(h, line, ',');) cols.push_back(line);
+  for (std::stringstream v(last); std::getline(v, line, ',');) vals.push_back(line);
+  ASSERT_EQ(cols.size(), vals.size());
+  for (std::size_t k = 0; k < cols.size(); ++k)
+    if (cols[k] == "broken_bonds") {
+      EXPECT_EQ(std::stoi(vals[k]), nbroken);
+    }
+
+  // breaks.csv: one row per broken bond.
+  std::ifstream brk(r.dir / "breaks.csv");
+  int brows = -1;
+  while (std::getline(brk, line)) ++brows;
+  EXPECT_EQ(brows, nbroken);
+
+  const std::string json = slurp(r.dir / "run.json");
+  EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"stop_reason\": \"broken in two\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\": \"central_spring\", \"version\": \"1.0.0\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(r.dir / "scene.resolved.yaml"));
+  fs::remove_all(r.dir);
+}
+
+TEST(EndToEnd, OneAndTwoThreadsGiveByteIdenticalResults) {
+  const SceneRun a = run_scene("t1", "--threads 1");
+  const SceneRun b = run_scene("t2", "--threads 2");
+  ASSERT_EQ(a.status, 0) << a.log;
+  ASSERT_EQ(b.status, 0) << b.log;
+  const std::string oa = slurp(a.dir / "observables.csv"), ob = slurp(b.dir / "observables.csv");
+  ASSERT_GT(oa.size(), 1000u);
+  EXPECT_TRUE(oa == ob) << "observables.csv differs between --threads 1 and --threads 2";
+  EXPECT_TRUE(slurp(a.dir / "breaks.csv") == slurp(b.dir / "breaks.csv"));
+  fs::remove_all(a.dir);
+  fs::remove_all(b.dir);
+}
+
+TEST(EndToEnd, UnstableRunStopsNamingStepAndParticleAndKeepsFilesValid) {
+  // ω_max Δt = √6 · 1.0 = 2.45 > 2: velocity Verlet diverges.
+  const SceneRun r = run_scene("unstable", "--set integrator.dt=1.0 --set damping.gamma=0 --set fracture=[]");
+  EXPECT_EQ(r.status, 3) << r.log;
+  EXPECT_TRUE(std::regex_search(r.log, std::regex("non-finite at step [0-9]+ .*particle [0-9]+"))) << r.log;
+  EXPECT_NE(r.log.find("reduce integrator.dt"), std::string::npos) << r.log;
+  const std::string json = slurp(r.dir / "run.json");
+  EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos) << json;
+  // The pvd index is complete XML and names only files that exist.
+  const std::string pvd = slurp(r.dir / "scene.pvd");
+  EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos);
+  std::ifstream csv(r.dir / "observables.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time,step", 0), 0u);
+  fs::remove_all(r.dir);
+}
+
+TEST(EndToEnd, DryRunShowsOnlyTheStagesTheSceneNeeds) {
+  int status;
+  const std::string out = run_command(fracdem_binary() + " run " + kScene + " --dry-run", status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("III forces: central_spring"), std::string::npos) << out;
+  EXPECT_NE(out.find("V fracture criterion: strain_rotation"), std::string::npos) << out;
+  EXPECT_NE(out.find("contact detection (no contact law)"), std::string::npos) << out;
+  EXPECT_NE(out.find("rotational degrees of freedom: not integrated"), std::string::npos) << out;
+  EXPECT_EQ(out.find("theta"), std::string::npos) << "no rotational column may be allocated:\n" << out;
+  // Without a fracture law the stage is gone.
+  const std::string nofrac =
+      run_command(fracdem_binary() + " run " + kScene + " --dry-run --set fracture=[]", status);
+  EXPECT_EQ(status, 0) << nofrac;
+  EXPECT_EQ(nofrac.find("V fracture criterion:"), std::string::npos) << nofrac;
+  EXPECT_NE(nofrac.find("fracture criterion (no fracture law)"), std::string::npos) << nofrac;
+}
