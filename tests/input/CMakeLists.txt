@@ -1,0 +1,45 @@
+# Input validation (bad scenes, --set, the runner's exit status) and the plugin
+# loader's failure modes.
+
+# Throwaway plugin libraries for test_plugin_loader, in their own folders under
+# this build directory (never in the build's plugin folder, so the default
+# catalog does not see them):
+#   a/ libfracdem_bond_twin.so      valid (version 1.0.0-a)
+#      libfracdem_bond_noentry.so   no fracdem_plugin_entry symbol
+#      libfracdem_bond_badabi.so    descriptor with abi_version = kAbiVersion + 1
+#      libfracdem_bond_misnamed.so  declares bond/other_name
+#   b/ libfracdem_bond_twin.so      valid (version 1.0.0-b): a duplicate of a/'s
+set(FIXTURE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
+set(input_fixtures "")
+# fracdem_input_fixture(TARGET FOLDER FAMILY NAME SOURCE [LINK_KERNEL] [DEFINES ...])
+function(fracdem_input_fixture TARGET FOLDER FAMILY NAME SOURCE)
+  cmake_parse_arguments(ARG "LINK_KERNEL" "" "DEFINES" ${ARGN})
+  add_library(${TARGET} MODULE ${SOURCE})
+  if(ARG_LINK_KERNEL)
+    target_link_libraries(${TARGET} PRIVATE fracdem::kernel)
+  else()  # the header fracdem/plugin.hpp only
+    target_include_directories(${TARGET} PRIVATE $<TARGET_PROPERTY:fracdem_kernel,INTERFACE_INCLUDE_DIRECTORIES>)
+  endif()
+  target_compile_definitions(${TARGET} PRIVATE ${ARG_DEFINES})
+  set_target_properties(${TARGET} PROPERTIES
+    PREFIX "lib"
+    SUFFIX ".so"
+    OUTPUT_NAME fracdem_${FAMILY}_${NAME}
+    LIBRARY_OUTPUT_DIRECTORY ${FIXTURE_ROOT}/${FOLDER})
+  set(input_fixtures ${input_fixtures} ${TARGET} PARENT_SCOPE)
+endfunction()
+
+fracdem_input_fixture(input_fixture_a_twin a bond twin fixtures/twin.cpp LINK_KERNEL DEFINES TWIN_VERSION="1.0.0-a")
+fracdem_input_fixture(input_fixture_b_twin b bond twin fixtures/twin.cpp LINK_KERNEL DEFINES TWIN_VERSION="1.0.0-b")
+fracdem_input_fixture(input_fixture_a_noentry a bond noentry fixtures/no_entry.cpp)
+fracdem_input_fixture(input_fixture_a_badabi a bond badabi fixtures/bad_abi.cpp)
+fracdem_input_fixture(input_fixture_a_misnamed a bond misnamed fixtures/misnamed.cpp)
+
+fracdem_add_test(test_bad_scenes test_bad_scenes.cpp)
+
+fracdem_add_test(test_plugin_loader test_plugin_loader.cpp LIBRARIES ${CMAKE_DL_LIBS})
+target_compile_definitions(test_plugin_loader PRIVATE
+  FIXTURE_ROOT="${FIXTURE_ROOT}"
+  FIXTURE_DIR_A="${FIXTURE_ROOT}/a"
+  FIXTURE_DIR_B="${FIXTURE_ROOT}/b")
+add_dependencies(test_plugin_loader ${input_fixtures})

@@ -1,0 +1,38 @@
+# A Weibull threshold needs both its scale τ and its shape m.
+# expect: bad_weibull.yaml:21:24: error: fracture[0].eps_max.weibull: missing required key 'shape' of the Weibull distribution (P(x) = 1 - exp(-(x/scale)^shape))
+# errors: 1
+fracdem: 1
+seed: 42
+
+model:
+  type: triangular_lattice
+  nx: 6
+  ny: 4
+  spacing: 1.0
+  fibre_fraction: 0.6
+  density: 1.9245
+
+bonds:
+  - type: central_spring
+    k: 1.0
+
+fracture:
+  - type: strain_rotation
+    eps_max: {weibull: {scale: 0.02}}
+
+integrator:
+  type: velocity_verlet
+  dt: 0.1
+
+loading:
+  - type: velocity
+    group: {x_below: 0.25}
+    v: [-1.0e-3, 0]
+    dofs: x
+  - type: velocity
+    group: {x_above: 5.25}
+    v: [1.0e-3, 0]
+    dofs: x
+
+stop:
+  max_steps: 100

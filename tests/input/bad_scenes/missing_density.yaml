@@ -1,0 +1,38 @@
+# triangular_lattice has no default mass density: reported at the model block,
+# with the parameter's documentation and what it expects.
+# expect: missing_density.yaml:9:3: error: model: missing required parameter 'density' of generator plugin 'triangular_lattice': mass density of the particles (expected a number > 0 (kg/m^3))
+# errors: 1
+fracdem: 1
+seed: 42
+
+model:
+  type: triangular_lattice
+  nx: 6
+  ny: 4
+  spacing: 1.0
+  fibre_fraction: 0.6
+
+bonds:
+  - type: central_spring
+    k: 1.0
+
+fracture:
+  - type: strain_rotation
+    eps_max: {weibull: {scale: 0.02, shape: 4}}
+
+integrator:
+  type: velocity_verlet
+  dt: 0.1
+
+loading:
+  - type: velocity
+    group: {x_below: 0.25}
+    v: [-1.0e-3, 0]
+    dofs: x
+  - type: velocity
+    group: {x_above: 5.25}
+    v: [1.0e-3, 0]
+    dofs: x
+
+stop:
+  max_steps: 100

@@ -1,0 +1,39 @@
+# A plugin block without its type: the message lists what is available.
+# expect: missing_type.yaml:25:3: error: integrator: missing 'type': expected the name of a integrator plugin (
+# expect: velocity_verlet)
+# errors: 1
+fracdem: 1
+seed: 42
+
+model:
+  type: triangular_lattice
+  nx: 6
+  ny: 4
+  spacing: 1.0
+  fibre_fraction: 0.6
+  density: 1.9245
+
+bonds:
+  - type: central_spring
+    k: 1.0
+
+fracture:
+  - type: strain_rotation
+    eps_max: {weibull: {scale: 0.02, shape: 4}}
+
+integrator:
+  scheme: velocity_verlet
+  dt: 0.1
+
+loading:
+  - type: velocity
+    group: {x_below: 0.25}
+    v: [-1.0e-3, 0]
+    dofs: x
+  - type: velocity
+    group: {x_above: 5.25}
+    v: [1.0e-3, 0]
+    dofs: x
+
+stop:
+  max_steps: 100

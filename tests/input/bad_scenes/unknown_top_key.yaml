@@ -1,0 +1,42 @@
+# A misspelt top-level block: reported with the nearest block name and the
+# list of valid ones.
+# expect: unknown_top_key.yaml:42:1: error: dampng: unknown top-level key 'dampng' (did you mean 'damping'?)
+# expect: ; valid keys: fracdem, seed, plugin_path, model, bonds, fracture, contacts, integrator, loading, damping, output, stop, measure
+# errors: 1
+fracdem: 1
+seed: 42
+
+model:
+  type: triangular_lattice
+  nx: 6
+  ny: 4
+  spacing: 1.0
+  fibre_fraction: 0.6
+  density: 1.9245
+
+bonds:
+  - type: central_spring
+    k: 1.0
+
+fracture:
+  - type: strain_rotation
+    eps_max: {weibull: {scale: 0.02, shape: 4}}
+
+integrator:
+  type: velocity_verlet
+  dt: 0.1
+
+loading:
+  - type: velocity
+    group: {x_below: 0.25}
+    v: [-1.0e-3, 0]
+    dofs: x
+  - type: velocity
+    group: {x_above: 5.25}
+    v: [1.0e-3, 0]
+    dofs: x
+
+stop:
+  max_steps: 100
+
+dampng: {type: viscous, gamma: 0.01}
