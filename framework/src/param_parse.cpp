@@ -151,8 +151,10 @@ static std::optional<ParamValue> parse_distribution(const ParamSpec& s, const YA
     }
   }
   if (ok && (!got_scale || !got_shape)) {
-    report(body, wp, std::string("missing required key '") + (got_scale ? "shape" : "scale") +
-                         "' of the Weibull distribution (P(x) = 1 - exp(-(x/scale)^shape))");
+    const std::string missing = !got_scale && !got_shape ? "keys 'scale' and 'shape'"
+                                : got_scale              ? "key 'shape'"
+                                                         : "key 'scale'";
+    report(body, wp, "missing required " + missing + " of the Weibull distribution (P(x) = 1 - exp(-(x/scale)^shape))");
     ok = false;
   }
   if (!ok) return std::nullopt;
@@ -176,7 +178,7 @@ static std::optional<ParamValue> parse_group(const ParamSpec& s, const YAML::Nod
     const std::string k = it->first.Scalar();
     const std::string kp = path + "." + k;
     if (k == "all") {
-      bool b;
+      bool b = false;
       if (!it->second.IsScalar() || !YAML::convert<bool>::decode(it->second, b)) {
         report(it->second, kp, "expected true or false, found " + describe_node(it->second));
         ok = false;

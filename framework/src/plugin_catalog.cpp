@@ -32,7 +32,7 @@ std::vector<std::string> PluginCatalog::default_dirs() {
   // <prefix>/lib/fracdem/plugins beside it.
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&register_builtin), &info) && info.dli_fname) {
-    fs::path lib = fs::absolute(info.dli_fname).parent_path();
+    fs::path lib = fs::weakly_canonical(fs::absolute(info.dli_fname)).parent_path();
     dirs.push_back((lib / "fracdem" / "plugins").string());
   }
   if (const char* env = std::getenv("FRACDEM_PLUGIN_PATH")) {

@@ -35,6 +35,11 @@ const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "mo
                                            "contacts", "integrator", "loading", "damping", "output", "stop",
                                            "measure"};
 
+// "a bond", "an integrator": for messages.
+std::string article(const std::string& word) {
+  return (std::string("aeiou").find(word.empty() ? 'x' : word[0]) != std::string::npos ? "an " : "a ") + word;
+}
+
 class Loader {
  public:
   Loader(std::string file, PluginCatalog& cat, Diagnostics& diag, std::vector<Override> ov)
@@ -126,7 +131,7 @@ class Loader {
   std::optional<Block> block(const YAML::Node& n, const std::string& fam, const std::string& path,
                              const std::vector<std::string>& reserved = {}) {
     if (!n.IsMap()) {
-      error(n, path, "expected a map with a 'type' key naming a " + fam + " plugin, found " + describe_node(n));
+      error(n, path, "expected a map with a 'type' key naming " + article(fam) + " plugin, found " + describe_node(n));
       return std::nullopt;
     }
     YAML::Node type_node(YAML::NodeType::Undefined);
@@ -134,12 +139,12 @@ class Loader {
       if (it->first.Scalar() == "type") type_node = it->second;
     if (!type_node.IsDefined()) {
       auto names = catalog_.available(fam);
-      error(n, path, "missing 'type': expected the name of a " + fam + " plugin (" +
+      error(n, path, "missing 'type': expected the name of " + article(fam) + " plugin (" +
                          (names.empty() ? std::string("none available") : join(names)) + ")");
       return std::nullopt;
     }
     if (!type_node.IsScalar()) {
-      error(type_node, path + ".type", "expected the name of a " + fam + " plugin, found " + describe_node(type_node));
+      error(type_node, path + ".type", "expected the name of " + article(fam) + " plugin, found " + describe_node(type_node));
       return std::nullopt;
     }
     Block b;
@@ -222,7 +227,7 @@ std::string apply_override(YAML::Node& root, const std::string& text, Override& 
       if (!is_index(s)) return "'" + canon + "' is a list: expected an index, found '" + s + "'";
       const std::size_t idx = std::stoul(s);
       if (idx >= cur.size())
-        return "'" + canon + "' has " + std::to_string(cur.size()) + " entries, no index " + s;
+        return "'" + canon + "' has " + std::to_string(cur.size()) + (cur.size() == 1 ? " entry" : " entries") + ", no index " + s;
       canon += "[" + s + "]";
       if (last) { cur[idx] = val; break; }
       YAML::Node next = cur[idx];

@@ -262,7 +262,7 @@ TEST(InputSetOverride, MalformedOverrides) {
   } cases[] = {
       {"integrator.dt", "--set integrator.dt: error: expected key.path=value, found 'integrator.dt'\n"},
       {"=3", "--set =3: error: expected key.path=value, found '=3'\n"},
-      {"bonds[3].k=1", "--set bonds[3].k=1: error: 'bonds' has 1 entries, no index 3\n"},
+      {"bonds[3].k=1", "--set bonds[3].k=1: error: 'bonds' has 1 entry, no index 3\n"},
       {"bonds.first.k=1", "--set bonds.first.k=1: error: 'bonds' is a list: expected an index, found 'first'\n"},
       {"model.nx.a=1", "--set model.nx.a=1: error: 'model.nx' is a single value, it has no key 'a'\n"},
       {"integrator.dt=[1",

@@ -2,3 +2,6 @@ find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 fracdem_add_test(test_end_to_end SOURCES test_end_to_end.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 target_include_directories(test_end_to_end PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+fracdem_add_test(test_pipeline SOURCES test_pipeline.cpp)
+target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -157,6 +157,31 @@ TEST(EndToEnd, UnstableRunStopsNamingStepAndParticleAndKeepsFilesValid) {
   fs::remove_all(r.dir);
 }
 
+TEST(EndToEnd, InterruptFinishesTheStepWritesOutputAndExitsWith130) {
+  // The full-size default scene runs for several seconds: interrupt it after one.
+  const fs::path dir = fresh_dir("sigint");
+  const std::string cmd = fracdem_binary() + " run " + source_dir() + "/scenes/lattice_tension.yaml --quiet --out " +
+                          dir.string() + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid";
+  int status;
+  const std::string log = run_command("bash -c '" + cmd + "'", status);
+  EXPECT_EQ(status, 130) << log;
+  const std::string json = slurp(dir / "run.json");
+  EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json;
+  const std::string pvd = slurp(dir / "scene.pvd");
+  EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos);
+  // The final state was written as a last frame and a last CSV row at the same step.
+  std::ifstream csv(dir / "observables.csv");
+  std::string line, last;
+  while (std::getline(csv, line)) last = line;
+  const long step = std::stol(last.substr(last.find(',') + 1));
+  EXPECT_GT(step, 0);
+  char name[64];
+  std::snprintf(name, sizeof name, "particles_%06ld.vtp", step);
+  EXPECT_NE(pvd.find(name), std::string::npos) << pvd;
+  EXPECT_TRUE(fs::exists(dir / name));
+  fs::remove_all(dir);
+}
+
 TEST(EndToEnd, DryRunShowsOnlyTheStagesTheSceneNeeds) {
   int status;
   const std::string out = run_command(fracdem_binary() + " run " + kScene + " --dry-run", status);

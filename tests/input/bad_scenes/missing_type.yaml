@@ -1,5 +1,5 @@
 # A plugin block without its type: the message lists what is available.
-# expect: missing_type.yaml:25:3: error: integrator: missing 'type': expected the name of a integrator plugin (
+# expect: missing_type.yaml:25:3: error: integrator: missing 'type': expected the name of an integrator plugin (
 # expect: velocity_verlet)
 # errors: 1
 fracdem: 1
