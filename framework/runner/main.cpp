@@ -146,7 +146,7 @@ int cmd_run(const Args& a, bool check_only) {
   try {
     sim = std::make_unique<Simulation>(scene, catalog);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", a.scene.c_str(), e.what());
+    std::fprintf(stderr, "%s\nfracdem: nothing was run\n", e.what());
     return kExitBadScene;
   }
   if (check_only) {

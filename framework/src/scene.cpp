@@ -151,6 +151,7 @@ class Loader {
     b.family = fam;
     b.type = type_node.Scalar();
     b.path = path;
+    b.where = loc(n, path);
     try {
       b.plugin = &catalog_.get(fam, b.type);
     } catch (const PluginError& e) {

@@ -19,6 +19,7 @@ struct Block {
   std::string family;  // plugin family, e.g. "bond"
   std::string type;    // plugin name, e.g. "central_spring"
   std::string path;    // where in the scene, e.g. "bonds[0]"
+  Location where;      // file, line and column of the block
   const PluginInfo* plugin = nullptr;
   Params params;
   std::string bond_family;  // bonds only: generated family the law takes ("" = all)

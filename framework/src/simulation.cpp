@@ -22,14 +22,35 @@ namespace fracdem {
 
 namespace {
 
+// A build error located at a scene block: "file:line:col: error: path: message".
+[[noreturn]] void fail(const Block& b, const std::string& key, const std::string& msg) {
+  throw BuildError(Diagnostic{b.where, b.path + key, msg}.format());
+}
+
+// Runs a plugin's set-up; its errors are reported at the block that configured it.
+template <class F>
+void located(const Block& b, F&& f) {
+  try {
+    f();
+  } catch (const BuildError&) {
+    throw;
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    // Plugins name the key themselves ("loading[0].group: ..."); keep theirs.
+    if (msg.rfind(b.path, 0) == 0) throw BuildError(Diagnostic{b.where, "", msg}.format());
+    fail(b, "", msg);
+  }
+}
+
 template <class T>
 std::unique_ptr<T> create(const Block& b) {
-  Plugin* raw = b.plugin->descriptor->create(b.params);
+  Plugin* raw = nullptr;
+  located(b, [&] { raw = b.plugin->descriptor->create(b.params); });
   auto* typed = dynamic_cast<T*>(raw);
   if (!typed) {
     delete raw;
-    throw BuildError(b.path + ": plugin '" + b.type + "' from " + b.plugin->library +
-                     " does not implement the " + b.family + " interface");
+    fail(b, "", "plugin '" + b.type + "' from " + b.plugin->library + " does not implement the " + b.family +
+                    " interface");
   }
   return std::unique_ptr<T>(typed);
 }
@@ -65,7 +86,7 @@ void Simulation::build_world() {
   }
   for (auto& b : scene_.fracture) fracture_.push_back(create<FractureLaw>(b));
   if (!scene_.contacts.empty())
-    throw BuildError(scene_.contacts[0].path + ": contact laws are not supported by this kernel version yet");
+    fail(scene_.contacts[0], "", "this kernel has no contact detection; remove the contacts block");
   integrator_ = create<Integrator>(scene_.integrator);
   for (auto& b : scene_.loading) loadings_.push_back(create<Loading>(b));
   if (scene_.damping) damping_ = create<ForceField>(*scene_.damping);
@@ -78,7 +99,7 @@ void Simulation::build_world() {
   need(*integrator_);
 
   GeneratedModel model;
-  generator_->generate(world_.seed, model);
+  located(scene_.model, [&] { generator_->generate(world_.seed, model); });
   world_.particles = std::move(model.particles);
   if (rotations) world_.particles.enable_rotations();
   auto& P = world_.particles;
@@ -86,8 +107,9 @@ void Simulation::build_world() {
   P.y0 = P.y;
   if (rotations) P.theta0 = P.theta;
   for (std::size_t p = 0; p < P.n; ++p) {
-    if (!(P.mass[p] > 0)) throw BuildError(scene_.model.path + ": particle " + std::to_string(p) + " has mass " +
-                                           std::to_string(P.mass[p]) + "; every particle needs a positive mass");
+    if (!(P.mass[p] > 0))
+      fail(scene_.model, "", "particle " + std::to_string(p) + " has mass " + std::to_string(P.mass[p]) +
+                                 "; every particle needs a positive mass");
     P.inv_mass_x[p] = P.inv_mass_y[p] = 1.0 / P.mass[p];
     if (rotations) P.inv_inertia[p] = P.inertia[p] > 0 ? 1.0 / P.inertia[p] : 0.0;
   }
@@ -100,19 +122,17 @@ void Simulation::build_world() {
     const auto& fam = scene_.bonds[l].bond_family;
     if (fam.empty()) {
       if (scene_.bonds.size() > 1)
-        throw BuildError(scene_.bonds[l].path + ": with several bond laws each needs 'family:' naming the bonds it "
-                         "takes; the model makes: " + join(model.families));
+        fail(scene_.bonds[l], "", "with several bond laws each needs 'family:' naming the bonds it takes; the model makes: " +
+                                      join(model.families));
       std::fill(law_of_family.begin(), law_of_family.end(), static_cast<int>(l));
       continue;
     }
     auto it = std::find(model.families.begin(), model.families.end(), fam);
     if (it == model.families.end())
-      throw BuildError(scene_.bonds[l].path + ".family: the model makes no bond family '" + fam + "'; it makes: " +
-                       join(model.families));
+      fail(scene_.bonds[l], ".family", "the model makes no bond family '" + fam + "'; it makes: " + join(model.families));
     const std::size_t f = it - model.families.begin();
     if (law_of_family[f] >= 0)
-      throw BuildError(scene_.bonds[l].path + ".family: family '" + fam + "' already goes to " +
-                       scene_.bonds[law_of_family[f]].path);
+      fail(scene_.bonds[l], ".family", "family '" + fam + "' already goes to " + scene_.bonds[law_of_family[f]].path);
     law_of_family[f] = static_cast<int>(l);
   }
   world_.bonds.resize(bond_laws_.size());
@@ -124,21 +144,22 @@ void Simulation::build_world() {
     const auto& gb = model.bonds[k];
     const int l = law_of_family[gb.family];
     if (l < 0)
-      throw BuildError(scene_.file + ": the model makes bonds of family '" + model.families[gb.family] +
-                       "' but no bond law takes them: add a bond block with 'family: " + model.families[gb.family] + "'");
+      fail(scene_.model, "", "the model makes bonds of family '" + model.families[gb.family] +
+                                 "' but no bond law takes them: add a bond block with 'family: " +
+                                 model.families[gb.family] + "'");
     const double dx = P.x[gb.j] - P.x[gb.i], dy = P.y[gb.j] - P.y[gb.i];
     world_.bonds[l].add(gb.i, gb.j, k, std::sqrt(dx * dx + dy * dy));
   }
   std::size_t total = 0;
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
     world_.bonds[l].finalize(P.n, rotations);
-    bond_laws_[l]->init(world_, world_.bonds[l]);
+    located(scene_.bonds[l], [&] { bond_laws_[l]->init(world_, world_.bonds[l]); });
     total += world_.bonds[l].size();
   }
   world_.breaks.reserve(total);
-  for (auto& f : fracture_) f->init(world_);
-  for (auto& ld : loadings_) ld->init(world_);
-  if (damping_) damping_->init(world_);
+  for (std::size_t k = 0; k < fracture_.size(); ++k) located(scene_.fracture[k], [&] { fracture_[k]->init(world_); });
+  for (std::size_t k = 0; k < loadings_.size(); ++k) located(scene_.loading[k], [&] { loadings_[k]->init(world_); });
+  if (damping_) located(*scene_.damping, [&] { damping_->init(world_); });
   world_.dt = integrator_->initial_dt();
 
   // Strain and stress come from the outermost loading groups along the axis.

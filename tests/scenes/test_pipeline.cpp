@@ -79,3 +79,29 @@ TEST(Pipeline, PrescribedComponentsFollowTheLoadingExactly) {
   std::size_t top_right = P.n - 1;
   EXPECT_LT(P.y[top_right], P.y0[top_right]);
 }
+
+TEST(Pipeline, BuildErrorsNameTheBlockWithLineAndColumn) {
+  const std::string text = lattice(6, 4) + kRest +
+                           "loading:\n"
+                           "  - {type: velocity, group: {x_above: 500}, v: [0, 0]}\n";
+  try {
+    build(text);
+    FAIL() << "a group that selects nothing must be refused";
+  } catch (const fracdem::BuildError& e) {
+    // lattice() is 4 lines, kRest 2, "loading:" 1: the block starts at line 8, column 5.
+    EXPECT_EQ(std::string(e.what()),
+              "test-scene:8:5: error: loading[0].group: selects no particle; check the bounds against the model's "
+              "extent");
+  }
+  try {
+    std::string t = lattice(6, 4) + kRest;
+    t.replace(t.find("k: 1.000000}"), 12, "k: 1, family: beams}");
+    build(t);
+    FAIL() << "an unknown bond family must be refused";
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("error: bonds[0].family: the model makes no bond family 'beams'; it makes: lattice"),
+              std::string::npos)
+        << m;
+  }
+}
