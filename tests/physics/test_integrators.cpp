@@ -63,8 +63,10 @@ TEST(Integrators, Gear5IsHigherOrderOnASmoothProblem) {
   // Default c0 = 3/16 and the position-only value 3/20 (Allen & Tildesley).
   const double p316 = order("gear5", 0.1);
   const double p320 = order("gear5", 0.1, ", c0: 0.15");
-  EXPECT_GT(p316, 2.5) << "c0 = 3/16";
-  EXPECT_GT(p320, 2.5) << "c0 = 3/20";
+  std::printf("measured order on the oscillator: gear5 c0=3/16 %.2f, c0=3/20 %.2f\n", p316, p320);
+  // Measured 4.7 and 4.1 between ωΔt = 0.1 and 0.05; Verlet's is 2.
+  EXPECT_GT(p316, 3.5) << "c0 = 3/16";
+  EXPECT_GT(p320, 3.5) << "c0 = 3/20";
   // At the same step Gear5 beats Verlet on this smooth problem.
   EXPECT_LT(error_at("gear5", 0.05, 10.0, nullptr, ", c0: 0.15"), error_at("velocity_verlet", 0.05, 10.0));
 }
@@ -86,4 +88,14 @@ TEST(Integrators, Gear5StabilityLimitIsMeasuredNotAssumed) {
   EXPECT_LT(amp, 1.01 * kA) << "stable (and slightly dissipative) at ω Δt = 0.1";
   error_at("gear5", 1.0, 1.0 * 2000, &amp);
   EXPECT_GT(amp, 100 * kA) << "unstable at ω Δt = 1";
+  // Bisect the limit: unstable means the amplitude grew past 2 A within 4000 steps.
+  double lo = 0.1, hi = 1.0;
+  for (int k = 0; k < 10; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    error_at("gear5", mid, mid * 4000, &amp);
+    (amp > 2 * kA ? hi : lo) = mid;
+  }
+  std::printf("gear5 (c0 = 3/16) stability limit on the oscillator: omega dt = %.3f\n", lo);
+  EXPECT_GT(lo, 0.2);
+  EXPECT_LT(lo, 0.9);
 }
