@@ -26,11 +26,11 @@ integrator:
 
 loading:
   - type: velocity
-    group: {x_below: 0.25}        # left column (even rows at x = 0)
+    group: {x_below: 0.75}        # left edge: x = 0 (even rows) and x = 0.5 (odd rows)
     v: [-2.0e-3, 0]
     dofs: x                       # y free: the ends may contract
   - type: velocity
-    group: {x_above: 199.25}      # right column (odd rows end at x = 199.5)
+    group: {x_above: 198.75}      # right edge: x = 199 (even rows) and x = 199.5 (odd rows)
     v: [2.0e-3, 0]
     dofs: x
 

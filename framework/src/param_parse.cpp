@@ -200,6 +200,11 @@ static std::optional<ParamValue> parse_group(const ParamSpec& s, const YAML::Nod
     if (!v) { ok = false; continue; }
     *slot = *v;
   }
+  if (ok && !g.all && !g.x_below && !g.x_above && !g.y_below && !g.y_above) {
+    report(n, path, "expected bounds (x_below, x_above, y_below, y_above) or all: true, found a group that "
+                    "names none: it would select every particle");
+    ok = false;
+  }
   if (!ok) return std::nullopt;
   return g;
 }

@@ -247,10 +247,13 @@ std::string apply_override(YAML::Node& root, const std::string& text, Override& 
   return "";
 }
 
+// Folders relative to the scene file become absolute, so the resolved scene
+// written next to the output reruns from anywhere.
 void set_path(Scene& scene, const std::string& base_dir) {
   for (auto& p : scene.plugin_path) {
     fs::path q(p);
-    if (q.is_relative()) p = (fs::path(base_dir) / q).lexically_normal().string();
+    if (q.is_relative()) q = fs::path(base_dir) / q;
+    p = fs::absolute(q).lexically_normal().string();
   }
 }
 
@@ -362,7 +365,13 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
       L.error(v, "plugin_path", "expected a folder or a list of folders, found " + describe_node(v));
     }
     set_path(scene, fs::path(name).parent_path().string());
-    for (auto& d : scene.plugin_path) catalog.append_dir(d);
+    for (std::size_t k = 0; k < scene.plugin_path.size(); ++k) {
+      std::error_code ec;
+      if (!fs::is_directory(scene.plugin_path[k], ec))
+        L.error(v.IsSequence() ? v[k] : v, v.IsSequence() ? "plugin_path[" + std::to_string(k) + "]" : "plugin_path",
+                "expected a folder of plugin libraries, found no folder " + scene.plugin_path[k]);
+      catalog.append_dir(scene.plugin_path[k]);
+    }
   }
 
   // Plugin blocks.

@@ -10,9 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <regex>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "fracdem/atomic_file.hpp"
 #include "fracdem/gather.hpp"
 #include "json.hpp"
 
@@ -67,6 +68,16 @@ struct UnionFind {
   }
   void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
 };
+
+// Files an earlier run left in the output folder would mix with this run's
+// frames; remove exactly the names fracdem writes, nothing else.
+void remove_previous_output(const std::string& dir) {
+  static const std::regex ours(
+      R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds)_[0-9]+\.vtp)(\.tmp)?)");
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file() && std::regex_match(it->path().filename().string(), ours)) fs::remove(it->path(), ec);
+}
 
 }  // namespace
 
@@ -226,13 +237,21 @@ void Simulation::prepare() {
   prepared_ = true;
 }
 
-void Simulation::step() {
+void Simulation::step() { step(false); }
+
+void Simulation::step(bool timed) {
   prepare();
-  // Stage II advances the clock: boundary conditions and forces are at t + dt.
-  stages_[0].run();
-  world_.time += world_.dt;
-  for (std::size_t s = 1; s < stages_.size(); ++s) stages_[s].run();
-  ++world_.step;
+  // Stage II advances the clock and the step counter together: boundary
+  // conditions, forces and breaks of this pass belong to step n+1 at t + dt.
+  for (std::size_t s = 0; s < stages_.size(); ++s) {
+    const auto ts = timed ? Clock::now() : Clock::time_point{};
+    stages_[s].run();
+    if (s == 0) {
+      world_.time += world_.dt;
+      ++world_.step;
+    }
+    if (timed) stages_[s].seconds += seconds_since(ts);
+  }
   world_.dt = integrator_->next_dt(world_);
 }
 
@@ -389,6 +408,7 @@ RunResult Simulation::run(const RunOptions& opts) {
   const bool write = !opts.out_dir.empty();
   if (write) {
     fs::create_directories(opts.out_dir);
+    remove_previous_output(opts.out_dir);
     write_file_atomic(opts.out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
     write_file_atomic(opts.out_dir + "/run.json", run_json(nullptr, 0, "running"));
   }
@@ -438,21 +458,7 @@ RunResult Simulation::run(const RunOptions& opts) {
         result.stop_reason = "interrupted by a signal";
         break;
       }
-      if (opts.profile) {
-        auto ts = Clock::now();
-        stages_[0].run();
-        stages_[0].seconds += seconds_since(ts);
-        world_.time += world_.dt;
-        for (std::size_t s = 1; s < stages_.size(); ++s) {
-          ts = Clock::now();
-          stages_[s].run();
-          stages_[s].seconds += seconds_since(ts);
-        }
-        ++world_.step;
-        world_.dt = integrator_->next_dt(world_);
-      } else {
-        step();
-      }
+      step(opts.profile);
       auto tu = Clock::now();
       if (world_.step % finite_every == 0) check_finite();
       bool split = false;

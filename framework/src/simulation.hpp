@@ -78,6 +78,7 @@ class Simulation {
   std::string run_json(const RunResult* result, double wall, const std::string& status) const;
 
  private:
+  void step(bool timed);  // timed: add each stage's wall time to Stage::seconds
   void build_world();
   void build_pipeline();
   void check_finite() const;

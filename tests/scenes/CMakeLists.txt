@@ -5,3 +5,6 @@ target_include_directories(test_end_to_end PRIVATE ${PROJECT_SOURCE_DIR}/tests/s
 
 fracdem_add_test(test_pipeline SOURCES test_pipeline.cpp)
 target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+fracdem_add_test(test_docs SOURCES test_docs.cpp)
+target_include_directories(test_docs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -49,9 +49,9 @@ struct SceneRun {
   std::string log;
 };
 
-SceneRun run_scene(const std::string& name, const std::string& args) {
+SceneRun run_scene(const std::string& name, const std::string& args, const fs::path& reuse = {}) {
   SceneRun r;
-  r.dir = fresh_dir(name);
+  r.dir = reuse.empty() ? fresh_dir(name) : reuse;
   r.log = run_command(fracdem_binary() + " run " + kScene + " --quiet --out " + r.dir.string() + " " + args, r.status);
   return r;
 }
@@ -66,7 +66,14 @@ vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& p) {
 }  // namespace
 
 TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
-  const SceneRun r = run_scene("e2e", "--threads 1");
+  // A folder used before: fracdem's own old files go, the user's stay.
+  const fs::path dir = fresh_dir("e2e");
+  fs::create_directories(dir);
+  std::ofstream(dir / "particles_999999.vtp") << "stale";
+  std::ofstream(dir / "notes.txt") << "mine";
+  const SceneRun r = run_scene("e2e", "--threads 1", dir);
+  EXPECT_FALSE(fs::exists(dir / "particles_999999.vtp"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   ASSERT_EQ(r.status, 0) << r.log;
 
   // scene.pvd lists particles and bonds frames; every file it names exists.
@@ -112,10 +119,15 @@ TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
       EXPECT_EQ(std::stoi(vals[k]), nbroken);
     }
 
-  // breaks.csv: one row per broken bond.
+  // breaks.csv: one row per broken bond, its time is its step times the fixed Δt = 0.1.
   std::ifstream brk(r.dir / "breaks.csv");
   int brows = -1;
-  while (std::getline(brk, line)) ++brows;
+  while (std::getline(brk, line)) {
+    if (++brows == 0) continue;
+    const long step = std::stol(line.substr(0, line.find(',')));
+    const double time = std::stod(line.substr(line.find(',') + 1));
+    EXPECT_NEAR(time, 0.1 * step, 1e-9 * step) << line;
+  }
   EXPECT_EQ(brows, nbroken);
 
   const std::string json = slurp(r.dir / "run.json");

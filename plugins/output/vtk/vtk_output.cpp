@@ -18,10 +18,10 @@
 
 #include <cstdio>
 #include <stdexcept>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "fracdem/atomic_file.hpp"
 #include "fracdem/plugin.hpp"
 
 namespace {
@@ -30,17 +30,6 @@ std::string frame_name(const char* stem, std::int64_t step) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%s_%06lld.vtp", stem, static_cast<long long>(step));
   return buf;
-}
-
-void write_pvd_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    o << text;
-    o.flush();
-    if (!o) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
 }
 
 vtkNew<vtkDoubleArray> vec3(const char* name, std::size_t n) {
@@ -192,7 +181,7 @@ class VtkOutput final : public fracdem::Output {
       }
     }
     s += "  </Collection>\n</VTKFile>\n";
-    write_pvd_atomic(pvd_, s);
+    fracdem::write_file_atomic(pvd_, s);
   }
 
   std::int64_t every_;

@@ -1,6 +1,6 @@
 #pragma once
 // Writes a whole file so that readers see the old or the new content, never a
-// torn one: temporary file, fsync, rename.
+// torn one: temporary file, fsync, rename. Output plugins use it for index files.
 
 #include <string>
 

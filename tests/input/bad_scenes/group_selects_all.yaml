@@ -1,0 +1,38 @@
+# A group that names no bound would select every particle.
+# expect: group_selects_all.yaml:29:12: error: loading[0].group: expected bounds (x_below, x_above, y_below, y_above) or all: true, found a group that names none
+# errors: 1
+fracdem: 1
+seed: 42
+
+model:
+  type: triangular_lattice
+  nx: 6
+  ny: 4
+  spacing: 1.0
+  fibre_fraction: 0.6
+  density: 1.9245
+
+bonds:
+  - type: central_spring
+    k: 1.0
+
+fracture:
+  - type: strain_rotation
+    eps_max: {weibull: {scale: 0.02, shape: 4}}
+
+integrator:
+  type: velocity_verlet
+  dt: 0.1
+
+loading:
+  - type: velocity
+    group: {all: false}
+    v: [-1.0e-3, 0]
+    dofs: x
+  - type: velocity
+    group: {x_above: 5.25}
+    v: [1.0e-3, 0]
+    dofs: x
+
+stop:
+  max_steps: 100
