@@ -59,15 +59,11 @@ std::unique_ptr<T> create(const Block& b) {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
+// Path-halving union–find over a caller-owned parent array (no allocation per check).
+std::uint32_t uf_find(std::vector<std::uint32_t>& parent, std::uint32_t a) {
+  while (parent[a] != a) a = parent[a] = parent[parent[a]];
+  return a;
+}
 
 // Files an earlier run left in the output folder would mix with this run's
 // frames; remove exactly the names fracdem writes, nothing else.
@@ -305,15 +301,17 @@ Observables Simulation::observe() const {
 
 bool Simulation::broken_in_two() const {
   if (lo_load_ < 0) return false;
-  UnionFind uf(world_.particles.n);
+  auto& parent = uf_parent_;
+  auto& lo_root = uf_mark_;
+  parent.resize(world_.particles.n);  // allocates on the first call only
+  lo_root.assign(world_.particles.n, 0);
+  std::iota(parent.begin(), parent.end(), 0u);
   for (auto& t : world_.bonds)
     for (std::size_t b = 0; b < t.size(); ++b)
-      if (!t.broken[b]) uf.unite(t.i[b], t.j[b]);
-  UnionFind& u = uf;
-  std::vector<std::uint8_t> lo_root(world_.particles.n, 0);
-  for (auto p : loadings_[lo_load_]->members()) lo_root[u.find(p)] = 1;
+      if (!t.broken[b]) parent[uf_find(parent, t.i[b])] = uf_find(parent, t.j[b]);
+  for (auto p : loadings_[lo_load_]->members()) lo_root[uf_find(parent, p)] = 1;
   for (auto p : loadings_[hi_load_]->members())
-    if (lo_root[u.find(p)]) return false;
+    if (lo_root[uf_find(parent, p)]) return false;
   return true;
 }
 

@@ -100,6 +100,8 @@ class Simulation {
   double gauge_length_ = 0;
   bool prepared_ = false;
   std::size_t breaks_seen_ = 0;
+  mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()
+  mutable std::vector<std::uint8_t> uf_mark_;
 };
 
 }  // namespace fracdem
