@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_lattice_step bench_lattice_step.cpp)
 target_link_libraries(bench_lattice_step PRIVATE fracdem_kernel_private benchmark::benchmark)
+add_executable(bench_bare_loop bench_bare_loop.cpp)
+target_link_libraries(bench_bare_loop PRIVATE benchmark::benchmark)

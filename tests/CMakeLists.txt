@@ -13,7 +13,8 @@ function(fracdem_add_test NAME)
     FRACDEM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   get_property(plugins GLOBAL PROPERTY FRACDEM_PLUGINS)
   add_dependencies(${NAME} fracdem ${plugins})
-  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # One OpenMP thread unless a test asks for more: ctest runs tests side by side.
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 add_subdirectory(physics)

@@ -11,6 +11,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -139,14 +140,20 @@ TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
 }
 
 TEST(EndToEnd, OneAndTwoThreadsGiveByteIdenticalResults) {
-  const SceneRun a = run_scene("t1", "--threads 1");
-  const SceneRun b = run_scene("t2", "--threads 2");
+  // Large enough (7200 particles, 21 000 bonds) that every loop runs on the thread team
+  // (fracdem::kParallelGrain), long enough that bonds break.
+  const std::string bigger =
+      "--set model.nx=120 --set model.ny=60 --set loading[1].group.x_above=119.25 --set stop.max_steps=3000 ";
+  const SceneRun a = run_scene("t1", bigger + "--threads 1");
+  const SceneRun b = run_scene("t2", bigger + "--threads 2");
   ASSERT_EQ(a.status, 0) << a.log;
   ASSERT_EQ(b.status, 0) << b.log;
   const std::string oa = slurp(a.dir / "observables.csv"), ob = slurp(b.dir / "observables.csv");
   ASSERT_GT(oa.size(), 1000u);
   EXPECT_TRUE(oa == ob) << "observables.csv differs between --threads 1 and --threads 2";
-  EXPECT_TRUE(slurp(a.dir / "breaks.csv") == slurp(b.dir / "breaks.csv"));
+  const std::string ba = slurp(a.dir / "breaks.csv");
+  EXPECT_GT(std::count(ba.begin(), ba.end(), '\n'), 10) << "the comparison needs breaks";
+  EXPECT_TRUE(ba == slurp(b.dir / "breaks.csv"));
   fs::remove_all(a.dir);
   fs::remove_all(b.dir);
 }

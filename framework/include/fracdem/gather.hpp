@@ -4,6 +4,7 @@
 
 #include "fracdem/bond_table.hpp"
 #include "fracdem/state.hpp"
+#include "fracdem/parallel.hpp"
 
 namespace fracdem {
 
@@ -16,7 +17,7 @@ inline void gather_bond_forces(const BondTable& t, ParticleState& p) {
   double* fy = p.fy.data();
   const long n = static_cast<long>(p.n);
   const bool torques = !t.ti.empty() && p.has_rotations;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
   for (long q = 0; q < n; ++q) {
     double sx = 0, sy = 0, st = 0;
     for (std::uint32_t k = off[q]; k < off[q + 1]; ++k) {

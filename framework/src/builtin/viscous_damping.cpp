@@ -2,6 +2,7 @@
 // kinetic energy for quasi-static runs without touching prescribed motion.
 
 #include "builtin.hpp"
+#include "fracdem/parallel.hpp"
 
 namespace fracdem {
 namespace {
@@ -17,7 +18,7 @@ class ViscousDamping final : public ForceField {
     auto& P = w.particles;
     const long n = static_cast<long>(P.n);
     const double g = gamma_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
     for (long p = 0; p < n; ++p) {
       // A prescribed component (inverse mass 0) keeps its force unpolluted:
       // that force is the reaction the boundary measures.

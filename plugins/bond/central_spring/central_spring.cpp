@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fracdem/plugin.hpp"
+#include "fracdem/parallel.hpp"
 
 namespace {
 
@@ -45,7 +46,7 @@ class CentralSpring final : public fracdem::BondLaw {
     double* axial = t.axial_force.data();
     double* fxi = t.fxi.data();
     double* fyi = t.fyi.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain)
     for (long b = 0; b < m; ++b) {
       const double dx = x[J[b]] - x[I[b]];
       const double dy = y[J[b]] - y[I[b]];

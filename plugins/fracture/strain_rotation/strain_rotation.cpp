@@ -9,6 +9,7 @@
 
 #include "fracdem/plugin.hpp"
 #include "fracdem/random.hpp"
+#include "fracdem/parallel.hpp"
 
 namespace {
 
@@ -45,7 +46,7 @@ class StrainRotation final : public fracdem::FractureLaw {
       th.inv_theta.assign(tab.size(), 0.0);
       th.flag.assign(tab.size(), 0);
       const long m = static_cast<long>(tab.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain)
       for (long b = 0; b < m; ++b) {
         th.inv_eps[b] = 1.0 / draw(eps_, w.seed, tab.id[b], kStreamStrain);
         if (has_theta_) th.inv_theta[b] = 1.0 / draw(theta_, w.seed, tab.id[b], kStreamRotation);
@@ -72,7 +73,7 @@ class StrainRotation final : public fracdem::FractureLaw {
       // Decide in parallel (each bond its own flag), record serially in bond order.
       if (!rot) {
         // Strain term only: (ε⁺/ε_max)² ≥ 1 is ε ≥ ε_max; compression never breaks.
-#pragma omp parallel for schedule(static) reduction(+ : count)
+#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain) reduction(+ : count)
         for (long b = 0; b < m; ++b) {
           const std::uint8_t f = (broken[b] == 0) & (strain[b] * ie[b] >= 1.0);
           flag[b] = f;
@@ -81,7 +82,7 @@ class StrainRotation final : public fracdem::FractureLaw {
       } else {
         const double* phi_i = tab.phi_i.data();
         const double* phi_j = tab.phi_j.data();
-#pragma omp parallel for schedule(static) reduction(+ : count)
+#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain) reduction(+ : count)
         for (long b = 0; b < m; ++b) {
           const double e = std::max(strain[b], 0.0) * ie[b];
           const double ps = e * e;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fracdem/plugin.hpp"
+#include "fracdem/parallel.hpp"
 
 namespace {
 
@@ -48,7 +49,7 @@ class Gear5 final : public fracdem::Integrator {
       double* r3 = r_[1].data() + c * n;
       double* r4 = r_[2].data() + c * n;
       double* r5 = r_[3].data() + c * n;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
       for (long p = 0; p < n; ++p) {
         const double r1 = v[p] * h;
         x[p] += r1 + r2[p] + r3[p] + r4[p] + r5[p];
@@ -80,7 +81,7 @@ class Gear5 final : public fracdem::Integrator {
       double* r3 = r_[1].data() + c * n;
       double* r4 = r_[2].data() + c * n;
       double* r5 = r_[3].data() + c * n;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
       for (long p = 0; p < n; ++p) {
         const double d = h2 * f[p] * im[p] - r2[p];
         x[p] += c0 * d;

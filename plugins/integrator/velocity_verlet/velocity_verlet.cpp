@@ -4,6 +4,7 @@
 // A component with inverse mass 0 (prescribed by a loading) gets a = 0.
 
 #include "fracdem/plugin.hpp"
+#include "fracdem/parallel.hpp"
 
 namespace {
 
@@ -21,7 +22,7 @@ class VelocityVerlet final : public fracdem::Integrator {
     const long n = static_cast<long>(P.n);
     double *x = P.x.data(), *y = P.y.data(), *vx = P.vx.data(), *vy = P.vy.data();
     const double *fx = P.fx.data(), *fy = P.fy.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
     for (long p = 0; p < n; ++p) {
       vx[p] += hh * fx[p] * imx[p];
       vy[p] += hh * fy[p] * imy[p];
@@ -29,7 +30,7 @@ class VelocityVerlet final : public fracdem::Integrator {
       y[p] += h * vy[p];
     }
     if (P.has_rotations) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
       for (long p = 0; p < n; ++p) {
         P.omega[p] += hh * P.torque[p] * P.inv_inertia[p];
         P.theta[p] += h * P.omega[p];
@@ -43,13 +44,13 @@ class VelocityVerlet final : public fracdem::Integrator {
     const long n = static_cast<long>(P.n);
     double *vx = P.vx.data(), *vy = P.vy.data();
     const double *fx = P.fx.data(), *fy = P.fy.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
     for (long p = 0; p < n; ++p) {
       vx[p] += hh * fx[p] * imx[p];
       vy[p] += hh * fy[p] * imy[p];
     }
     if (P.has_rotations) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
       for (long p = 0; p < n; ++p) P.omega[p] += hh * P.torque[p] * P.inv_inertia[p];
     }
   }
