@@ -8,3 +8,4 @@ fracdem_add_plugin(csv output SOURCES output/csv/csv_output.cpp)
 find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 fracdem_add_plugin(vtk output SOURCES output/vtk/vtk_output.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+fracdem_add_plugin(timoshenko_beam bond SOURCES bond/timoshenko_beam/timoshenko_beam.cpp)

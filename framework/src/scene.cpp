@@ -19,6 +19,9 @@ void describe_stop(Schema& s) {
   s.number("max_time").unit("s").positive().doc("stop when the simulated time reaches this");
   s.boolean("broken_in_two").fallback(false).doc(
       "stop once no path of intact bonds joins the lowest and highest loading groups");
+  s.number("residual_force").unit("N").positive().doc(
+      "stop at static equilibrium: when the largest force or moment on a free component (damping "
+      "excluded) falls to this (damped dynamic relaxation)");
   s.integer("check_every").fallback(std::int64_t{100}).min(1).doc(
       "steps between connectivity checks for broken_in_two (only steps after a break are checked)");
 }

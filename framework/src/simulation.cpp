@@ -103,12 +103,32 @@ void Simulation::build_world() {
   auto need = [&](const Plugin& p) { rotations |= p.needs().rotations; };
   for (auto& p : bond_laws_) need(*p);
   for (auto& p : fracture_) need(*p);
+  for (auto& p : loadings_) need(*p);
+  if (damping_) need(*damping_);
   need(*integrator_);
+  if (rotations && !integrator_->integrates_rotations()) {
+    std::string who;
+    auto name = [&](const Plugin& p, const Block& b) {
+      if (p.needs().rotations) who += (who.empty() ? "" : ", ") + b.path + " (" + b.type + ")";
+    };
+    for (std::size_t k = 0; k < bond_laws_.size(); ++k) name(*bond_laws_[k], scene_.bonds[k]);
+    for (std::size_t k = 0; k < loadings_.size(); ++k) name(*loadings_[k], scene_.loading[k]);
+    fail(scene_.integrator, ".type", "integrator '" + scene_.integrator.type +
+                                         "' has no rotational degrees of freedom, but " + who + " needs them");
+  }
 
   GeneratedModel model;
   located(scene_.model, [&] { generator_->generate(world_.seed, model); });
   world_.particles = std::move(model.particles);
-  if (rotations) world_.particles.enable_rotations();
+  if (rotations && !world_.particles.has_rotations)
+    fail(scene_.model, "", "a plugin of this scene needs rotational degrees of freedom, but generator '" +
+                               scene_.model.type + "' gives its particles no moment of inertia");
+  if (!rotations && world_.particles.has_rotations) {
+    // Nobody needs rotations: drop the columns, so no stage touches them.
+    auto& Q = world_.particles;
+    Q.has_rotations = false;
+    for (auto* c : {&Q.theta, &Q.theta0, &Q.omega, &Q.torque, &Q.inertia, &Q.inv_inertia}) std::vector<double>().swap(*c);
+  }
   auto& P = world_.particles;
   P.x0 = P.x;
   P.y0 = P.y;
@@ -168,6 +188,7 @@ void Simulation::build_world() {
   for (std::size_t k = 0; k < loadings_.size(); ++k) located(scene_.loading[k], [&] { loadings_[k]->init(world_); });
   if (damping_) located(*scene_.damping, [&] { damping_->init(world_); });
   world_.dt = integrator_->initial_dt();
+  track_residual_ = scene_.stop.has("residual_force");
 
   // Strain and stress come from the outermost loading groups along the axis.
   axis_ = scene_.measure.has("axis") && scene_.measure.string("axis") == "y" ? 1 : 0;
@@ -188,15 +209,18 @@ void Simulation::build_world() {
 void Simulation::build_pipeline() {
   auto lib = [](const Block& b) { return b.type + " (" + b.plugin->library + ")"; };
   stages_.push_back({"II predictor", lib(scene_.integrator), [this] { integrator_->predict(world_); }});
-  if (!loadings_.empty()) {
-    std::string d;
-    for (auto& b : scene_.loading) d += (d.empty() ? "" : ", ") + b.type;
-    stages_.push_back({"II.4 boundary conditions", d, [this] {
-                         for (auto& l : loadings_) l->apply(world_, world_.time);
+  std::string moving;
+  for (std::size_t k = 0; k < loadings_.size(); ++k)
+    if (loadings_[k]->prescribes_motion()) moving += (moving.empty() ? "" : ", ") + scene_.loading[k].type;
+  if (!moving.empty())
+    stages_.push_back({"II.4 boundary conditions", moving, [this] {
+                         for (auto& l : loadings_)
+                           if (l->prescribes_motion()) l->apply(world_, world_.time);
                        }});
-  }
   std::string forces;
   for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
+  for (std::size_t k = 0; k < loadings_.size(); ++k)
+    if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading[k].type + " (loading)";
   if (scene_.damping) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping);
   stages_.push_back({"III forces", forces.empty() ? "none" : forces, [this] { compute_forces(); }});
   stages_.push_back({"IV corrector", lib(scene_.integrator), [this] { integrator_->correct(world_); }});
@@ -216,6 +240,10 @@ void Simulation::compute_forces() {
     bond_laws_[l]->compute(P, world_.bonds[l]);
     gather_bond_forces(world_.bonds[l], P);
   }
+  for (auto& l : loadings_)
+    if (l->adds_forces()) l->add_forces(world_, world_.time);
+  // The out-of-balance load of the free components, before damping adds its share.
+  if (track_residual_) residual_ = free_force_max();
   if (damping_) damping_->add_forces(world_);
 }
 
@@ -249,6 +277,17 @@ void Simulation::step(bool timed) {
     if (timed) stages_[s].seconds += seconds_since(ts);
   }
   world_.dt = integrator_->next_dt(world_);
+}
+
+double Simulation::free_force_max() const {
+  const auto& P = world_.particles;
+  double r = 0;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    if (P.inv_mass_x[p] != 0.0) r = std::max(r, std::fabs(P.fx[p]));
+    if (P.inv_mass_y[p] != 0.0) r = std::max(r, std::fabs(P.fy[p]));
+    if (P.has_rotations && P.inv_inertia[p] != 0.0) r = std::max(r, std::fabs(P.torque[p]));
+  }
+  return r;
 }
 
 double Simulation::kinetic_energy() const {
@@ -286,7 +325,8 @@ Observables Simulation::observe() const {
   for (auto& t : world_.bonds) bonds += t.size();
   o.names = {"time", "step", "dt", "strain", "stress", "load", "broken_bonds", "intact_bonds", "kinetic_energy",
              "potential_energy"};
-  o.values = {world_.time,
+  if (track_residual_) o.names.push_back("residual_force");
+  std::vector<double> common = {world_.time,
               static_cast<double>(world_.step),
               world_.dt,
               strain,
@@ -296,6 +336,8 @@ Observables Simulation::observe() const {
               static_cast<double>(bonds - world_.broken_count()),
               kinetic_energy(),
               potential_energy()};
+  if (track_residual_) common.push_back(residual_);
+  o.values = std::move(common);
   return o;
 }
 
@@ -364,7 +406,7 @@ std::string Simulation::describe_pipeline() const {
   os << "rotational degrees of freedom: "
      << (P.has_rotations ? "integrated (a plugin needs them)" : "not integrated (no plugin needs them)") << "\n";
   os << "bond columns: i j id rest_length broken strain axial_force fxi fyi"
-     << (P.has_rotations ? " phi_i phi_j ti tj" : "") << "\n";
+     << (P.has_rotations ? " phi_i phi_j ti tj shear_force" : "") << "\n";
   os << "time step: " << world_.dt << " (" << scene_.integrator.type << ")\n";
   if (lo_load_ >= 0)
     os << "strain: loading groups " << scene_.loading[lo_load_].path << " and " << scene_.loading[hi_load_].path
@@ -384,7 +426,9 @@ std::string Simulation::run_json(const RunResult* r, double wall, const std::str
      << ",\n  \"steps\": " << world_.step << ",\n  \"time\": " << json_number(world_.time)
      << ",\n  \"wall_seconds\": " << json_number(wall)
      << ",\n  \"steps_per_second\": " << json_number(wall > 0 ? world_.step / wall : 0.0)
-     << ",\n  \"broken_bonds\": " << world_.broken_count() << ",\n  \"plugins\": [";
+     << ",\n  \"broken_bonds\": " << world_.broken_count();
+  if (track_residual_) os << ",\n  \"residual_force\": " << json_number(residual_);
+  os << ",\n  \"plugins\": [";
   std::vector<const Block*> blocks = {&scene_.model, &scene_.integrator};
   for (auto* list : {&scene_.bonds, &scene_.fracture, &scene_.loading, &scene_.output})
     for (auto& b : *list) blocks.push_back(&b);
@@ -431,6 +475,9 @@ RunResult Simulation::run(const RunOptions& opts) {
   const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
   const double max_time = scene_.stop.has("max_time") ? scene_.stop.number("max_time") : -1;
   const bool stop_in_two = scene_.stop.boolean("broken_in_two");
+  const double residual_tol = track_residual_ ? scene_.stop.number("residual_force") : 0.0;
+  double steady_from = 0;
+  for (auto& l : loadings_) steady_from = std::max(steady_from, l->steady_from());
   const std::int64_t check_every = scene_.stop.integer("check_every");
   std::int64_t next_check = 0;
   const bool tty = isatty(STDERR_FILENO);
@@ -470,6 +517,12 @@ RunResult Simulation::run(const RunOptions& opts) {
       write_outputs(false);
       observe_stage.seconds += seconds_since(to);
       if (split) { result.stop_reason = "broken in two"; break; }
+      if (track_residual_ && residual_ <= residual_tol && world_.time >= steady_from) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "static equilibrium (residual force %.3g <= %.3g)", residual_, residual_tol);
+        result.stop_reason = buf;
+        break;
+      }
 
       if (!opts.quiet && (world_.step & 63) == 0) {
         const auto now = Clock::now();

@@ -67,6 +67,10 @@ class Simulation {
   Observables observe() const;
   double potential_energy() const;
   double kinetic_energy() const;
+  // Largest |force| or |moment| on a free component (damping excluded), from the
+  // last force evaluation; tracked only when stop.residual_force is set.
+  double residual_force() const { return residual_; }
+  double free_force_max() const;  // of the current force arrays, damping included
   // True when no path of intact bonds joins the lowest and highest loading groups.
   bool broken_in_two() const;
 
@@ -99,6 +103,8 @@ class Simulation {
   int axis_ = 0;
   double gauge_length_ = 0;
   bool prepared_ = false;
+  bool track_residual_ = false;
+  double residual_ = 0;
   std::size_t breaks_seen_ = 0;
   mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()
   mutable std::vector<std::uint8_t> uf_mark_;

@@ -38,6 +38,7 @@ class TriangularLattice final : public fracdem::Generator {
     const std::size_t nx = static_cast<std::size_t>(nx_), ny = static_cast<std::size_t>(ny_);
     const double pitch = s_ * std::sqrt(3.0) / 2;
     auto& P = m.particles;
+    P.has_rotations = true;  // disks have a moment of inertia; the kernel drops it if unused
     P.resize(nx * ny);
     const double mass = density_ * kPi * r_ * r_;
     for (std::size_t j = 0; j < ny; ++j)
@@ -47,6 +48,7 @@ class TriangularLattice final : public fracdem::Generator {
         P.y[p] = j * pitch;
         P.radius[p] = r_;
         P.mass[p] = mass;
+        P.inertia[p] = 0.5 * mass * r_ * r_;  // solid disk
       }
     m.families = {"lattice"};
     m.bonds.reserve(3 * nx * ny);

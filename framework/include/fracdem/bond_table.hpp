@@ -19,15 +19,17 @@ struct BondTable {
   std::vector<std::uint32_t> i, j;
   std::vector<std::uint64_t> id;     // element id, unique in the scene (keys random thresholds)
   std::vector<double> rest_length;   // l0
-  std::vector<std::uint8_t> broken;  // 1 once broken; a broken bond carries no force
+  // 0 while intact; once broken the BreakCause code (1 strain, 2 rotation, 3 both,
+  // 4 other). A broken bond carries no force.
+  std::vector<std::uint8_t> broken;
 
   // Results of the last force evaluation, written by the law.
   std::vector<double> strain;        // (l - l0) / l0
   std::vector<double> axial_force;   // along n, positive in tension
   std::vector<double> fxi, fyi;      // force on particle i; particle j gets the opposite
-  // End rotations relative to the chord and end torques; empty unless the law
-  // has rotations (beams).
-  std::vector<double> phi_i, phi_j, ti, tj;
+  // End rotations relative to the chord, end moments and the shear force on j
+  // along t = (−n_y, n_x); empty unless the scene has rotations (beams).
+  std::vector<double> phi_i, phi_j, ti, tj, shear_force;
 
   // Gather lists: for particle p, adj[adj_offset[p] .. adj_offset[p+1]) holds
   // (bond << 1) | end, end 0 for i and 1 for j, in increasing bond order.
@@ -56,7 +58,7 @@ struct BondTable {
     fxi.assign(m, 0.0);
     fyi.assign(m, 0.0);
     if (rotations)
-      for (auto* c : {&phi_i, &phi_j, &ti, &tj}) c->assign(m, 0.0);
+      for (auto* c : {&phi_i, &phi_j, &ti, &tj, &shear_force}) c->assign(m, 0.0);
     adj_offset.assign(particle_count + 1, 0);
     for (std::size_t b = 0; b < m; ++b) {
       ++adj_offset[i[b] + 1];

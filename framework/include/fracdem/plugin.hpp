@@ -4,6 +4,7 @@
 // per step (never per bond or per contact).
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,8 @@ class Integrator : public Plugin {
   virtual double initial_dt() const = 0;
   // Called once, after the forces of the initial state have been evaluated.
   virtual void init(World& world) { (void)world; }
+  // Whether the scheme advances θ and ω when the scene has rotations.
+  virtual bool integrates_rotations() const = 0;
   virtual void predict(World& world) = 0;  // advance positions to t + dt
   virtual void correct(World& world) = 0;  // use the forces at t + dt
   // The step the integrator wants next; fixed-step schemes return world.dt.
@@ -80,16 +83,37 @@ class ForceField : public Plugin {
   virtual void add_forces(World& world) = 0;
 };
 
-// Prescribes the motion of a group of particles (stage II.4, boundary conditions).
+// Loads a group of particles: prescribes the motion of some of its components
+// (stage II.4, boundary conditions) and/or applies forces (stage III).
 class Loading : public Plugin {
  public:
   // Selects the particles; called once on the built world.
   virtual void init(World& world) = 0;
+  // True if apply() prescribes motion; such loadings run in stage II.4.
+  virtual bool prescribes_motion() const { return true; }
   // Sets position and velocity of the prescribed components at time t.
-  virtual void apply(World& world, double t) = 0;
+  virtual void apply(World& world, double t) { (void)world; (void)t; }
+  // True if add_forces() applies loads; such loadings run in stage III.
+  virtual bool adds_forces() const { return false; }
+  // Adds external forces and moments at time t (after the bonds).
+  virtual void add_forces(World& world, double t) { (void)world; (void)t; }
+  // Time from which the loading no longer changes (end of its ramp; 0 for a
+  // clamp; infinity for a constant-rate motion). Static equilibrium is only
+  // declared after every loading is steady.
+  virtual double steady_from() const { return 0.0; }
   const std::vector<std::uint32_t>& members() const { return members_; }
 
  protected:
+  // Fills members_ with the particles whose reference position the selector
+  // holds; `where` names the scene block for the error when it selects none.
+  void select(const World& w, const GroupSelector& g, const std::string& where) {
+    const auto& P = w.particles;
+    members_.clear();
+    for (std::size_t p = 0; p < P.n; ++p)
+      if (g.contains(P.x0[p], P.y0[p])) members_.push_back(static_cast<std::uint32_t>(p));
+    if (members_.empty())
+      throw std::runtime_error(where + ".group: selects no particle; check the bounds against the model's extent");
+  }
   std::vector<std::uint32_t> members_;
 };
 

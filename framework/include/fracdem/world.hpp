@@ -49,7 +49,7 @@ struct World {
   void break_bond(std::uint32_t t, std::uint32_t b, BreakCause cause) {
     BondTable& tab = bonds[t];
     if (tab.broken[b]) return;
-    tab.broken[b] = 1;
+    tab.broken[b] = static_cast<std::uint8_t>(cause);
     const auto& p = particles;
     breaks.push_back(BreakEvent{step, time, tab.id[b], t, b, 0.5 * (p.x[tab.i[b]] + p.x[tab.j[b]]),
                                 0.5 * (p.y[tab.i[b]] + p.y[tab.j[b]]), cause});

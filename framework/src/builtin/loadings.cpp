@@ -1,4 +1,7 @@
-// Built-in loadings: prescribed velocity and prescribed (ramped) displacement.
+// Built-in loadings: prescribed velocity, prescribed (ramped) displacement and
+// rotation, and a force (and moment) on a group.
+
+#include <limits>
 
 #include "builtin.hpp"
 #include "prescribed_motion.hpp"
@@ -6,47 +9,102 @@
 namespace fracdem {
 namespace {
 
-// u(t) = v t: a constant-rate pull, the usual way to load a fracture test.
+// u(t) = v t, rotation ω t: a constant-rate pull, the usual way to load a fracture test.
 class VelocityLoading final : public PrescribedMotion {
  public:
-  explicit VelocityLoading(const Params& p) : PrescribedMotion(p), v_(p.vec2("v")) {}
+  explicit VelocityLoading(const Params& p)
+      : PrescribedMotion(p), v_(p.vec2("v")), omega_(p.number("omega")) {}
   static void describe(Schema& s) {
     describe_common(s);
     s.vec2("v").unit("m/s").required().doc("prescribed velocity [vx, vy]; [0, 0] clamps the group");
+    s.number("omega").unit("rad/s").fallback(0.0).doc("prescribed angular velocity (with t in dofs)");
   }
-  void apply(World& w, double t) override { set(w, Vec2{v_.x * t, v_.y * t}, v_); }
+  void apply(World& w, double t) override { set(w, Vec2{v_.x * t, v_.y * t}, v_, omega_ * t, omega_); }
+  double steady_from() const override {
+    return (v_.x == 0 && v_.y == 0 && omega_ == 0) ? 0.0 : std::numeric_limits<double>::infinity();
+  }
 
  private:
   Vec2 v_;
+  double omega_;
 };
 
-// u(t) = u min(t / ramp_time, 1): reaches u at ramp_time and holds it.
+// u(t) = u min(t / ramp_time, 1), likewise the rotation: reaches its value at
+// ramp_time and holds it.
 class DisplacementLoading final : public PrescribedMotion {
  public:
   explicit DisplacementLoading(const Params& p)
-      : PrescribedMotion(p), u_(p.vec2("u")), ramp_(p.number("ramp_time")) {}
+      : PrescribedMotion(p), u_(p.vec2("u")), theta_(p.number("rotation")), ramp_(p.number("ramp_time")) {}
   static void describe(Schema& s) {
     describe_common(s);
     s.vec2("u").unit("m").required().doc("final displacement [ux, uy] of the group");
+    s.number("rotation").unit("rad").fallback(0.0).doc("final rotation of the group's particles (with t in dofs)");
     s.number("ramp_time").unit("s").positive().required().doc("time over which u is applied linearly");
   }
   void apply(World& w, double t) override {
-    const double f = t < ramp_ ? t / ramp_ : 1.0;
-    const Vec2 v = t < ramp_ ? Vec2{u_.x / ramp_, u_.y / ramp_} : Vec2{0, 0};
-    set(w, Vec2{u_.x * f, u_.y * f}, v);
+    const bool ramping = t < ramp_;
+    const double f = ramping ? t / ramp_ : 1.0;
+    const Vec2 v = ramping ? Vec2{u_.x / ramp_, u_.y / ramp_} : Vec2{0, 0};
+    set(w, Vec2{u_.x * f, u_.y * f}, v, theta_ * f, ramping ? theta_ / ramp_ : 0.0);
   }
+  double steady_from() const override { return ramp_; }
 
  private:
   Vec2 u_;
-  double ramp_;
+  double theta_, ramp_;
+};
+
+// An external force F (and moment M) on a group, ramped over ramp_time (0: at once).
+// `total` splits F and M equally over the members; `each` applies them to every member.
+class ForceLoading final : public Loading {
+ public:
+  explicit ForceLoading(const Params& p)
+      : group_(p.group("group")), F_(p.vec2("F")), M_(p.number("moment")), ramp_(p.number("ramp_time")),
+        each_(p.string("per") == "particle"), where_(p.where()) {}
+  static void describe(Schema& s) {
+    s.group("group").required().doc("particles that carry the load, chosen by reference position");
+    s.vec2("F").unit("N").required().doc("force [Fx, Fy] (per unit thickness)");
+    s.number("moment").unit("N m").fallback(0.0).doc("moment about z; needs rotational degrees of freedom");
+    s.number("ramp_time").unit("s").non_negative().fallback(0.0).doc("time over which the load rises linearly; 0: at once");
+    s.string("per").fallback(std::string("group")).choices({"group", "particle"}).doc(
+        "group: F and moment are the totals, split equally; particle: every member gets them");
+  }
+  Needs needs() const override { return {M_ != 0.0}; }
+  bool prescribes_motion() const override { return false; }
+  double steady_from() const override { return ramp_; }
+  bool adds_forces() const override { return true; }
+  void init(World& w) override {
+    select(w, group_, where_);
+    share_ = each_ ? 1.0 : 1.0 / static_cast<double>(members_.size());
+  }
+  void add_forces(World& w, double t) override {
+    const double f = (ramp_ > 0 && t < ramp_) ? t / ramp_ : 1.0;
+    auto& P = w.particles;
+    const double s = f * share_;
+    for (auto p : members_) {
+      P.fx[p] += s * F_.x;
+      P.fy[p] += s * F_.y;
+      if (M_ != 0.0) P.torque[p] += s * M_;
+    }
+  }
+
+ private:
+  GroupSelector group_;
+  Vec2 F_;
+  double M_, ramp_, share_ = 1.0;
+  bool each_;
+  std::string where_;
 };
 
 }  // namespace
 }  // namespace fracdem
 
 using fracdem::DisplacementLoading;
+using fracdem::ForceLoading;
 using fracdem::VelocityLoading;
-FRACDEM_BUILTIN(fracdem::family::loading, "velocity", "1.0.0", VelocityLoading,
-                "prescribed constant velocity of a particle group")
-FRACDEM_BUILTIN(fracdem::family::loading, "displacement", "1.0.0", DisplacementLoading,
-                "prescribed displacement of a particle group, ramped linearly")
+FRACDEM_BUILTIN(fracdem::family::loading, "velocity", "1.1.0", VelocityLoading,
+                "prescribed constant velocity (and angular velocity) of a particle group")
+FRACDEM_BUILTIN(fracdem::family::loading, "displacement", "1.1.0", DisplacementLoading,
+                "prescribed displacement (and rotation) of a particle group, ramped linearly")
+FRACDEM_BUILTIN(fracdem::family::loading, "force", "1.0.0", ForceLoading,
+                "external force and moment on a particle group, optionally ramped")

@@ -53,7 +53,7 @@ class CentralSpring final : public fracdem::BondLaw {
       const double l = std::sqrt(dx * dx + dy * dy);
       const double eps = (l - l0[b]) * inv_l0[b];
       // Branch-free: a broken bond multiplies its stiffness by 0.
-      const double f = k[b] * (1.0 - broken[b]) * (l - l0[b]);  // tension > 0 pulls i towards j
+      const double f = (broken[b] == 0 ? k[b] : 0.0) * (l - l0[b]);  // tension > 0 pulls i towards j
       strain[b] = eps;
       axial[b] = f;
       const double s = f / l;

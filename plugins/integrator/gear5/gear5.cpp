@@ -22,6 +22,7 @@ class Gear5 final : public fracdem::Integrator {
         "corrector coefficient c0: 3/16 with velocity-dependent forces (damping), 3/20 for position-only forces");
   }
   double initial_dt() const override { return dt_; }
+  bool integrates_rotations() const override { return true; }
 
   void init(fracdem::World& w) override {
     auto& P = w.particles;

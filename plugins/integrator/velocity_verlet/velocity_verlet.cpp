@@ -15,6 +15,7 @@ class VelocityVerlet final : public fracdem::Integrator {
     s.number("dt").unit("s").positive().required().doc("time step Δt");
   }
   double initial_dt() const override { return dt_; }
+  bool integrates_rotations() const override { return true; }
 
   void predict(fracdem::World& w) override {
     auto& P = w.particles;

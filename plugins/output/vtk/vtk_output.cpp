@@ -87,13 +87,14 @@ class VtkOutput final : public fracdem::Output {
     vtkNew<vtkIdTypeArray> ids;
     ids->SetName("id");
     ids->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    auto radius = scalar("radius", n), rotation = scalar("rotation", n);
+    auto radius = scalar("radius", n), rotation = scalar("rotation", n), omega = scalar("angular_velocity", n);
     auto disp = vec3("displacement", n), vel = vec3("velocity", n), force = vec3("force", n);
     for (std::size_t p = 0; p < n; ++p) {
       const vtkIdType q = static_cast<vtkIdType>(p);
       ids->SetValue(q, q);
       radius->SetValue(q, P.radius[p]);
       rotation->SetValue(q, P.has_rotations ? P.theta[p] - P.theta0[p] : 0.0);
+      omega->SetValue(q, P.has_rotations ? P.omega[p] : 0.0);
       disp->SetTuple3(q, P.x[p] - P.x0[p], P.y[p] - P.y0[p], 0.0);
       vel->SetTuple3(q, P.vx[p], P.vy[p], 0.0);
       force->SetTuple3(q, P.fx[p], P.fy[p], 0.0);
@@ -105,6 +106,7 @@ class VtkOutput final : public fracdem::Output {
     pd->AddArray(vel);
     pd->AddArray(force);
     pd->AddArray(rotation);
+    pd->AddArray(omega);
     const std::string pfile = frame_name("particles", w.step);
     write_polydata(particles, ctx.out_dir + "/" + pfile);
 
@@ -122,6 +124,12 @@ class VtkOutput final : public fracdem::Output {
       broken->SetName("broken");
       broken->SetNumberOfTuples(static_cast<vtkIdType>(m));
       auto strain = scalar("strain", m), axial = scalar("force", m);
+      vtkNew<vtkUnsignedCharArray> cause;  // 0 intact, 1 strain, 2 rotation, 3 both, 4 other
+      cause->SetName("break_cause");
+      cause->SetNumberOfTuples(static_cast<vtkIdType>(m));
+      // Beam fields (zero for bonds without rotations): shear on j, end moments and rotations.
+      auto shear = scalar("shear_force", m), mi = scalar("moment_i", m), mj = scalar("moment_j", m);
+      auto phii = scalar("rotation_i", m), phij = scalar("rotation_j", m);
       vtkIdType c = 0;
       for (std::size_t t = 0; t < w.bonds.size(); ++t) {
         const auto& tab = w.bonds[t];
@@ -129,9 +137,16 @@ class VtkOutput final : public fracdem::Output {
           const vtkIdType ends[2] = {static_cast<vtkIdType>(tab.i[b]), static_cast<vtkIdType>(tab.j[b])};
           lines->InsertNextCell(2, ends);
           type->SetValue(c, static_cast<int>(t));
-          broken->SetValue(c, tab.broken[b]);
+          broken->SetValue(c, tab.broken[b] != 0);
+          cause->SetValue(c, tab.broken[b]);
           strain->SetValue(c, tab.strain[b]);
           axial->SetValue(c, tab.broken[b] ? 0.0 : tab.axial_force[b]);
+          const bool rot = !tab.shear_force.empty();
+          shear->SetValue(c, rot ? tab.shear_force[b] : 0.0);
+          mi->SetValue(c, rot ? tab.ti[b] : 0.0);
+          mj->SetValue(c, rot ? tab.tj[b] : 0.0);
+          phii->SetValue(c, rot ? tab.phi_i[b] : 0.0);
+          phij->SetValue(c, rot ? tab.phi_j[b] : 0.0);
         }
       }
       bonds->SetLines(lines);
@@ -140,6 +155,10 @@ class VtkOutput final : public fracdem::Output {
       cd->AddArray(strain);
       cd->AddArray(axial);
       cd->AddArray(broken);
+      cd->AddArray(cause);
+      if (P.has_rotations)
+        for (auto* a : {shear.GetPointer(), mi.GetPointer(), mj.GetPointer(), phii.GetPointer(), phij.GetPointer()})
+          cd->AddArray(a);
       bfile = frame_name("bonds", w.step);
       write_polydata(bonds, ctx.out_dir + "/" + bfile);
     }

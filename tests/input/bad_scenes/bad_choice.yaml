@@ -1,5 +1,5 @@
 # A text parameter with a fixed list of choices.
-# expect: bad_choice.yaml:31:11: error: loading[0].dofs: expected one of xy, x, y, found 'z' (did you mean 'x'?)
+# expect: bad_choice.yaml:31:11: error: loading[0].dofs: expected one of xy, x, y, xyt, xt, yt, t, found 'z' (did you mean 'x'?)
 # errors: 1
 fracdem: 1
 seed: 42

@@ -1,0 +1,140 @@
+// Corotational 2D Timoshenko beam (seed Eqs. 2–3, PHYSICS.md §1.2).
+// The chord from i to j is the element axis at every step; the end rotations
+// are measured relative to it: φ_i = (θ_i − θ_i0) − (ψ − ψ0), wrapped to (−π, π].
+// Flexibilities a = l0/(EA), b = l0/(GA), c = l0³/(EI); Φ = 12 b/c;
+// k_b = EI/(l0³(1+Φ)).
+//   axial, on i along n:  (l − l0)/a                (tension pulls i towards j)
+//   moment on i:          M_i = −k_b l0² ((4+Φ) φ_i + (2−Φ) φ_j)
+//   moment on j:          M_j = −k_b l0² ((2−Φ) φ_i + (4+Φ) φ_j)
+//   shear on j along t:   F_t,j = −(M_i + M_j)/l    (on i the opposite)
+// The shear from the moments and the current length makes the element exactly
+// conservative: forces and moments are minus the gradient of
+//   E = (l − l0)²/(2a) + ½ [φ_i φ_j] k_b l0² [[4+Φ, 2−Φ], [2−Φ, 4+Φ]] [φ_i φ_j]ᵀ,
+// so rigid motions of any size give zero load and angular momentum is kept.
+
+#include <cmath>
+#include <vector>
+
+#include "fracdem/parallel.hpp"
+#include "fracdem/plugin.hpp"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+inline double wrap(double a) {
+  if (a > kPi) return a - 2 * kPi;
+  if (a <= -kPi) return a + 2 * kPi;
+  return a;
+}
+
+class TimoshenkoBeam final : public fracdem::BondLaw {
+ public:
+  explicit TimoshenkoBeam(const fracdem::Params& p) : E_(p.number("E")) {
+    G_ = p.has("G") ? p.number("G") : E_ / p.number("b_over_a");
+    if (p.has("width")) {
+      const double h = p.number("width");
+      A_ = h;  // unit thickness
+      I_ = h * h * h / 12.0;
+    } else {
+      A_ = p.number("A");
+      I_ = p.number("I");
+    }
+  }
+
+  static void describe(fracdem::Schema& s) {
+    s.number("E").unit("Pa").positive().required().doc("Young's modulus of the beam material");
+    s.number("G").unit("Pa").positive().doc("shear modulus; if absent G = E / b_over_a");
+    s.number("b_over_a").unit("1").positive().fallback(2.0).doc(
+        "ratio of shear to axial flexibility b/a = E/G (seed default 2: G = E/2); used without G");
+    s.number("width").unit("m").positive().doc("beam width h at unit thickness: A = h, I = h³/12; or give A and I");
+    s.number("A").unit("m^2").positive().doc("cross-section area (with I, instead of width)");
+    s.number("I").unit("m^4").positive().doc("second moment of area (with A, instead of width)");
+    s.exactly_one_of({"width", "A"});
+    s.together("A", {"I"});
+  }
+
+  fracdem::Needs needs() const override { return {true}; }
+
+  void init(fracdem::World& w, fracdem::BondTable& t) override {
+    const auto& P = w.particles;
+    const std::size_t m = t.size();
+    psi0_.resize(m);
+    ka_.resize(m);
+    kd_.resize(m);
+    ko_.resize(m);
+    for (std::size_t b = 0; b < m; ++b) {
+      const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
+      psi0_[b] = std::atan2(dy, dx);
+      const double l0 = t.rest_length[b];
+      const double phi = 12.0 * E_ * I_ / (G_ * A_ * l0 * l0);  // Φ = 12 b/c
+      const double kb = E_ * I_ / (l0 * l0 * l0 * (1.0 + phi));
+      ka_[b] = E_ * A_ / l0;                // 1/a
+      kd_[b] = kb * l0 * l0 * (4.0 + phi);  // diagonal bending stiffness
+      ko_[b] = kb * l0 * l0 * (2.0 - phi);  // coupling
+    }
+  }
+
+  void compute(const fracdem::ParticleState& P, fracdem::BondTable& t) override {
+    const long m = static_cast<long>(t.size());
+    const std::uint32_t* I = t.i.data();
+    const std::uint32_t* J = t.j.data();
+    const double* l0 = t.rest_length.data();
+    const std::uint8_t* broken = t.broken.data();
+    const double *x = P.x.data(), *y = P.y.data(), *th = P.theta.data(), *th0 = P.theta0.data();
+    const double *psi0 = psi0_.data(), *ka = ka_.data(), *kd = kd_.data(), *ko = ko_.data();
+    double *strain = t.strain.data(), *axial = t.axial_force.data(), *shear = t.shear_force.data();
+    double *fxi = t.fxi.data(), *fyi = t.fyi.data(), *ti = t.ti.data(), *tj = t.tj.data();
+    double *phii = t.phi_i.data(), *phij = t.phi_j.data();
+#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain)
+    for (long b = 0; b < m; ++b) {
+      const std::uint32_t i = I[b], j = J[b];
+      const double dx = x[j] - x[i], dy = y[j] - y[i];
+      const double l = std::sqrt(dx * dx + dy * dy);
+      const double il = 1.0 / l;
+      const double nx = dx * il, ny = dy * il;
+      const double chord = wrap(std::atan2(dy, dx) - psi0[b]);
+      const double pi = wrap(th[i] - th0[i] - chord);
+      const double pj = wrap(th[j] - th0[j] - chord);
+      const double on = broken[b] == 0 ? 1.0 : 0.0;  // a broken beam carries nothing
+      const double fa = on * ka[b] * (l - l0[b]);
+      const double mi = -on * (kd[b] * pi + ko[b] * pj);
+      const double mj = -on * (ko[b] * pi + kd[b] * pj);
+      const double ftj = -(mi + mj) * il;
+      strain[b] = (l - l0[b]) / l0[b];
+      phii[b] = pi;
+      phij[b] = pj;
+      axial[b] = fa;
+      shear[b] = ftj;
+      // Force on i: axial along +n, shear along −t (t = (−n_y, n_x)); j gets the opposite.
+      fxi[b] = fa * nx + ftj * ny;
+      fyi[b] = fa * ny - ftj * nx;
+      ti[b] = mi;
+      tj[b] = mj;
+    }
+  }
+
+  double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {
+    double e = 0;
+    for (std::size_t b = 0; b < t.size(); ++b) {
+      if (t.broken[b]) continue;
+      const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
+      const double l = std::sqrt(dx * dx + dy * dy);
+      const double chord = wrap(std::atan2(dy, dx) - psi0_[b]);
+      const double pi = wrap(P.theta[t.i[b]] - P.theta0[t.i[b]] - chord);
+      const double pj = wrap(P.theta[t.j[b]] - P.theta0[t.j[b]] - chord);
+      const double dl = l - t.rest_length[b];
+      e += 0.5 * ka_[b] * dl * dl + 0.5 * (kd_[b] * (pi * pi + pj * pj) + 2.0 * ko_[b] * pi * pj);
+    }
+    return e;
+  }
+
+ private:
+  double E_, G_, A_ = 0, I_ = 0;
+  std::vector<double> psi0_, ka_, kd_, ko_;
+};
+
+}  // namespace
+
+FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.0.0", TimoshenkoBeam,
+               "corotational 2D Timoshenko beam, seed Eqs. 2-3, PHYSICS.md §1.2")
