@@ -17,8 +17,10 @@ inline void gather_bond_forces(const BondTable& t, ParticleState& p) {
   double* fy = p.fy.data();
   const long n = static_cast<long>(p.n);
   const bool torques = !t.ti.empty() && p.has_rotations;
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-  for (long q = 0; q < n; ++q) {
+  const double* ti = torques ? t.ti.data() : nullptr;
+  const double* tj = torques ? t.tj.data() : nullptr;
+  double* tq = torques ? p.torque.data() : nullptr;
+  fracdem::parallel_for(n, [=](long q) {
     double sx = 0, sy = 0, st = 0;
     for (std::uint32_t k = off[q]; k < off[q + 1]; ++k) {
       const std::uint32_t e = adj[k];
@@ -26,12 +28,12 @@ inline void gather_bond_forces(const BondTable& t, ParticleState& p) {
       const double s = (e & 1u) ? -1.0 : 1.0;
       sx += s * fxi[b];
       sy += s * fyi[b];
-      if (torques) st += (e & 1u) ? t.tj[b] : t.ti[b];
+      if (torques) st += (e & 1u) ? tj[b] : ti[b];
     }
     fx[q] += sx;
     fy[q] += sy;
-    if (torques) p.torque[q] += st;
-  }
+    if (torques) tq[q] += st;
+  });
 }
 
 }  // namespace fracdem

@@ -18,16 +18,22 @@ class ViscousDamping final : public ForceField {
     auto& P = w.particles;
     const long n = static_cast<long>(P.n);
     const double g = gamma_;
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-    for (long p = 0; p < n; ++p) {
+    const double *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data(), *m = P.mass.data();
+    const double *vx = P.vx.data(), *vy = P.vy.data();
+    double *fx = P.fx.data(), *fy = P.fy.data();
+    fracdem::parallel_for(n, [=](long p) {
       // A prescribed component (inverse mass 0) keeps its force unpolluted:
       // that force is the reaction the boundary measures.
-      if (P.inv_mass_x[p] != 0.0) P.fx[p] -= g * P.mass[p] * P.vx[p];
-      if (P.inv_mass_y[p] != 0.0) P.fy[p] -= g * P.mass[p] * P.vy[p];
+      if (imx[p] != 0.0) fx[p] -= g * m[p] * vx[p];
+      if (imy[p] != 0.0) fy[p] -= g * m[p] * vy[p];
+    });
+    if (P.has_rotations) {
+      const double *ii = P.inv_inertia.data(), *I = P.inertia.data(), *om = P.omega.data();
+      double* tq = P.torque.data();
+      fracdem::parallel_for(n, [=](long p) {
+        if (ii[p] != 0.0) tq[p] -= g * I[p] * om[p];
+      });
     }
-    if (P.has_rotations)
-      for (long p = 0; p < n; ++p)
-        if (P.inv_inertia[p] != 0.0) P.torque[p] -= g * P.inertia[p] * P.omega[p];
   }
 
  private:

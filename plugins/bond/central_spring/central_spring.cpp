@@ -46,8 +46,7 @@ class CentralSpring final : public fracdem::BondLaw {
     double* axial = t.axial_force.data();
     double* fxi = t.fxi.data();
     double* fyi = t.fyi.data();
-#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain)
-    for (long b = 0; b < m; ++b) {
+    fracdem::parallel_for(m, [=](long b) {
       const double dx = x[J[b]] - x[I[b]];
       const double dy = y[J[b]] - y[I[b]];
       const double l = std::sqrt(dx * dx + dy * dy);
@@ -59,7 +58,7 @@ class CentralSpring final : public fracdem::BondLaw {
       const double s = f / l;
       fxi[b] = s * dx;
       fyi[b] = s * dy;
-    }
+    });
   }
 
   double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {

@@ -86,8 +86,7 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
     double *strain = t.strain.data(), *axial = t.axial_force.data(), *shear = t.shear_force.data();
     double *fxi = t.fxi.data(), *fyi = t.fyi.data(), *ti = t.ti.data(), *tj = t.tj.data();
     double *phii = t.phi_i.data(), *phij = t.phi_j.data();
-#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain)
-    for (long b = 0; b < m; ++b) {
+    fracdem::parallel_for(m, [=](long b) {
       const std::uint32_t i = I[b], j = J[b];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
       const double l = std::sqrt(dx * dx + dy * dy);
@@ -111,7 +110,7 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
       fyi[b] = fa * ny - ftj * nx;
       ti[b] = mi;
       tj[b] = mj;
-    }
+    });
   }
 
   double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {

@@ -46,11 +46,10 @@ class StrainRotation final : public fracdem::FractureLaw {
       th.inv_theta.assign(tab.size(), 0.0);
       th.flag.assign(tab.size(), 0);
       const long m = static_cast<long>(tab.size());
-#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain)
-      for (long b = 0; b < m; ++b) {
+      fracdem::parallel_for(m, [&](long b) {
         th.inv_eps[b] = 1.0 / draw(eps_, w.seed, tab.id[b], kStreamStrain);
         if (has_theta_) th.inv_theta[b] = 1.0 / draw(theta_, w.seed, tab.id[b], kStreamRotation);
-      }
+      });
     }
   }
 
@@ -73,28 +72,25 @@ class StrainRotation final : public fracdem::FractureLaw {
       // Decide in parallel (each bond its own flag), record serially in bond order.
       if (!rot) {
         // Strain term only: (ε⁺/ε_max)² ≥ 1 is ε ≥ ε_max; compression never breaks.
-#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain) reduction(+ : count)
-        for (long b = 0; b < m; ++b) {
+        count = fracdem::parallel_count(m, [=](long b) {
           const std::uint8_t f = (broken[b] == 0) & (strain[b] * ie[b] >= 1.0);
           flag[b] = f;
-          count += f;
-        }
+          return static_cast<long>(f);
+        });
       } else {
         const double* phi_i = tab.phi_i.data();
         const double* phi_j = tab.phi_j.data();
-#pragma omp parallel for schedule(static) if (m > fracdem::kParallelGrain) reduction(+ : count)
-        for (long b = 0; b < m; ++b) {
+        count = fracdem::parallel_count(m, [=](long b) {
           const double e = std::max(strain[b], 0.0) * ie[b];
           const double ps = e * e;
           const double pr = std::max(std::fabs(phi_i[b]), std::fabs(phi_j[b])) * it[b];
           std::uint8_t f = 0;
-          if (!broken[b] && ps + pr >= 1.0) {
+          if (!broken[b] && ps + pr >= 1.0)
             // Cause: the term that alone reaches the threshold, or both together.
             f = ps >= 1.0 ? (pr >= 1.0 ? 3 : 1) : (pr >= 1.0 ? 2 : 3);
-            ++count;
-          }
           flag[b] = f;
-        }
+          return static_cast<long>(f != 0);
+        });
       }
       if (count == 0) continue;
       for (long b = 0; b < m; ++b)

@@ -50,15 +50,14 @@ class Gear5 final : public fracdem::Integrator {
       double* r3 = r_[1].data() + c * n;
       double* r4 = r_[2].data() + c * n;
       double* r5 = r_[3].data() + c * n;
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-      for (long p = 0; p < n; ++p) {
+      fracdem::parallel_for(n, [=](long p) {
         const double r1 = v[p] * h;
         x[p] += r1 + r2[p] + r3[p] + r4[p] + r5[p];
         v[p] = (r1 + 2 * r2[p] + 3 * r3[p] + 4 * r4[p] + 5 * r5[p]) * ih;
         r2[p] += 3 * r3[p] + 6 * r4[p] + 10 * r5[p];
         r3[p] += 4 * r4[p] + 10 * r5[p];
         r4[p] += 5 * r5[p];
-      }
+      });
     }
   }
 
@@ -82,8 +81,7 @@ class Gear5 final : public fracdem::Integrator {
       double* r3 = r_[1].data() + c * n;
       double* r4 = r_[2].data() + c * n;
       double* r5 = r_[3].data() + c * n;
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-      for (long p = 0; p < n; ++p) {
+      fracdem::parallel_for(n, [=](long p) {
         const double d = h2 * f[p] * im[p] - r2[p];
         x[p] += c0 * d;
         v[p] += c1 * d * ih;
@@ -91,7 +89,7 @@ class Gear5 final : public fracdem::Integrator {
         r3[p] += c3 * d;
         r4[p] += c4 * d;
         r5[p] += c5 * d;
-      }
+      });
     }
   }
 

@@ -23,19 +23,19 @@ class VelocityVerlet final : public fracdem::Integrator {
     const long n = static_cast<long>(P.n);
     double *x = P.x.data(), *y = P.y.data(), *vx = P.vx.data(), *vy = P.vy.data();
     const double *fx = P.fx.data(), *fy = P.fy.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-    for (long p = 0; p < n; ++p) {
+    fracdem::parallel_for(n, [=](long p) {
       vx[p] += hh * fx[p] * imx[p];
       vy[p] += hh * fy[p] * imy[p];
       x[p] += h * vx[p];
       y[p] += h * vy[p];
-    }
+    });
     if (P.has_rotations) {
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-      for (long p = 0; p < n; ++p) {
-        P.omega[p] += hh * P.torque[p] * P.inv_inertia[p];
-        P.theta[p] += h * P.omega[p];
-      }
+      double *th = P.theta.data(), *om = P.omega.data();
+      const double *tq = P.torque.data(), *ii = P.inv_inertia.data();
+      fracdem::parallel_for(n, [=](long p) {
+        om[p] += hh * tq[p] * ii[p];
+        th[p] += h * om[p];
+      });
     }
   }
 
@@ -45,14 +45,14 @@ class VelocityVerlet final : public fracdem::Integrator {
     const long n = static_cast<long>(P.n);
     double *vx = P.vx.data(), *vy = P.vy.data();
     const double *fx = P.fx.data(), *fy = P.fy.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-    for (long p = 0; p < n; ++p) {
+    fracdem::parallel_for(n, [=](long p) {
       vx[p] += hh * fx[p] * imx[p];
       vy[p] += hh * fy[p] * imy[p];
-    }
+    });
     if (P.has_rotations) {
-#pragma omp parallel for schedule(static) if (n > fracdem::kParallelGrain)
-      for (long p = 0; p < n; ++p) P.omega[p] += hh * P.torque[p] * P.inv_inertia[p];
+      double* om = P.omega.data();
+      const double *tq = P.torque.data(), *ii = P.inv_inertia.data();
+      fracdem::parallel_for(n, [=](long p) { om[p] += hh * tq[p] * ii[p]; });
     }
   }
 
