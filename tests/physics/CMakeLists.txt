@@ -7,3 +7,5 @@ foreach(t test_central_spring test_weibull test_integrators test_lattice_elastic
 endforeach()
 fracdem_add_test(test_timoshenko_beam SOURCES test_timoshenko_beam.cpp)
 target_include_directories(test_timoshenko_beam PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+fracdem_add_test(test_breaking_rule SOURCES test_breaking_rule.cpp)
+target_include_directories(test_breaking_rule PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
