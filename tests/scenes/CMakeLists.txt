@@ -8,3 +8,6 @@ target_include_directories(test_pipeline PRIVATE ${PROJECT_SOURCE_DIR}/tests/sup
 
 fracdem_add_test(test_docs SOURCES test_docs.cpp)
 target_include_directories(test_docs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+fracdem_add_test(test_loadings SOURCES test_loadings.cpp)
+target_include_directories(test_loadings PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
