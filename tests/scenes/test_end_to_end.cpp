@@ -201,6 +201,51 @@ TEST(EndToEnd, InterruptFinishesTheStepWritesOutputAndExitsWith130) {
   fs::remove_all(dir);
 }
 
+TEST(EndToEnd, BeamLatticeWritesRotationsMomentsAndBreakCauses) {
+  const fs::path dir = fresh_dir("beams");
+  fs::create_directories(dir);
+  const fs::path scene = dir / "beams.yaml";
+  std::ofstream(scene) << "fracdem: 1\nseed: 5\n"
+                          "model: {type: square_lattice, nx: 12, ny: 6, spacing: 1.0, density: 1.0}\n"
+                          "bonds: [{type: timoshenko_beam, E: 1.0, width: 0.3}]\n"
+                          "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: 0.01, shape: 4}},\n"
+                          "            theta_max: {weibull: {scale: 0.02, shape: 4}}}]\n"
+                          "integrator: {type: velocity_verlet, dt: 0.05}\n"
+                          "loading:\n"
+                          "  - {type: velocity, group: {x_below: 0.5}, v: [0, 0], dofs: xyt}\n"
+                          "  - {type: velocity, group: {x_above: 10.5}, v: [0.002, 0.002], dofs: xyt}\n"
+                          "damping: {type: viscous, gamma: 0.05}\n"
+                          "output: [{type: vtk, every: 1000}]\n"
+                          "stop: {broken_in_two: true, check_every: 20, max_steps: 60000}\n";
+  int status;
+  const std::string log =
+      run_command(fracdem_binary() + " run " + scene.string() + " --quiet --out " + (dir / "out").string(), status);
+  ASSERT_EQ(status, 0) << log;
+  std::string last;
+  for (auto& e : fs::directory_iterator(dir / "out"))
+    if (e.path().filename().string().rfind("bonds_", 0) == 0 && e.path().string() > last) last = e.path().string();
+  auto bonds = read_vtp(last);
+  for (const char* a : {"shear_force", "moment_i", "moment_j", "rotation_i", "rotation_j", "break_cause"})
+    EXPECT_NE(bonds->GetCellData()->GetArray(a), nullptr) << a;
+  vtkDataArray* cause = bonds->GetCellData()->GetArray("break_cause");
+  int broken = 0;
+  for (vtkIdType c = 0; c < cause->GetNumberOfTuples(); ++c) {
+    const int v = static_cast<int>(cause->GetTuple1(c));
+    EXPECT_TRUE(v >= 0 && v <= 3) << v;
+    broken += v != 0;
+  }
+  EXPECT_GT(broken, 0);
+  std::string lastp = last;
+  lastp.replace(lastp.rfind("bonds_"), 6, "particles_");
+  auto particles = read_vtp(lastp);
+  EXPECT_NE(particles->GetPointData()->GetArray("angular_velocity"), nullptr);
+  vtkDataArray* rot = particles->GetPointData()->GetArray("rotation");
+  double most = 0;
+  for (vtkIdType p = 0; p < rot->GetNumberOfTuples(); ++p) most = std::max(most, std::fabs(rot->GetTuple1(p)));
+  EXPECT_GT(most, 0.0) << "beams rotate their nodes";
+  fs::remove_all(dir);
+}
+
 TEST(EndToEnd, DryRunShowsOnlyTheStagesTheSceneNeeds) {
   int status;
   const std::string out = run_command(fracdem_binary() + " run " + kScene + " --dry-run", status);
