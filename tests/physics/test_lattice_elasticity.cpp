@@ -67,3 +67,34 @@ TEST(LatticeElasticity, PoissonRatioOneThirdAndModulusTwoKOverRootThree) {
   // The interior strain is the applied one up to the boundary layer at the grips.
   EXPECT_NEAR(exx, eps, 0.1 * eps);
 }
+
+TEST(LatticeElasticity, SquareSpringLatticeHasNoPoissonEffectAlongAnAxis) {
+  // PHYSICS.md §1.1: nearest-neighbour springs only; pulled along x, y does not contract.
+  // The diagonals (their own bond family and law) are what would couple x and y.
+  auto b = build(
+      "fracdem: 1\n"
+      "model: {type: square_lattice, nx: 20, ny: 10, spacing: 1.0, density: 1.0, diagonals: true}\n"
+      "bonds:\n"
+      "  - {type: central_spring, k: 1.0, family: axis}\n"
+      "  - {type: central_spring, k: 1.0e-9, family: diagonal}\n"  // present but negligible
+      "integrator: {type: velocity_verlet, dt: 0.2}\n"
+      "loading:\n"
+      "  - {type: displacement, group: {x_below: 0.5}, u: [0, 0], ramp_time: 1, dofs: x}\n"
+      "  - {type: displacement, group: {x_above: 18.5}, u: [0.0019, 0], ramp_time: 100, dofs: x}\n"
+      "damping: {type: viscous, gamma: 0.1}\n"
+      "stop: {max_steps: 1}\n");
+  ASSERT_EQ(b.world().bonds.size(), 2u);
+  EXPECT_EQ(b.world().bonds[0].size(), 19u * 10 + 20 * 9);  // axis bonds
+  EXPECT_EQ(b.world().bonds[1].size(), 2u * 19 * 9);        // two diagonals per cell
+  auto& sim = *b.sim;
+  auto& P = b.world().particles;
+  sim.prepare();
+  for (int s = 0; s < 4000; ++s) sim.step();
+  double worst_y = 0;
+  for (std::size_t p = 0; p < P.n; ++p) worst_y = std::max(worst_y, std::fabs(P.y[p] - P.y0[p]));
+  // Strain 1e-4 along x; the diagonals' coupling is 1e-9 of it.
+  EXPECT_LT(worst_y, 1e-9);
+  const auto obs = sim.observe();
+  // Each of the 10 rows is a chain of springs k: σ = k ε (per row height 1).
+  EXPECT_NEAR(obs.get("stress") / obs.get("strain"), 1.0, 0.01);
+}
