@@ -186,14 +186,14 @@ struct TipResult {
 // Cantilever along x of n elements, clamped at x = 0 (x, y and θ), tip load -P in y,
 // relaxed by damped dynamics until the out-of-balance load is 1e-5 of P. (The floor
 // set by rounding is about E A/l0 × ulp(x) ≈ 1e-15 here, 1e-6 of P: tighter is noise.)
-TipResult cantilever(int n, double L, double E, double h, double P) {
+TipResult cantilever(int n, double L, double E, double h, double P, const std::string& integrator) {
   const double s = L / n;
   const std::string scene =
       "fracdem: 1\n"
       "model: {type: square_lattice, nx: " + std::to_string(n + 1) + ", ny: 1, spacing: " + num(s) +
       ", density: 1.0}\n"
       "bonds: [{type: timoshenko_beam, E: " + num(E) + ", width: " + num(h) + "}]\n"
-      "integrator: {type: velocity_verlet, dt: 1}\n"  // replaced below
+      "integrator: {type: " + integrator + ", dt: 1}\n"  // dt replaced below
       "loading:\n"
       "  - {type: velocity, group: {x_below: " + num(0.5 * s) + "}, v: [0, 0], dofs: xyt}\n"
       "  - {type: force, group: {x_above: " + num(L - 0.5 * s) + "}, F: [0, " + num(-P) + "]}\n"
@@ -203,7 +203,8 @@ TipResult cantilever(int n, double L, double E, double h, double P) {
   const double A = h, I = h * h * h / 12, m = s * s;  // node mass: density s²
   const double w_axial = 2 * std::sqrt(E * A / s / m);
   const double w_rot = std::sqrt(2 * 4 * E * I / s / (m * s * s / 6)) * 2;
-  const double dt = 0.5 / std::max(w_axial, w_rot);
+  // Verlet is stable to ωΔt = 2, Gear5 (c0 = 3/16) to about 0.5 (test_integrators).
+  const double dt = (integrator == "gear5" ? 0.2 : 0.5) / std::max(w_axial, w_rot);
   const double w1 = 3.516 * std::sqrt(E * I / ((m / s) * L * L * L * L));
   fracdem::SceneOptions o;
   o.set = {"integrator.dt=" + num(dt), "damping.gamma=" + num(2 * w1)};
@@ -226,21 +227,22 @@ TipResult cantilever(int n, double L, double E, double h, double P) {
 TEST(TimoshenkoBeam, CantileverTipDeflectionAndRotation) {
   // Slender (L/h = 50: shear 0.02 % of the deflection) and stubby (L/h = 5: shear 2 %).
   const double L = 1.0, E = 1.0;
+  for (const std::string integrator : {"velocity_verlet", "gear5"})
   for (double h : {0.02, 0.2}) {
     const double A = h, I = h * h * h / 12, G = E / 2;
     // Tip deflection about 1e-3 L: geometric nonlinearity is of order (δ/L)² = 1e-6.
     const double P = 1e-3 * 3 * E * I / (L * L * L);
-    const auto r = cantilever(20, L, E, h, P);
+    const auto r = cantilever(20, L, E, h, P, integrator);
     const double bending = P * L * L * L / (3 * E * I), shear = P * L / (G * A);
     const double rot = P * L * L / (2 * E * I);
-    std::printf("h/L = %.2f: %ld steps, residual %.2g P; deflection %.6g (Timoshenko %.6g, shear part %.2f %%), "
+    std::printf("%s, h/L = %.2f: %ld steps, residual %.2g P; deflection %.6g (Timoshenko %.6g, shear part %.2f %%), "
                 "rotation %.6g (%.6g)\n",
-                h, r.steps, r.residual / P, -r.deflection, bending + shear, 100 * shear / (bending + shear),
+                integrator.c_str(), h, r.steps, r.residual / P, -r.deflection, bending + shear, 100 * shear / (bending + shear),
                 -r.rotation, rot);
     ASSERT_LE(r.residual, 1e-5 * P) << "not relaxed";
     // Issue 3 asks for 1 %; relaxation to 1e-5 P and (δ/L)² = 1e-6 allow 0.1 %.
-    EXPECT_NEAR(-r.deflection, bending + shear, 0.001 * (bending + shear)) << "h/L = " << h;
-    EXPECT_NEAR(-r.rotation, rot, 0.001 * rot) << "h/L = " << h;
+    EXPECT_NEAR(-r.deflection, bending + shear, 0.001 * (bending + shear)) << integrator << " h/L = " << h;
+    EXPECT_NEAR(-r.rotation, rot, 0.001 * rot) << integrator << " h/L = " << h;
     if (h == 0.2) {  // the shear term matters here: bending alone is off by more than the tolerance
       EXPECT_GT(std::fabs(-r.deflection - bending), 0.01 * bending);
     }
