@@ -6,6 +6,7 @@ add_library(fracdem_kernel SHARED
   src/json.cpp
   src/param_parse.cpp
   src/plugin_catalog.cpp
+  src/run_report.cpp
   src/scene.cpp
   src/schema.cpp
   src/simulation.cpp

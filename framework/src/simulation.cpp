@@ -1,7 +1,6 @@
 #include "simulation.hpp"
 
 #include <omp.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +15,7 @@
 #include "fracdem/atomic_file.hpp"
 #include "fracdem/gather.hpp"
 #include "json.hpp"
+#include "run_report.hpp"
 
 namespace fs = std::filesystem;
 
@@ -480,8 +480,7 @@ RunResult Simulation::run(const RunOptions& opts) {
   for (auto& l : loadings_) steady_from = std::max(steady_from, l->steady_from());
   const std::int64_t check_every = scene_.stop.integer("check_every");
   std::int64_t next_check = 0;
-  const bool tty = isatty(STDERR_FILENO);
-  auto last_progress = t0;
+  ProgressLine progress(opts.quiet, max_steps, max_time);
   const std::int64_t finite_every = 16;
   Stage observe_stage{"VII observe", "", {}};
   Stage updates_stage{"VI updates", "", {}};
@@ -524,27 +523,7 @@ RunResult Simulation::run(const RunOptions& opts) {
         break;
       }
 
-      if (!opts.quiet && (world_.step & 63) == 0) {
-        const auto now = Clock::now();
-        const double el = std::chrono::duration<double>(now - t0).count();
-        if (el > 1.0 && std::chrono::duration<double>(now - last_progress).count() > (tty ? 0.5 : 10.0)) {
-          last_progress = now;
-          const double rate = world_.step / el;
-          double left = -1;
-          if (max_steps > 0) left = (max_steps - world_.step) / rate;
-          if (max_time > 0 && world_.dt > 0) {
-            const double l2 = (max_time - world_.time) / world_.dt / rate;
-            left = left < 0 ? l2 : std::min(left, l2);
-          }
-          const Observables o = observe();
-          std::fprintf(stderr, "%sstep %lld  t %.4g  strain %.4g  broken %zu  %.0f steps/s  ETA %s%s",
-                       tty ? "\r" : "", static_cast<long long>(world_.step), world_.time, o.get("strain"),
-                       world_.broken_count(), rate,
-                       left < 0 ? "?" : (std::to_string(static_cast<long>(left) / 60) + "m" +
-                                         std::to_string(static_cast<long>(left) % 60) + "s").c_str(),
-                       tty ? "   " : "\n");
-        }
-      }
+      progress.update(world_, [this] { return observe().get("strain"); });
     }
     write_outputs(true);
     close_all();
@@ -561,23 +540,13 @@ RunResult Simulation::run(const RunOptions& opts) {
   }
   result.steps = world_.step;
   result.wall_seconds = seconds_since(t0);
-  if (!opts.quiet && result.wall_seconds > 1.0 && tty) std::fprintf(stderr, "\n");
+  progress.finish();
   if (write) {
     const char* st = result.status == RunStatus::Completed ? "completed"
                      : result.status == RunStatus::Interrupted ? "interrupted" : "failed";
     write_file_atomic(opts.out_dir + "/run.json", run_json(&result, result.wall_seconds, st));
   }
-  if (opts.profile) {
-    std::fprintf(stderr, "profile (%lld steps, %.3f s wall):\n", static_cast<long long>(world_.step),
-                 result.wall_seconds);
-    auto line = [&](const Stage& s) {
-      std::fprintf(stderr, "  %-28s %9.3f s  %5.1f %%  %s\n", s.name.c_str(), s.seconds,
-                   100.0 * s.seconds / std::max(result.wall_seconds, 1e-12), s.detail.c_str());
-    };
-    for (auto& s : stages_) line(s);
-    line(updates_stage);
-    line(observe_stage);
-  }
+  if (opts.profile) print_profile(stages_, {&updates_stage, &observe_stage}, world_.step, result.wall_seconds);
   return result;
 }
 

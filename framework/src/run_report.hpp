@@ -1,0 +1,37 @@
+#pragma once
+// What a run tells the user while and after it runs: the progress line on
+// stderr and the --profile table.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "fracdem/world.hpp"
+
+namespace fracdem {
+
+struct Stage;
+
+// "step 20288  t 5072  strain 0.1019  broken 4257  2025 steps/s  ETA 0m39s", after the
+// first second of wall time; every half second rewritten in place on a terminal,
+// every 10 s as a new line otherwise.
+class ProgressLine {
+ public:
+  ProgressLine(bool quiet, std::int64_t max_steps, double max_time);
+  // Cheap to call every step: looks at the clock only every 64 steps.
+  void update(const World& w, const std::function<double()>& strain);
+  void finish();  // ends an in-place line with a newline
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool quiet_, tty_, printed_ = false;
+  std::int64_t max_steps_;
+  double max_time_;
+  Clock::time_point start_, last_;
+};
+
+void print_profile(const std::vector<Stage>& stages, const std::vector<const Stage*>& extra, std::int64_t steps,
+                   double wall_seconds);
+
+}  // namespace fracdem
