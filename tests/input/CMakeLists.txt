@@ -8,6 +8,7 @@
 #      libfracdem_bond_noentry.so   no fracdem_plugin_entry symbol
 #      libfracdem_bond_badabi.so    descriptor with abi_version = kAbiVersion + 1
 #      libfracdem_bond_misnamed.so  declares bond/other_name
+#      libfracdem_integrator_translation_only.so  an integrator without rotations
 #   b/ libfracdem_bond_twin.so      valid (version 1.0.0-b): a duplicate of a/'s
 set(FIXTURE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
 set(input_fixtures "")
@@ -34,6 +35,7 @@ fracdem_input_fixture(input_fixture_b_twin b bond twin fixtures/twin.cpp LINK_KE
 fracdem_input_fixture(input_fixture_a_noentry a bond noentry fixtures/no_entry.cpp)
 fracdem_input_fixture(input_fixture_a_badabi a bond badabi fixtures/bad_abi.cpp)
 fracdem_input_fixture(input_fixture_a_misnamed a bond misnamed fixtures/misnamed.cpp)
+fracdem_input_fixture(input_fixture_a_translation a integrator translation_only fixtures/translation_only.cpp)
 
 fracdem_add_test(test_bad_scenes test_bad_scenes.cpp)
 

@@ -16,6 +16,7 @@
 
 #include "plugin_catalog.hpp"
 #include "scene.hpp"
+#include "simulation.hpp"
 
 namespace fs = std::filesystem;
 using namespace fracdem;
@@ -246,5 +247,30 @@ TEST(InputPluginLoader, SceneReportsLoaderFailuresAtTheType) {
     EXPECT_EQ(diag.format(), scene_name + ":5:11: error: bonds[0].type: duplicate bond plugin 'twin': found in " +
                                  lib(kDirA, "twin") + " and in " + lib(kDirB, "twin") +
                                  "; remove one or take its folder off the plugin path\n");
+  }
+}
+
+// A scene whose bond law needs rotations with an integrator that has none is
+// refused before any step, naming both plugins.
+TEST(InputPluginLoader, BeamWithATranslationOnlyIntegratorIsRefused) {
+  const std::string scene_name = std::string(FIXTURE_ROOT) + "/virtual_scene.yaml";  // never read
+  const std::string text =
+      "fracdem: 1\n"
+      "plugin_path: a\n"
+      "model: {type: square_lattice, nx: 3, ny: 1, spacing: 1.0, density: 1.0}\n"
+      "bonds: [{type: timoshenko_beam, E: 1.0, width: 0.1}]\n"
+      "integrator: {type: translation_only, dt: 0.1}\n"
+      "stop: {max_steps: 10}\n";
+  PluginCatalog c;
+  Diagnostics diag;
+  Scene scene = load_scene_text(text, scene_name, {}, c, diag);
+  ASSERT_TRUE(diag.empty()) << diag.format();
+  try {
+    Simulation sim(scene, c);
+    FAIL() << "the pair must be refused";
+  } catch (const BuildError& e) {
+    EXPECT_EQ(std::string(e.what()), scene_name +
+                                         ":5:13: error: integrator.type: integrator 'translation_only' has no "
+                                         "rotational degrees of freedom, but bonds[0] (timoshenko_beam) needs them");
   }
 }
