@@ -1,3 +1,4 @@
 # Generators, loading devices and analyses of the material models.
 fracdem_add_plugin(triangular_lattice generator SOURCES triangular_lattice/triangular_lattice.cpp)
 fracdem_add_plugin(square_lattice generator SOURCES square_lattice/square_lattice.cpp)
+fracdem_add_plugin(honeycomb_lattice generator SOURCES honeycomb_lattice/honeycomb_lattice.cpp)
