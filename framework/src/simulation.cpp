@@ -360,12 +360,17 @@ bool Simulation::broken_in_two() const {
 void Simulation::check_finite() const {
   const auto& P = world_.particles;
   for (std::size_t p = 0; p < P.n; ++p) {
+    const bool rot_bad = P.has_rotations && (!std::isfinite(P.theta[p]) || !std::isfinite(P.omega[p]) ||
+                                             !std::isfinite(P.torque[p]));
     if (!std::isfinite(P.x[p]) || !std::isfinite(P.y[p]) || !std::isfinite(P.vx[p]) || !std::isfinite(P.vy[p]) ||
-        !std::isfinite(P.fx[p]) || !std::isfinite(P.fy[p])) {
+        !std::isfinite(P.fx[p]) || !std::isfinite(P.fy[p]) || rot_bad) {
       std::ostringstream os;
       os << "the state became non-finite at step " << world_.step << " (t = " << world_.time << "): particle " << p
          << " has position (" << P.x[p] << ", " << P.y[p] << "), velocity (" << P.vx[p] << ", " << P.vy[p]
-         << "), force (" << P.fx[p] << ", " << P.fy[p] << "). Likely cause: the time step " << world_.dt
+         << "), force (" << P.fx[p] << ", " << P.fy[p] << ")";
+      if (P.has_rotations)
+        os << ", rotation " << P.theta[p] << ", angular velocity " << P.omega[p] << ", moment " << P.torque[p];
+      os << ". Likely cause: the time step " << world_.dt
          << " is too large for the stiffest bond (reduce integrator.dt)";
       throw InstabilityError(os.str());
     }
@@ -386,6 +391,7 @@ std::string Simulation::describe_pipeline() const {
   for (auto& s : stages_) os << "  " << s.name << ": " << s.detail << "\n";
   os << "  VI updates: stop conditions";
   if (scene_.stop.boolean("broken_in_two")) os << ", connectivity (broken_in_two)";
+  if (track_residual_) os << ", static equilibrium (residual_force " << scene_.stop.number("residual_force") << ")";
   os << "\n";
   if (!outputs_.empty()) {
     os << "  VII observe:";

@@ -45,7 +45,8 @@ double max_load(const fracdem::ParticleState& P) {
 }  // namespace
 
 TEST(TimoshenkoBeam, RigidMotionsGiveNoForceAndNoMoment) {
-  for (double deg : {0.0, 10.0, 45.0, 90.0}) {
+  // Up to 90° as issue 3 asks, and far beyond: a fragment may spin many turns (10 rad, −25 rad).
+  for (double deg : {0.0, 10.0, 45.0, 90.0, 180.0, 572.96, -1432.4}) {
     auto b = build(beams(5, 4, 3.0, 0.2));
     auto& P = b.world().particles;
     ASSERT_TRUE(P.has_rotations);

@@ -105,3 +105,14 @@ TEST(Pipeline, BuildErrorsNameTheBlockWithLineAndColumn) {
         << m;
   }
 }
+
+TEST(Pipeline, ARotationWithoutTInDofsIsAnError) {
+  try {
+    build(lattice(6, 4) + kRest + "loading: [{type: velocity, group: {x_below: 0.25}, v: [0, 0], omega: 1}]\n");
+    FAIL() << "omega without t in dofs would be ignored silently";
+  } catch (const fracdem::BuildError& e) {
+    EXPECT_NE(std::string(e.what()).find("loading[0].omega: prescribes a rotation, but dofs 'xy' has no t"),
+              std::string::npos)
+        << e.what();
+  }
+}

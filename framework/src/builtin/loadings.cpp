@@ -2,6 +2,7 @@
 // rotation, and a force (and moment) on a group.
 
 #include <limits>
+#include <stdexcept>
 
 #include "builtin.hpp"
 #include "prescribed_motion.hpp"
@@ -13,7 +14,11 @@ namespace {
 class VelocityLoading final : public PrescribedMotion {
  public:
   explicit VelocityLoading(const Params& p)
-      : PrescribedMotion(p), v_(p.vec2("v")), omega_(p.number("omega")) {}
+      : PrescribedMotion(p), v_(p.vec2("v")), omega_(p.number("omega")) {
+    if (omega_ != 0.0 && !ft())
+      throw std::runtime_error(p.where() + ".omega: prescribes a rotation, but dofs '" + p.string("dofs") +
+                               "' has no t: add t to dofs (e.g. xyt) or drop omega");
+  }
   static void describe(Schema& s) {
     describe_common(s);
     s.vec2("v").unit("m/s").required().doc("prescribed velocity [vx, vy]; [0, 0] clamps the group");
@@ -34,7 +39,11 @@ class VelocityLoading final : public PrescribedMotion {
 class DisplacementLoading final : public PrescribedMotion {
  public:
   explicit DisplacementLoading(const Params& p)
-      : PrescribedMotion(p), u_(p.vec2("u")), theta_(p.number("rotation")), ramp_(p.number("ramp_time")) {}
+      : PrescribedMotion(p), u_(p.vec2("u")), theta_(p.number("rotation")), ramp_(p.number("ramp_time")) {
+    if (theta_ != 0.0 && !ft())
+      throw std::runtime_error(p.where() + ".rotation: prescribes a rotation, but dofs '" + p.string("dofs") +
+                               "' has no t: add t to dofs (e.g. xyt) or drop rotation");
+  }
   static void describe(Schema& s) {
     describe_common(s);
     s.vec2("u").unit("m").required().doc("final displacement [ux, uy] of the group");

@@ -1,6 +1,6 @@
 // Corotational 2D Timoshenko beam (seed Eqs. 2–3, PHYSICS.md §1.2).
 // The chord from i to j is the element axis at every step; the end rotations
-// are measured relative to it: φ_i = (θ_i − θ_i0) − (ψ − ψ0), wrapped to (−π, π].
+// are measured relative to it: φ_i = (θ_i − θ_i0) − (ψ − ψ0), wrapped to [−π, π].
 // Flexibilities a = l0/(EA), b = l0/(GA), c = l0³/(EI); Φ = 12 b/c;
 // k_b = EI/(l0³(1+Φ)).
 //   axial, on i along n:  (l − l0)/a                (tension pulls i towards j)
@@ -22,10 +22,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Angle reduced to [−π, π]. θ − θ0 grows without bound on a spinning fragment,
+// so one subtraction of 2π is not enough; the common case stays branch-cheap.
 inline double wrap(double a) {
-  if (a > kPi) return a - 2 * kPi;
-  if (a <= -kPi) return a + 2 * kPi;
-  return a;
+  if (a >= -kPi && a <= kPi) return a;
+  return std::remainder(a, 2 * kPi);
 }
 
 class TimoshenkoBeam final : public fracdem::BondLaw {
