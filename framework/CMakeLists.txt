@@ -1,6 +1,7 @@
 # The kernel library (libfracdem.so) and the fracdem runner.
 add_library(fracdem_kernel SHARED
   src/atomic_file.cpp
+  src/broad_phase.cpp
   src/describe.cpp
   src/diagnostics.cpp
   src/json.cpp

@@ -154,6 +154,12 @@ int cmd_run(const Args& a, bool check_only) {
     return kExitOk;
   }
   if (a.dry_run) {
+    try {
+      sim->prepare();  // the first neighbour build, so the contact count is real
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: error: %s\n", a.scene.c_str(), e.what());
+      return kExitRunFailed;
+    }
     std::fputs(sim->describe_pipeline().c_str(), stdout);
     return kExitOk;
   }

@@ -26,6 +26,16 @@ void describe_stop(Schema& s) {
       "steps between connectivity checks for broken_in_two (only steps after a break are checked)");
 }
 
+void describe_neighbors(Schema& s) {
+  s.number("skin").unit("m").positive().doc(
+      "Verlet skin of the contact broad phase: pairs closer than r_i + r_j + skin are candidates; the list "
+      "is rebuilt when a particle has moved skin/2. Default: 0.2 times the largest radius");
+}
+
+void describe_gravity(Schema& s) {
+  s.vec2("g").unit("m/s^2").required().doc("gravitational acceleration [gx, gy]: body force m g on every free particle");
+}
+
 void describe_measure(Schema& s) {
   s.string("axis").fallback(std::string("x")).choices({"x", "y"}).doc(
       "load axis: strain is the relative displacement of the two outermost loading groups along it, "
@@ -35,8 +45,8 @@ void describe_measure(Schema& s) {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "model", "bonds", "fracture",
-                                           "contacts", "integrator", "loading", "damping", "output", "stop",
-                                           "measure"};
+                                           "contacts", "integrator", "loading", "damping", "gravity", "output",
+                                           "neighbors", "stop", "measure"};
 
 // "a bond", "an integrator": for messages.
 std::string article(const std::string& word) {
@@ -422,6 +432,20 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     if (!scene.stop.has("max_steps") && !scene.stop.has("max_time"))
       L.error(v, "stop", "expected max_steps or max_time (or both), found neither: a run needs an end");
   }
+  for (const char* key : {"neighbors", "gravity"}) {
+    YAML::Node v = get(key);
+    if (!v.IsDefined()) continue;
+    Schema schema;
+    (std::string(key) == "neighbors" ? describe_neighbors : describe_gravity)(schema);
+    if (!v.IsMap()) {
+      L.error(v, key, std::string("expected a map such as ") +
+                          (std::string(key) == "neighbors" ? "{skin: 0.05}" : "{g: [0, -9.81]}") + ", found " +
+                          describe_node(v));
+      continue;
+    }
+    auto p = L.params(v, schema, key, std::string("the ") + key + " block", {});
+    (std::string(key) == "neighbors" ? scene.neighbors : scene.gravity) = p;
+  }
   if (YAML::Node v = get("measure"); v.IsDefined()) {
     if (!v.IsMap()) L.error(v, "measure", "expected a map such as {axis: x}, found " + describe_node(v));
     else scene.measure = L.params(v, measure_schema, "measure", "the measure block", {});
@@ -449,6 +473,16 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   list("loading", scene.loading);
   if (scene.damping) r["damping"] = block_yaml(*scene.damping, scene.damping->plugin->schema);
   list("output", scene.output);
+  if (scene.gravity) {
+    Schema g;
+    describe_gravity(g);
+    r["gravity"] = params_yaml(*scene.gravity, g);
+  }
+  if (scene.neighbors) {
+    Schema nb;
+    describe_neighbors(nb);
+    r["neighbors"] = params_yaml(*scene.neighbors, nb);
+  }
   r["stop"] = params_yaml(scene.stop, stop_schema);
   r["measure"] = params_yaml(scene.measure, measure_schema);
   scene.resolved = r;

@@ -35,6 +35,8 @@ struct Scene {
   std::optional<Block> damping;
   Block integrator;
   Params stop, measure;
+  std::optional<Params> neighbors;  // broad-phase settings (scenes with a contact law)
+  std::optional<Params> gravity;    // body force m g
   YAML::Node resolved;  // the scene with every default filled in
 };
 
@@ -58,6 +60,8 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
 // Schemas of the kernel's own blocks (also used by `fracdem plugins --describe`).
 void describe_stop(Schema& s);
 void describe_measure(Schema& s);
+void describe_neighbors(Schema& s);
+void describe_gravity(Schema& s);
 
 std::string emit_yaml(const YAML::Node& n);
 

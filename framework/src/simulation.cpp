@@ -92,8 +92,10 @@ void Simulation::build_world() {
     bond_names_.push_back(b.type);
   }
   for (auto& b : scene_.fracture) fracture_.push_back(create<FractureLaw>(b));
-  if (!scene_.contacts.empty())
-    fail(scene_.contacts[0], "", "this kernel has no contact detection; remove the contacts block");
+  if (scene_.contacts.size() > 1)
+    fail(scene_.contacts[1], "", "one contact law per scene for now; " + scene_.contacts[0].path +
+                                     " is already there");
+  if (!scene_.contacts.empty()) contact_ = create<ContactLaw>(scene_.contacts[0]);
   integrator_ = create<Integrator>(scene_.integrator);
   for (auto& b : scene_.loading) loadings_.push_back(create<Loading>(b));
   if (scene_.damping) damping_ = create<ForceField>(*scene_.damping);
@@ -105,6 +107,7 @@ void Simulation::build_world() {
   for (auto& p : fracture_) need(*p);
   for (auto& p : loadings_) need(*p);
   if (damping_) need(*damping_);
+  if (contact_) need(*contact_);
   need(*integrator_);
   if (rotations && !integrator_->integrates_rotations()) {
     std::string who;
@@ -113,6 +116,7 @@ void Simulation::build_world() {
     };
     for (std::size_t k = 0; k < bond_laws_.size(); ++k) name(*bond_laws_[k], scene_.bonds[k]);
     for (std::size_t k = 0; k < loadings_.size(); ++k) name(*loadings_[k], scene_.loading[k]);
+    if (contact_) name(*contact_, scene_.contacts[0]);
     fail(scene_.integrator, ".type", "integrator '" + scene_.integrator.type +
                                          "' has no rotational degrees of freedom, but " + who + " needs them");
   }
@@ -167,6 +171,11 @@ void Simulation::build_world() {
     world_.bonds[l].law = bond_names_[l];
     world_.bonds[l].family = scene_.bonds[l].bond_family;
   }
+  // A scene without bond laws takes none of the generated bonds (loose particles).
+  if (bond_laws_.empty()) {
+    dropped_bonds_ = model.bonds.size();
+    model.bonds.clear();
+  }
   for (std::size_t k = 0; k < model.bonds.size(); ++k) {
     const auto& gb = model.bonds[k];
     const int l = law_of_family[gb.family];
@@ -187,6 +196,16 @@ void Simulation::build_world() {
   for (std::size_t k = 0; k < fracture_.size(); ++k) located(scene_.fracture[k], [&] { fracture_[k]->init(world_); });
   for (std::size_t k = 0; k < loadings_.size(); ++k) located(scene_.loading[k], [&] { loadings_[k]->init(world_); });
   if (damping_) located(*scene_.damping, [&] { damping_->init(world_); });
+  if (contact_) {
+    located(scene_.contacts[0], [&] { contact_->init(world_); });
+    double rmax = 0;
+    for (double r : P.radius) rmax = std::max(rmax, r);
+    const double skin = scene_.neighbors && scene_.neighbors->has("skin") ? scene_.neighbors->number("skin")
+                                                                          : 0.2 * rmax;
+    if (!(skin > 0)) fail(scene_.contacts[0], "", "particles have no radius: the broad phase needs radii > 0");
+    broad_phase_ = std::make_unique<BroadPhase>(skin);
+  }
+  if (scene_.gravity) gravity_ = true, g_ = scene_.gravity->vec2("g");
   world_.dt = integrator_->initial_dt();
   track_residual_ = scene_.stop.has("residual_force");
 
@@ -219,6 +238,8 @@ void Simulation::build_pipeline() {
                        }});
   std::string forces;
   for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
+  if (contact_) forces += (forces.empty() ? "" : ", ") + lib(scene_.contacts[0]);
+  if (gravity_) forces += (forces.empty() ? "" : ", ") + std::string("gravity (built-in)");
   for (std::size_t k = 0; k < loadings_.size(); ++k)
     if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading[k].type + " (loading)";
   if (scene_.damping) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping);
@@ -229,6 +250,9 @@ void Simulation::build_pipeline() {
     for (auto& b : scene_.fracture) d += (d.empty() ? "" : ", ") + lib(b);
     stages_.push_back({"V fracture criterion", d, [this] { check_fracture(); }});
   }
+  if (contact_)
+    stages_.push_back({"VI.2 neighbors", "broad phase: cell grid, Verlet skin " + std::to_string(broad_phase_->skin()),
+                       [this] { update_neighbors(); }});
 }
 
 void Simulation::compute_forces() {
@@ -239,6 +263,19 @@ void Simulation::compute_forces() {
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
     bond_laws_[l]->compute(P, world_.bonds[l]);
     gather_bond_forces(world_.bonds[l], P);
+  }
+  if (contact_) {
+    contact_->compute(P, world_.contacts);
+    gather_slot_forces(world_.contacts, P);
+  }
+  if (gravity_) {
+    double *fx = P.fx.data(), *fy = P.fy.data();
+    const double *m = P.mass.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
+    const double gx = g_.x, gy = g_.y;
+    parallel_for(static_cast<long>(P.n), [=](long p) {
+      if (imx[p] != 0.0) fx[p] += m[p] * gx;  // prescribed components carry no body force
+      if (imy[p] != 0.0) fy[p] += m[p] * gy;
+    });
   }
   for (auto& l : loadings_)
     if (l->adds_forces()) l->add_forces(world_, world_.time);
@@ -253,9 +290,14 @@ std::size_t Simulation::check_fracture() {
   return n;
 }
 
+void Simulation::update_neighbors(bool force) {
+  if (broad_phase_) broad_phase_->update(world_, world_.contacts, world_.particles.has_rotations, force);
+}
+
 void Simulation::prepare() {
   if (prepared_) return;
   for (auto& l : loadings_) l->apply(world_, world_.time);
+  update_neighbors(true);
   compute_forces();
   integrator_->init(world_);
   prepared_ = true;
@@ -303,6 +345,7 @@ double Simulation::kinetic_energy() const {
 double Simulation::potential_energy() const {
   double e = 0;
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) e += bond_laws_[l]->energy(world_.particles, world_.bonds[l]);
+  if (contact_) e += contact_->energy(world_.particles, world_.contacts);
   return e;
 }
 
@@ -387,6 +430,11 @@ std::string Simulation::describe_pipeline() const {
      << bonds << " bonds\n";
   for (std::size_t l = 0; l < world_.bonds.size(); ++l)
     os << "  bond table " << l << ": " << bond_names_[l] << ", " << world_.bonds[l].size() << " bonds\n";
+  if (dropped_bonds_ > 0)
+    os << "  " << dropped_bonds_ << " generated bonds not used: the scene has no bond law (loose particles)\n";
+  if (contact_)
+    os << "  contacts: " << scene_.contacts[0].type << ", " << world_.contacts.size()
+       << " candidate pairs at the first build\n";
   os << "pipeline (seed Table 1), one call per plugin per step:\n";
   for (auto& s : stages_) os << "  " << s.name << ": " << s.detail << "\n";
   os << "  VI updates: stop conditions";
@@ -403,6 +451,7 @@ std::string Simulation::describe_pipeline() const {
   }
   os << "not in the pipeline:";
   if (scene_.contacts.empty()) os << " contact detection (no contact law);";
+  if (!gravity_) os << " gravity;";
   if (fracture_.empty()) os << " fracture criterion (no fracture law);";
   if (loadings_.empty()) os << " boundary conditions (no loading);";
   os << "\n";

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fracdem/plugin.hpp"
+#include "broad_phase.hpp"
 #include "scene.hpp"
 
 namespace fracdem {
@@ -64,6 +65,9 @@ class Simulation {
   void step();  // one pass through the pipeline
   void compute_forces();
   std::size_t check_fracture();  // stage V alone; returns the number of new breaks
+  // Stage VI.2: refreshes the contact candidates if the skin or a break asks for it.
+  void update_neighbors(bool force = false);
+  const BroadPhase* broad_phase() const { return broad_phase_.get(); }
   Observables observe() const;
   double potential_energy() const;
   double kinetic_energy() const;
@@ -97,6 +101,10 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   std::vector<std::unique_ptr<Loading>> loadings_;
   std::unique_ptr<ForceField> damping_;
+  std::unique_ptr<ContactLaw> contact_;
+  std::unique_ptr<BroadPhase> broad_phase_;
+  bool gravity_ = false;
+  Vec2 g_{0, 0};
   std::vector<std::unique_ptr<Output>> outputs_;
   std::vector<Stage> stages_;
   int lo_load_ = -1, hi_load_ = -1;  // loading groups that measure strain and stress
@@ -104,6 +112,7 @@ class Simulation {
   double gauge_length_ = 0;
   bool prepared_ = false;
   bool track_residual_ = false;
+  std::size_t dropped_bonds_ = 0;
   double residual_ = 0;
   std::size_t breaks_seen_ = 0;
   mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()

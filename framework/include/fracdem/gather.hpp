@@ -3,12 +3,15 @@
 // particle adds its bonds' slots in increasing bond order, whatever the thread count.
 
 #include "fracdem/bond_table.hpp"
+#include "fracdem/contact_table.hpp"
 #include "fracdem/state.hpp"
 #include "fracdem/parallel.hpp"
 
 namespace fracdem {
 
-inline void gather_bond_forces(const BondTable& t, ParticleState& p) {
+// Works for any table with the slot layout of BondTable (ContactTable too).
+template <class Table>
+inline void gather_slot_forces(const Table& t, ParticleState& p) {
   const std::uint32_t* off = t.adj_offset.data();
   const std::uint32_t* adj = t.adj.data();
   const double* fxi = t.fxi.data();
@@ -35,5 +38,7 @@ inline void gather_bond_forces(const BondTable& t, ParticleState& p) {
     if (torques) tq[q] += st;
   });
 }
+
+inline void gather_bond_forces(const BondTable& t, ParticleState& p) { gather_slot_forces(t, p); }
 
 }  // namespace fracdem

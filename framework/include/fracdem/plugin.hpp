@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fracdem/bond_table.hpp"
+#include "fracdem/contact_table.hpp"
 #include "fracdem/schema.hpp"
 #include "fracdem/version.hpp"
 #include "fracdem/world.hpp"
@@ -36,6 +37,19 @@ class BondLaw : public Plugin {
   virtual void compute(const ParticleState& p, BondTable& table) = 0;
   // Elastic energy stored in the intact bonds (called on observation steps only).
   virtual double energy(const ParticleState& p, const BondTable& table) const = 0;
+};
+
+// Contact (seed Eqs. 4–6): a law between touching particles that no intact bond
+// joins. The kernel's broad phase fills the table's candidate pairs; the law
+// computes all of them in one call.
+class ContactLaw : public Plugin {
+ public:
+  virtual void init(World& world) { (void)world; }
+  // Writes overlap, normal_force and the force (and moment) slots of every
+  // candidate pair; a pair that does not touch gets zero slots.
+  virtual void compute(const ParticleState& p, ContactTable& table) = 0;
+  // Elastic energy stored in the touching pairs (observation steps only).
+  virtual double energy(const ParticleState& p, const ContactTable& table) const = 0;
 };
 
 // FractureLaw (seed Eq. 10): decides which bonds break after a step.

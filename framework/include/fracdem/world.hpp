@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fracdem/bond_table.hpp"
+#include "fracdem/contact_table.hpp"
 #include "fracdem/state.hpp"
 
 namespace fracdem {
@@ -28,6 +29,7 @@ struct BreakEvent {
 struct World {
   ParticleState particles;
   std::vector<BondTable> bonds;  // one table per bond law, in scene order
+  ContactTable contacts;         // candidate pairs of the contact law; empty without one
 
   double time = 0;
   double dt = 0;

@@ -105,11 +105,42 @@ class ForceLoading final : public Loading {
   std::string where_;
 };
 
+// Gives a group a velocity (and angular velocity) at t = 0 and leaves it free:
+// projectiles, impact tests, thermalised gases.
+class InitialVelocity final : public Loading {
+ public:
+  explicit InitialVelocity(const Params& p)
+      : group_(p.group("group")), v_(p.vec2("v")), omega_(p.number("omega")), where_(p.where()) {}
+  static void describe(Schema& s) {
+    s.group("group").required().doc("particles that start moving, chosen by reference position");
+    s.vec2("v").unit("m/s").required().doc("initial velocity [vx, vy]");
+    s.number("omega").unit("rad/s").fallback(0.0).doc("initial angular velocity; needs rotational degrees of freedom");
+  }
+  Needs needs() const override { return {omega_ != 0.0}; }
+  bool prescribes_motion() const override { return false; }
+  void init(World& w) override {
+    select(w, group_, where_);
+    auto& P = w.particles;
+    for (auto p : members_) {
+      P.vx[p] = v_.x;
+      P.vy[p] = v_.y;
+      if (omega_ != 0.0) P.omega[p] = omega_;
+    }
+  }
+
+ private:
+  GroupSelector group_;
+  Vec2 v_;
+  double omega_;
+  std::string where_;
+};
+
 }  // namespace
 }  // namespace fracdem
 
 using fracdem::DisplacementLoading;
 using fracdem::ForceLoading;
+using fracdem::InitialVelocity;
 using fracdem::VelocityLoading;
 FRACDEM_BUILTIN(fracdem::family::loading, "velocity", "1.1.0", VelocityLoading,
                 "prescribed constant velocity (and angular velocity) of a particle group")
@@ -117,3 +148,5 @@ FRACDEM_BUILTIN(fracdem::family::loading, "displacement", "1.1.0", DisplacementL
                 "prescribed displacement (and rotation) of a particle group, ramped linearly")
 FRACDEM_BUILTIN(fracdem::family::loading, "force", "1.0.0", ForceLoading,
                 "external force and moment on a particle group, optionally ramped")
+FRACDEM_BUILTIN(fracdem::family::loading, "initial_velocity", "1.0.0", InitialVelocity,
+                "initial velocity (and angular velocity) of a particle group, free afterwards")
