@@ -12,7 +12,8 @@ add_library(fracdem_kernel SHARED
   src/schema.cpp
   src/simulation.cpp
   src/builtin/loadings.cpp
-  src/builtin/viscous_damping.cpp)
+  src/builtin/viscous_damping.cpp
+  src/builtin/walls.cpp)
 add_library(fracdem::kernel ALIAS fracdem_kernel)
 set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem)
 target_include_directories(fracdem_kernel

@@ -45,7 +45,7 @@ void describe_measure(Schema& s) {
 namespace {
 
 const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "model", "bonds", "fracture",
-                                           "contacts", "integrator", "loading", "damping", "gravity", "output",
+                                           "contacts", "walls", "integrator", "loading", "damping", "gravity", "output",
                                            "neighbors", "stop", "measure"};
 
 // "a bond", "an integrator": for messages.
@@ -402,6 +402,7 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   scene.bonds = L.block_list(get("bonds"), family::bond, "bonds", {"family"});
   scene.fracture = L.block_list(get("fracture"), family::fracture, "fracture");
   scene.contacts = L.block_list(get("contacts"), family::contact, "contacts");
+  scene.walls = L.block_list(get("walls"), family::wall, "walls");
   scene.loading = L.block_list(get("loading"), family::loading, "loading");
   scene.output = L.block_list(get("output"), family::output, "output");
 
@@ -469,6 +470,7 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   list("bonds", scene.bonds);
   list("fracture", scene.fracture);
   list("contacts", scene.contacts);
+  if (!scene.walls.empty()) list("walls", scene.walls);
   r["integrator"] = block_yaml(scene.integrator, scene.integrator.plugin->schema);
   list("loading", scene.loading);
   if (scene.damping) r["damping"] = block_yaml(*scene.damping, scene.damping->plugin->schema);

@@ -31,7 +31,7 @@ struct Scene {
   std::uint64_t seed = 1;
   std::vector<std::string> plugin_path;  // resolved against the scene's folder
   Block model;
-  std::vector<Block> bonds, fracture, contacts, loading, output;
+  std::vector<Block> bonds, fracture, contacts, walls, loading, output;
   std::optional<Block> damping;
   Block integrator;
   Params stop, measure;

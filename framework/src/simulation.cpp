@@ -96,6 +96,7 @@ void Simulation::build_world() {
     fail(scene_.contacts[1], "", "one contact law per scene for now; " + scene_.contacts[0].path +
                                      " is already there");
   if (!scene_.contacts.empty()) contact_ = create<ContactLaw>(scene_.contacts[0]);
+  for (auto& b : scene_.walls) walls_.push_back(create<Wall>(b));
   integrator_ = create<Integrator>(scene_.integrator);
   for (auto& b : scene_.loading) loadings_.push_back(create<Loading>(b));
   if (scene_.damping) damping_ = create<ForceField>(*scene_.damping);
@@ -108,6 +109,7 @@ void Simulation::build_world() {
   for (auto& p : loadings_) need(*p);
   if (damping_) need(*damping_);
   if (contact_) need(*contact_);
+  for (auto& wl : walls_) need(*wl);
   need(*integrator_);
   if (rotations && !integrator_->integrates_rotations()) {
     std::string who;
@@ -206,6 +208,7 @@ void Simulation::build_world() {
     broad_phase_ = std::make_unique<BroadPhase>(skin);
   }
   if (scene_.gravity) gravity_ = true, g_ = scene_.gravity->vec2("g");
+  for (std::size_t k = 0; k < walls_.size(); ++k) located(scene_.walls[k], [&] { walls_[k]->init(world_); });
   world_.dt = integrator_->initial_dt();
   track_residual_ = scene_.stop.has("residual_force");
 
@@ -239,6 +242,7 @@ void Simulation::build_pipeline() {
   std::string forces;
   for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
   if (contact_) forces += (forces.empty() ? "" : ", ") + lib(scene_.contacts[0]);
+  for (auto& b : scene_.walls) forces += (forces.empty() ? "" : ", ") + b.type + " wall (built-in)";
   if (gravity_) forces += (forces.empty() ? "" : ", ") + std::string("gravity (built-in)");
   for (std::size_t k = 0; k < loadings_.size(); ++k)
     if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading[k].type + " (loading)";
@@ -268,6 +272,7 @@ void Simulation::compute_forces() {
     contact_->compute(P, world_.contacts);
     gather_slot_forces(world_.contacts, P);
   }
+  for (auto& wl : walls_) wl->add_forces(world_, world_.time);
   if (gravity_) {
     double *fx = P.fx.data(), *fy = P.fy.data();
     const double *m = P.mass.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
@@ -346,6 +351,7 @@ double Simulation::potential_energy() const {
   double e = 0;
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) e += bond_laws_[l]->energy(world_.particles, world_.bonds[l]);
   if (contact_) e += contact_->energy(world_.particles, world_.contacts);
+  for (auto& wl : walls_) e += wl->energy(world_, world_.time);
   return e;
 }
 
@@ -369,6 +375,10 @@ Observables Simulation::observe() const {
   o.names = {"time", "step", "dt", "strain", "stress", "load", "broken_bonds", "intact_bonds", "kinetic_energy",
              "potential_energy"};
   if (track_residual_) o.names.push_back("residual_force");
+  for (std::size_t k = 0; k < walls_.size(); ++k) {
+    o.names.push_back("wall" + std::to_string(k) + "_fx");
+    o.names.push_back("wall" + std::to_string(k) + "_fy");
+  }
   std::vector<double> common = {world_.time,
               static_cast<double>(world_.step),
               world_.dt,
@@ -380,6 +390,10 @@ Observables Simulation::observe() const {
               kinetic_energy(),
               potential_energy()};
   if (track_residual_) common.push_back(residual_);
+  for (auto& wl : walls_) {
+    common.push_back(wl->force().x);
+    common.push_back(wl->force().y);
+  }
   o.values = std::move(common);
   return o;
 }
@@ -485,7 +499,7 @@ std::string Simulation::run_json(const RunResult* r, double wall, const std::str
   if (track_residual_) os << ",\n  \"residual_force\": " << json_number(residual_);
   os << ",\n  \"plugins\": [";
   std::vector<const Block*> blocks = {&scene_.model, &scene_.integrator};
-  for (auto* list : {&scene_.bonds, &scene_.fracture, &scene_.loading, &scene_.output})
+  for (auto* list : {&scene_.bonds, &scene_.fracture, &scene_.contacts, &scene_.walls, &scene_.loading, &scene_.output})
     for (auto& b : *list) blocks.push_back(&b);
   if (scene_.damping) blocks.push_back(&*scene_.damping);
   for (std::size_t k = 0; k < blocks.size(); ++k) {

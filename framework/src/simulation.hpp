@@ -71,6 +71,7 @@ class Simulation {
   Observables observe() const;
   double potential_energy() const;
   double kinetic_energy() const;
+  Vec2 wall_force(std::size_t k) const { return walls_.at(k)->force(); }
   // Largest |force| or |moment| on a free component (damping excluded), from the
   // last force evaluation; tracked only when stop.residual_force is set.
   double residual_force() const { return residual_; }
@@ -102,6 +103,7 @@ class Simulation {
   std::vector<std::unique_ptr<Loading>> loadings_;
   std::unique_ptr<ForceField> damping_;
   std::unique_ptr<ContactLaw> contact_;
+  std::vector<std::unique_ptr<Wall>> walls_;
   std::unique_ptr<BroadPhase> broad_phase_;
   bool gravity_ = false;
   Vec2 g_{0, 0};

@@ -52,6 +52,20 @@ class ContactLaw : public Plugin {
   virtual double energy(const ParticleState& p, const ContactTable& table) const = 0;
 };
 
+// A rigid wall (half-plane, segment) that particles touch. It moves as it is told
+// (by its own prescribed velocity) and reports the force it carries: the sum of
+// what its contacts push on it, for load–displacement curves.
+class Wall : public Plugin {
+ public:
+  virtual void init(World& world) { (void)world; }
+  // Adds the contact forces (and moments) of the wall at time t to the particles.
+  virtual void add_forces(World& world, double t) = 0;
+  // Force the particles exert on the wall at the last evaluation.
+  virtual Vec2 force() const = 0;
+  // Elastic energy stored in the wall's contacts (observation steps only).
+  virtual double energy(const World& world, double t) const = 0;
+};
+
 // FractureLaw (seed Eq. 10): decides which bonds break after a step.
 class FractureLaw : public Plugin {
  public:
@@ -167,6 +181,7 @@ inline constexpr const char* generator = "generator";
 inline constexpr const char* loading = "loading";
 inline constexpr const char* damping = "damping";
 inline constexpr const char* output = "output";
+inline constexpr const char* wall = "wall";
 }  // namespace family
 
 // What a plugin library exports through its one C entry point. abi_version
