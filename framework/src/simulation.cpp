@@ -239,6 +239,11 @@ void Simulation::build_pipeline() {
                          for (auto& l : loadings_)
                            if (l->prescribes_motion()) l->apply(world_, world_.time);
                        }});
+  // Table 1's neighbour update (VI.2) runs here, on the positions the forces will
+  // see: checked after the corrector, a pair could approach by 2|v|Δt unseen.
+  if (contact_)
+    stages_.push_back({"II.5 neighbors", "broad phase: cell grid, Verlet skin " + std::to_string(broad_phase_->skin()),
+                       [this] { update_neighbors(); }});
   std::string forces;
   for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
   if (contact_) forces += (forces.empty() ? "" : ", ") + lib(scene_.contacts[0]);
@@ -254,9 +259,7 @@ void Simulation::build_pipeline() {
     for (auto& b : scene_.fracture) d += (d.empty() ? "" : ", ") + lib(b);
     stages_.push_back({"V fracture criterion", d, [this] { check_fracture(); }});
   }
-  if (contact_)
-    stages_.push_back({"VI.2 neighbors", "broad phase: cell grid, Verlet skin " + std::to_string(broad_phase_->skin()),
-                       [this] { update_neighbors(); }});
+
 }
 
 void Simulation::compute_forces() {
@@ -565,7 +568,8 @@ RunResult Simulation::run(const RunOptions& opts) {
     write_outputs(true);
     for (;;) {
       if (max_steps >= 0 && world_.step >= max_steps) { result.stop_reason = "max_steps reached"; break; }
-      if (max_time > 0 && world_.time >= max_time * (1 - 1e-12)) { result.stop_reason = "max_time reached"; break; }
+      // Half a step of slack: the clock is a sum of steps and carries their rounding.
+      if (max_time > 0 && world_.time >= max_time - 0.5 * world_.dt) { result.stop_reason = "max_time reached"; break; }
       if (opts.interrupt && opts.interrupt->load()) {
         result.status = RunStatus::Interrupted;
         result.stop_reason = "interrupted by a signal";
