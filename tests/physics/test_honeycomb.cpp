@@ -10,14 +10,11 @@
 #include "harness.hpp"
 
 using fracdem::test::build;
+using fracdem::test::slope;
+using fracdem::test::num;
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 // Honeycomb of beams with one law per family; stop and integrator are placeholders.
 std::string honeycomb(int nx, int ny, double l, double t, double angle = 30, double height_ratio = 1,
@@ -32,13 +29,6 @@ std::string honeycomb(int nx, int ny, double l, double t, double angle = 30, dou
          (extra.find("stop:") == std::string::npos ? "stop: {max_steps: 1}\n" : "");
 }
 
-// Least-squares slope of u against x.
-double slope(const std::vector<double>& x, const std::vector<double>& u) {
-  double sx = 0, su = 0, sxx = 0, sxu = 0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], su += u[k], sxx += x[k] * x[k], sxu += x[k] * u[k];
-  return (n * sxu - sx * su) / (n * sxx - sx * sx);
-}
 
 }  // namespace
 

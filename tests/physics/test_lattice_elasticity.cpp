@@ -9,17 +9,11 @@
 #include "harness.hpp"
 
 using fracdem::test::build;
+using fracdem::test::slope;
 using fracdem::test::lattice;
 
 namespace {
 
-// Least-squares slope of u against x over the particles in the window.
-double slope(const std::vector<double>& x, const std::vector<double>& u) {
-  double sx = 0, su = 0, sxx = 0, sxu = 0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], su += u[k], sxx += x[k] * x[k], sxu += x[k] * u[k];
-  return (n * sxu - sx * su) / (n * sxx - sx * sx);
-}
 
 }  // namespace
 

@@ -8,14 +8,10 @@
 #include "harness.hpp"
 
 using fracdem::test::build;
+using fracdem::test::num;
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 // A square lattice of beams; stop and integrator are placeholders for direct calls.
 std::string beams(int nx, int ny, double E, double h, const std::string& extra = "") {
@@ -226,7 +222,7 @@ TipResult cantilever(int n, double L, double E, double h, double P, const std::s
 }  // namespace
 
 TEST(TimoshenkoBeam, CantileverTipDeflectionAndRotation) {
-  // Slender (L/h = 50: shear 0.02 % of the deflection) and stubby (L/h = 5: shear 2 %).
+  // Slender (L/h = 50: shear 0.02 % of the deflection) and deep (L/h = 5: shear 2 %).
   const double L = 1.0, E = 1.0;
   for (const std::string integrator : {"velocity_verlet", "gear5"})
   for (double h : {0.02, 0.2}) {

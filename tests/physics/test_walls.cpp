@@ -7,14 +7,10 @@
 #include "harness.hpp"
 
 using fracdem::test::build;
+using fracdem::test::num;
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 constexpr double kE = 1.0e4, kNu = 0.3, kR = 0.5;
 const double kEstar = kE / (1 - kNu * kNu);        // rigid wall

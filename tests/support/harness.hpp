@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "scene.hpp"
 #include "simulation.hpp"
@@ -47,6 +49,21 @@ inline std::string run_command(const std::string& cmd, int& status) {
   const int rc = pclose(p);
   status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   return out;
+}
+
+// A number as scene text, every digit kept (std::to_string keeps six decimals).
+inline std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// Least-squares slope of u against x: the strain of a displacement field.
+inline double slope(const std::vector<double>& x, const std::vector<double>& u) {
+  double sx = 0, su = 0, sxx = 0, sxu = 0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], su += u[k], sxx += x[k] * x[k], sxu += x[k] * u[k];
+  return (n * sxu - sx * su) / (n * sxx - sx * sx);
 }
 
 inline std::string fracdem_binary() { return std::string(FRACDEM_BINARY_DIR) + "/bin/fracdem"; }
