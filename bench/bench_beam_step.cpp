@@ -9,8 +9,7 @@
 
 #include <string>
 
-#include "scene.hpp"
-#include "simulation.hpp"
+#include "bench_scene.hpp"
 
 namespace {
 
@@ -32,33 +31,15 @@ std::string scene_text(int side, const std::string& integrator, bool fracture) {
 }
 
 void run(benchmark::State& st, const std::string& integrator, bool fracture) {
-  const int side = static_cast<int>(st.range(0));
-  omp_set_num_threads(static_cast<int>(st.range(1)));
-  fracdem::PluginCatalog catalog;
-  fracdem::Diagnostics diag;
-  fracdem::Scene scene = fracdem::load_scene_text(scene_text(side, integrator, fracture), "bench", {}, catalog, diag);
-  if (!diag.empty()) {
-    st.SkipWithError(diag.format().c_str());
-    return;
-  }
-  fracdem::Simulation sim(scene, catalog);
-  sim.prepare();
-  for (int k = 0; k < 20; ++k) sim.step();  // warm caches and the thread pool
-  for (auto _ : st) sim.step();
-  const double n = static_cast<double>(sim.world().particles.n);
-  st.counters["particles"] = n;
-  st.counters["particle_steps_per_s"] = benchmark::Counter(n * st.iterations(), benchmark::Counter::kIsRate);
-}
-
-void Args(benchmark::internal::Benchmark* b) {
-  b->Args({200, 1})->Args({400, 1})->Args({200, 2})->Args({400, 2})->Unit(benchmark::kMicrosecond)->UseRealTime();
+  fracdem::bench::time_steps(st, scene_text(static_cast<int>(st.range(0)), integrator, fracture),
+                             static_cast<int>(st.range(1)));
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(run, verlet_beams, std::string("velocity_verlet"), false)->Apply(Args);
-BENCHMARK_CAPTURE(run, verlet_beams_fracture, std::string("velocity_verlet"), true)->Apply(Args);
-BENCHMARK_CAPTURE(run, gear5_beams, std::string("gear5"), false)->Apply(Args);
-BENCHMARK_CAPTURE(run, gear5_beams_fracture, std::string("gear5"), true)->Apply(Args);
+BENCHMARK_CAPTURE(run, verlet_beams, std::string("velocity_verlet"), false)->Apply(fracdem::bench::lattice_sizes_and_threads);
+BENCHMARK_CAPTURE(run, verlet_beams_fracture, std::string("velocity_verlet"), true)->Apply(fracdem::bench::lattice_sizes_and_threads);
+BENCHMARK_CAPTURE(run, gear5_beams, std::string("gear5"), false)->Apply(fracdem::bench::lattice_sizes_and_threads);
+BENCHMARK_CAPTURE(run, gear5_beams_fracture, std::string("gear5"), true)->Apply(fracdem::bench::lattice_sizes_and_threads);
 
 BENCHMARK_MAIN();
