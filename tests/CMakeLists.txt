@@ -8,6 +8,7 @@ function(fracdem_add_test NAME)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${NAME} ${ARG_SOURCES} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${NAME} PRIVATE fracdem_kernel_private GTest::gtest GTest::gtest_main ${ARG_LIBRARIES})
+  target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # harness.hpp
   target_compile_definitions(${NAME} PRIVATE
     FRACDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FRACDEM_BINARY_DIR="${PROJECT_BINARY_DIR}")
