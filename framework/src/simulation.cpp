@@ -136,6 +136,14 @@ void Simulation::build_world() {
     for (auto* c : {&Q.theta, &Q.theta0, &Q.omega, &Q.torque, &Q.inertia, &Q.inv_inertia}) std::vector<double>().swap(*c);
   }
   auto& P = world_.particles;
+  if (P.has_polygons) {
+    // Particles after the last polygon are disks: complete their offsets.
+    if (P.vertex_offset.size() != P.n + 1)
+      fail(scene_.model, "", "generator '" + scene_.model.type + "' left the polygon offsets unsized");
+    for (std::size_t q = 1; q <= P.n; ++q) P.vertex_offset[q] = std::max(P.vertex_offset[q], P.vertex_offset[q - 1]);
+    if (P.vertex_offset[P.n] != P.vertex_x.size() || P.vertex_y.size() != P.vertex_x.size())
+      fail(scene_.model, "", "generator '" + scene_.model.type + "' stored inconsistent polygon vertices");
+  }
   P.x0 = P.x;
   P.y0 = P.y;
   if (rotations) P.theta0 = P.theta;

@@ -28,6 +28,19 @@ struct ParticleState {
   bool has_rotations = false;
   std::vector<double> theta, theta0, omega, torque, inertia, inv_inertia;
 
+  // Convex polygon shapes (PHYSICS.md §2.2); empty unless has_polygons.
+  // Particle p's vertices are vertex_x/y[vertex_offset[p] .. vertex_offset[p+1]),
+  // counter-clockwise, in body coordinates: relative to the centroid (x, y), so a
+  // world vertex is (x, y) + R(θ) v. A particle with no vertices is a disk. For
+  // a polygon, radius is the circumradius about the centroid (the broad phase's
+  // bounding circle) and mass and inertia come from the geometry (fracdem/polygon.hpp).
+  bool has_polygons = false;
+  std::vector<std::uint32_t> vertex_offset;
+  std::vector<double> vertex_x, vertex_y;
+  std::size_t vertex_count(std::size_t p) const {
+    return has_polygons ? vertex_offset[p + 1] - vertex_offset[p] : 0;
+  }
+
   void resize(std::size_t count) {
     n = count;
     for (auto* c : {&x, &y, &x0, &y0, &vx, &vy, &fx, &fy, &mass, &inv_mass_x,
@@ -35,6 +48,7 @@ struct ParticleState {
       c->assign(count, 0.0);
     group.assign(count, 0);
     if (has_rotations) enable_rotations();
+    if (has_polygons) vertex_offset.assign(count + 1, 0);
   }
 
   void enable_rotations() {
