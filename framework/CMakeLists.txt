@@ -2,6 +2,7 @@
 add_library(fracdem_kernel SHARED
   src/atomic_file.cpp
   src/broad_phase.cpp
+  src/convex_overlap.cpp
   src/describe.cpp
   src/diagnostics.cpp
   src/json.cpp
@@ -19,7 +20,10 @@ set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem)
 target_include_directories(fracdem_kernel
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fracdem_kernel PUBLIC OpenMP::OpenMP_CXX PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+# CGAL (header-only; its exact predicates fall back to GMP) decides the sides in
+# the polygon overlap geometry; it stays private: no public header names it.
+find_package(CGAL REQUIRED)
+target_link_libraries(fracdem_kernel PUBLIC OpenMP::OpenMP_CXX PRIVATE yaml-cpp CGAL::CGAL ${CMAKE_DL_LIBS})
 
 # Private kernel headers, for the runner, the tests and the benchmarks only.
 add_library(fracdem_kernel_private INTERFACE)

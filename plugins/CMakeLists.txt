@@ -10,3 +10,4 @@ fracdem_add_plugin(vtk output SOURCES output/vtk/vtk_output.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 fracdem_add_plugin(timoshenko_beam bond SOURCES bond/timoshenko_beam/timoshenko_beam.cpp)
 fracdem_add_plugin(hertz_disk contact SOURCES contact/hertz_disk/hertz_disk.cpp)
+fracdem_add_plugin(polygon_overlap contact SOURCES contact/polygon_overlap/polygon_overlap.cpp)

@@ -1,0 +1,191 @@
+// Sutherland–Hodgman clipping with owner tags on the edges; see
+// fracdem/convex_overlap.hpp for the contract and the degenerate cases.
+
+#include "fracdem/convex_overlap.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fracdem {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_2;
+
+// A ring vertex and the owner (0: A, 1: B) of the edge that leaves it.
+struct Vertex {
+  Point p;
+  unsigned char owner;
+};
+
+// Clipping a convex k-gon by one line adds at most one vertex.
+constexpr std::size_t kRing = 2 * kMaxPolygonVertices + 2;
+
+class Ring {
+ public:
+  std::size_t size() const { return n_; }
+  const Vertex& operator[](std::size_t k) const { return v_[k]; }
+  void clear() { n_ = 0; }
+  // Appends p; a point equal to the last one merges with it and keeps the
+  // later owner, since the zero-length edge between them carries nothing.
+  void push(const Point& p, unsigned char owner) {
+    if (n_ > 0 && v_[n_ - 1].p == p) {
+      v_[n_ - 1].owner = owner;
+      return;
+    }
+    v_[n_++] = Vertex{p, owner};
+  }
+  // Closes the ring: a last vertex equal to the first merges into the first
+  // (whose owner is the later one in ring order).
+  void close() {
+    if (n_ > 1 && v_[n_ - 1].p == v_[0].p) --n_;
+  }
+
+ private:
+  Vertex v_[kRing];
+  std::size_t n_ = 0;
+};
+
+// Point where the segment c → d crosses the line a → b; c and d are strictly on
+// opposite sides (decided exactly), so the parameter is clamped into [0, 1]
+// against rounding of this inexact construction.
+Point cut(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const double ex = b.x() - a.x(), ey = b.y() - a.y();
+  const double sc = ex * (c.y() - a.y()) - ey * (c.x() - a.x());
+  const double sd = ex * (d.y() - a.y()) - ey * (d.x() - a.x());
+  const double den = sc - sd;
+  const double t = den != 0 ? std::clamp(sc / den, 0.0, 1.0) : 0.5;
+  return Point(c.x() + t * (d.x() - c.x()), c.y() + t * (d.y() - c.y()));
+}
+
+// Keeps the part of `in` on the left of a → b (or on the line); edges along the
+// line get `owner`.
+void clip(const Ring& in, const Point& a, const Point& b, unsigned char owner, Ring& out) {
+  out.clear();
+  const std::size_t m = in.size();
+  if (m == 0) return;
+  CGAL::Orientation side[kRing];
+  for (std::size_t k = 0; k < m; ++k) side[k] = CGAL::orientation(a, b, in[k].p);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t k1 = (k + 1) % m;
+    const bool cin = side[k] != CGAL::RIGHT_TURN, nin = side[k1] != CGAL::RIGHT_TURN;
+    if (cin && nin) {
+      out.push(in[k1].p, in[k1].owner);
+    } else if (cin) {  // leaving: the boundary goes on along the clip line
+      out.push(side[k] == CGAL::COLLINEAR ? in[k].p : cut(a, b, in[k].p, in[k1].p), owner);
+    } else if (nin) {  // entering: along the subject edge to its end
+      out.push(side[k1] == CGAL::COLLINEAR ? in[k1].p : cut(a, b, in[k].p, in[k1].p), in[k].owner);
+      out.push(in[k1].p, in[k1].owner);
+    }
+  }
+  out.close();
+}
+
+// Area, centroid and contact line of the clipped ring; false if it has no area.
+bool finish(const Ring& r, double xa, double ya, double xb, double yb, bool fixed_normal, ConvexOverlap& o) {
+  const std::size_t m = r.size();
+  if (m < 3) return false;
+  // Shoelace sums about the first vertex, so nothing cancels for a small region far from the origin.
+  const double ox = r[0].p.x(), oy = r[0].p.y();
+  double a2 = 0, sx = 0, sy = 0;
+  for (std::size_t k = 1; k + 1 < m; ++k) {
+    const double x0 = r[k].p.x() - ox, y0 = r[k].p.y() - oy;
+    const double x1 = r[k + 1].p.x() - ox, y1 = r[k + 1].p.y() - oy;
+    const double c = x0 * y1 - x1 * y0;
+    a2 += c;
+    sx += c * (x0 + x1);
+    sy += c * (y0 + y1);
+  }
+  if (!(a2 > 0)) return false;  // touching only (collinear ring), or rounding noise of zero area
+  o.area = 0.5 * a2;
+  o.cx = ox + sx / (3.0 * a2);
+  o.cy = oy + sy / (3.0 * a2);
+
+  // Crossing points: where the owner of the boundary changes.
+  std::size_t cross[kRing];
+  int nc = 0;
+  for (std::size_t k = 0; k < m; ++k)
+    if (r[(k + m - 1) % m].owner != r[k].owner) cross[nc++] = k;
+  o.crossings = nc;
+  o.line_length = 0;
+  if (nc >= 2) {
+    std::size_t best_a = cross[0], best_b = cross[1];
+    double best = -1;
+    for (int u = 0; u < nc; ++u)
+      for (int w = u + 1; w < nc; ++w) {
+        const double dx = r[cross[w]].p.x() - r[cross[u]].p.x(), dy = r[cross[w]].p.y() - r[cross[u]].p.y();
+        const double d2 = dx * dx + dy * dy;
+        if (d2 > best) best = d2, best_a = cross[u], best_b = cross[w];
+      }
+    o.p1x = r[best_a].p.x(), o.p1y = r[best_a].p.y();
+    o.p2x = r[best_b].p.x(), o.p2y = r[best_b].p.y();
+    o.line_length = std::sqrt(best);
+  }
+  if (fixed_normal) return true;
+
+  double nx, ny;
+  if (o.line_length > 0) {
+    nx = -(o.p2y - o.p1y) / o.line_length;
+    ny = (o.p2x - o.p1x) / o.line_length;
+    double s = nx * (xb - xa) + ny * (yb - ya);
+    if (s == 0) s = nx * (o.cx - xa) + ny * (o.cy - ya);
+    if (s < 0) nx = -nx, ny = -ny;
+  } else {
+    const double dx = xb - xa, dy = yb - ya, d = std::hypot(dx, dy);
+    if (d > 0) nx = dx / d, ny = dy / d;
+    else nx = 1, ny = 0;
+  }
+  o.nx = nx, o.ny = ny;
+  return true;
+}
+
+void load(Ring& r, const double* x, const double* y, std::size_t n, unsigned char owner) {
+  r.clear();
+  for (std::size_t k = 0; k < n; ++k) r.push(Point(x[k], y[k]), owner);
+  r.close();
+}
+
+void reset(ConvexOverlap& o) { o = ConvexOverlap{}; }
+
+}  // namespace
+
+bool convex_overlap(const double* ax, const double* ay, std::size_t na, const double* bx, const double* by,
+                    std::size_t nb, double xa, double ya, double xb, double yb, ConvexOverlap& out) {
+  reset(out);
+  if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return false;
+  Ring r0, r1;
+  load(r0, ax, ay, na, 0);
+  Ring* in = &r0;
+  Ring* res = &r1;
+  for (std::size_t e = 0; e < nb && in->size() > 0; ++e) {
+    const std::size_t e1 = (e + 1) % nb;
+    clip(*in, Point(bx[e], by[e]), Point(bx[e1], by[e1]), 1, *res);
+    std::swap(in, res);
+  }
+  if (!finish(*in, xa, ya, xb, yb, false, out)) {
+    reset(out);
+    return false;
+  }
+  return true;
+}
+
+bool halfplane_overlap(const double* bx, const double* by, std::size_t nb, double qx, double qy, double mx,
+                       double my, ConvexOverlap& out) {
+  reset(out);
+  if (nb < 3 || nb > kMaxPolygonVertices) return false;
+  Ring r0, r1;
+  load(r0, bx, by, nb, 1);
+  // The kept side {(p − q)·m < 0} is the left of q → q + e with e = (−m_y, m_x),
+  // whose left normal (−e_y, e_x) is −m.
+  clip(r0, Point(qx, qy), Point(qx - my, qy + mx), 0, r1);
+  if (!finish(r1, 0, 0, 0, 0, true, out)) {
+    reset(out);
+    return false;
+  }
+  out.nx = mx, out.ny = my;
+  return true;
+}
+
+}  // namespace fracdem
