@@ -126,6 +126,14 @@ void Simulation::build_world() {
   GeneratedModel model;
   located(scene_.model, [&] { generator_->generate(world_.seed, model); });
   world_.particles = std::move(model.particles);
+  if (world_.particles.has_polygons && !walls_.empty() && !rotations) {
+    // A wall pushes a polygon at the overlap centroid, off its centre: moments.
+    if (!integrator_->integrates_rotations())
+      fail(scene_.integrator, ".type", "integrator '" + scene_.integrator.type +
+                                           "' has no rotational degrees of freedom, but the walls of this scene "
+                                           "push polygon particles off their centres");
+    rotations = true;
+  }
   if (rotations && !world_.particles.has_rotations)
     fail(scene_.model, "", "a plugin of this scene needs rotational degrees of freedom, but generator '" +
                                scene_.model.type + "' gives its particles no moment of inertia");

@@ -1,10 +1,14 @@
 // Rigid walls (issue 4): a disk resting on a half-plane under gravity has the
 // Hertz static overlap and the wall carries its weight; an undamped bounce
 // returns the speed; a segment is touched at its ends along the end normal.
+// Polygons: the overlap-area force E A / (2 r_eq) of a half-plane and of a thick
+// segment, the moment of an off-centre push, and the refusal of a thin segment.
 
 #include <cmath>
 
+#include "fracdem/polygon.hpp"
 #include "harness.hpp"
+#include "plugin_catalog.hpp"
 
 using fracdem::test::build;
 using fracdem::test::num;
@@ -79,4 +83,92 @@ TEST(Walls, ASegmentIsTouchedAtItsEndAlongTheEndNormal) {
   const double nx = -0.38 / std::hypot(0.38, 0.3), ny = 0.3 / std::hypot(0.38, 0.3);
   EXPECT_NEAR(P.fx[0], f * nx, 1e-12 * f);
   EXPECT_NEAR(P.fy[0], f * ny, 1e-12 * f);
+}
+
+// ---- Polygons against walls (overlap-area contact, L_c = 2 r_eq) -------------------
+
+namespace {
+
+struct PolygonOnWall {
+  fracdem::PluginCatalog catalog;
+  std::unique_ptr<fracdem::Wall> wall;
+  fracdem::World world;
+
+  PolygonOnWall(const std::string& type, const std::vector<std::pair<std::string, fracdem::ParamValue>>& params,
+                const std::vector<fracdem::Vec2>& polygon) {
+    fracdem::Params p("walls[0] (" + type + ")");
+    for (const char* k : {"gamma_n", "mu", "gamma_t", "thickness"}) p.set(k, 0.0);
+    p.set("velocity", fracdem::Vec2{0, 0});
+    p.set("E", kE);
+    p.set("nu", kNu);
+    for (auto& [k, v] : params) p.set(k, v);
+    wall.reset(dynamic_cast<fracdem::Wall*>(catalog.get("wall", type).descriptor->create(p)));
+    auto& P = world.particles;
+    P.has_polygons = P.has_rotations = true;
+    P.resize(1);
+    fracdem::set_polygon(P, 0, polygon, 1.0);
+    wall->init(world);
+  }
+  fracdem::ParticleState& P() { return world.particles; }
+  void eval() {
+    auto& P = world.particles;
+    P.fx[0] = P.fy[0] = P.torque[0] = 0;
+    wall->add_forces(world, 0.0);
+  }
+};
+
+const std::vector<fracdem::Vec2> kUnitSquare = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+
+}  // namespace
+
+TEST(Walls, PolygonPressedIntoAHalfPlaneFeelsEAOverTwoReq) {
+  // Unit square whose bottom is 0.01 below the wall line y = 0.
+  PolygonOnWall s("half_plane", {{"point", fracdem::Vec2{0, -0.49}}, {"normal", fracdem::Vec2{0, 1}}}, kUnitSquare);
+  s.eval();
+  const double lc = 2 * std::sqrt(1 / M_PI);
+  const double f = kE * 0.01 / lc;
+  EXPECT_NEAR(s.P().fy[0], f, 1e-9 * f);
+  EXPECT_NEAR(s.P().fx[0], 0.0, 1e-12 * f);
+  EXPECT_NEAR(s.P().torque[0], 0.0, 1e-12 * f);  // pushed under its centroid
+  EXPECT_NEAR(s.wall->force().y, -f, 1e-9 * f);
+  // Tilted by 0.2 rad, only the lower corner dips in: a moment (c − x) × F about the centroid.
+  s.P().theta[0] = 0.2;
+  s.P().y[0] = std::sqrt(0.5) * std::sin(M_PI / 4 + 0.2) - 0.49 - 0.02;  // lowest corner 0.02 deep
+  s.eval();
+  EXPECT_GT(s.P().fy[0], 0.0);
+  EXPECT_NEAR(s.P().fx[0], 0.0, 1e-12);
+  EXPECT_LT(s.P().torque[0], 0.0);  // the lowest corner is at x < 0: pushed up there, it turns clockwise
+  // Far above the wall: nothing, and energy zero.
+  s.P().y[0] = 5;
+  s.eval();
+  EXPECT_EQ(s.P().fy[0], 0.0);
+  EXPECT_EQ(s.wall->energy(s.world, 0), 0.0);
+}
+
+TEST(Walls, ThickSegmentPushesAPolygonAlongTheContactLineNormal) {
+  // Segment on the x axis, 0.2 thick (top surface y = 0.1); square bottom at 0.09.
+  PolygonOnWall s("segment",
+                  {{"a", fracdem::Vec2{-2, 0}}, {"b", fracdem::Vec2{2, 0}}, {"thickness", 0.2}}, kUnitSquare);
+  s.P().y[0] = 0.59;
+  s.eval();
+  const double f = kE * 0.01 / (2 * std::sqrt(1 / M_PI));
+  EXPECT_NEAR(s.P().fy[0], f, 1e-9 * f);
+  EXPECT_NEAR(s.P().fx[0], 0.0, 1e-9 * f);
+  // Over the end x = 2 by three quarters: overlap [1.75, 2] × [0.09, 0.1], a
+  // quarter of the area; the contact line runs from (1.75, 0.1) to (2, 0.09), so
+  // the push tilts outwards, normal ∝ (0.01, 0.25).
+  s.P().x[0] = 2.25;
+  s.eval();
+  const double len = std::hypot(0.01, 0.25);
+  EXPECT_NEAR(s.P().fx[0], 0.25 * f * 0.01 / len, 1e-9 * f);
+  EXPECT_NEAR(s.P().fy[0], 0.25 * f * 0.25 / len, 1e-9 * f);
+}
+
+TEST(Walls, SegmentWithoutThicknessRefusesPolygons) {
+  try {
+    PolygonOnWall s("segment", {{"a", fracdem::Vec2{-2, 0}}, {"b", fracdem::Vec2{2, 0}}}, kUnitSquare);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("thickness"), std::string::npos) << e.what();
+  }
 }

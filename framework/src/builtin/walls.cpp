@@ -1,16 +1,27 @@
 // Built-in rigid walls: a half-plane and a segment, moving at a prescribed
-// constant velocity, with Hertz contact against disks (PHYSICS.md §2.1 with the
-// wall rigid: R* = r, 1/E* = (1 − ν²)/E of the particles), normal damping and
-// Coulomb friction as in hertz_disk. Each particle gets its own contribution
-// (parallel), the wall's total is summed serially in particle order, so it is
-// the same for any thread count.
+// constant velocity.
+// Disks: Hertz contact (PHYSICS.md §2.1 with the wall rigid: R* = r,
+// 1/E* = (1 − ν²)/E of the particles).
+// Polygons: the overlap-area contact of PHYSICS.md §2.2 with the wall as the
+// second body: F_n = E A / L_c with L_c = 2 r_eq, the limit of
+// 1/L_c = (1/r_i + 1/r_j)/2 for r_j → ∞ (r_eq = √(area/π)); m_eff = m. The
+// overlap is the polygon behind a half-plane's line, or the polygon ∩ the
+// segment's rectangle of width `thickness` (a zero-area segment would carry no
+// force, so segments need thickness > 0 against polygons); the force acts at the
+// overlap centroid, along the wall normal (half-plane) or the contact-line normal
+// (segment, PHYSICS.md §2.2), so polygons get moments.
+// Both: normal damping −γ_n m v_n and Coulomb friction as in the contact laws.
+// Each particle gets its own contribution (parallel), the wall's total is summed
+// serially in particle order, so it is the same for any thread count.
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "builtin.hpp"
+#include "fracdem/convex_overlap.hpp"
 #include "fracdem/parallel.hpp"
+#include "fracdem/polygon.hpp"
 
 namespace fracdem {
 namespace {
@@ -32,8 +43,23 @@ class RigidWall : public Wall {
   }
   Needs needs() const override { return {mu_ > 0 && gt_ > 0}; }
   void init(World& w) override {
-    fx_.assign(w.particles.n, 0.0);
-    fy_.assign(w.particles.n, 0.0);
+    const auto& P = w.particles;
+    fx_.assign(P.n, 0.0);
+    fy_.assign(P.n, 0.0);
+    if (!P.has_polygons) return;
+    req_.assign(P.n, 0.0);
+    std::vector<Vec2> v;
+    for (std::size_t p = 0; p < P.n; ++p) {
+      const std::size_t nv = P.vertex_count(p);
+      if (nv == 0) continue;
+      if (nv > kMaxPolygonVertices)
+        throw std::runtime_error("particle " + std::to_string(p) + " has " + std::to_string(nv) +
+                                 " vertices; walls handle at most " + std::to_string(kMaxPolygonVertices));
+      v.clear();
+      for (std::size_t k = P.vertex_offset[p]; k < P.vertex_offset[p + 1]; ++k) v.push_back({P.vertex_x[k], P.vertex_y[k]});
+      req_[p] = std::sqrt(polygon_geometry(v.data(), v.size()).area / kPi);
+    }
+    check_polygons();
   }
   Vec2 force() const override { return total_; }
 
@@ -42,33 +68,15 @@ class RigidWall : public Wall {
     const long n = static_cast<long>(P.n);
     double *fx = P.fx.data(), *fy = P.fy.data(), *cfx = fx_.data(), *cfy = fy_.data();
     double* tq = P.has_rotations ? P.torque.data() : nullptr;
-    const double *x = P.x.data(), *y = P.y.data(), *vx = P.vx.data(), *vy = P.vy.data(), *r = P.radius.data(),
-                 *m = P.mass.data();
-    const double* om = P.has_rotations ? P.omega.data() : nullptr;
-    const double k4 = 4.0 / 3.0 * estar_, gn = gn_, mu = mu_, gt = gt_;
-    const bool friction = mu > 0 && gt > 0 && tq;
-    const Vec2 wv = v_;
     const RigidWall* self = this;
+    const ParticleState* ps = &P;
     parallel_for(n, [=](long p) {
-      double nx, ny, dist;  // unit normal from the wall to the centre, and the distance
-      cfx[p] = cfy[p] = 0.0;
-      if (!self->closest(x[p], y[p], t, nx, ny, dist)) return;
-      const double d = r[p] - dist;
-      if (d <= 0) return;
-      const double arm = r[p] - 0.5 * d;  // centre to contact point, along −n
-      // Velocity of the particle's contact point relative to the wall.
-      double vrx = vx[p] - wv.x, vry = vy[p] - wv.y;
-      if (om) vrx += -om[p] * (-arm * ny), vry += om[p] * (-arm * nx);
-      const double vn = vrx * nx + vry * ny;  // > 0 moving away from the wall
-      double f = std::max(k4 * std::sqrt(r[p]) * d * std::sqrt(d) - gn * m[p] * vn, 0.0);
-      double ft = 0.0;  // along t = (−n_y, n_x)
-      if (friction) ft = std::clamp(-m[p] * gt * (-vrx * ny + vry * nx), -mu * f, mu * f);
-      const double px = f * nx - ft * ny, py = f * ny + ft * nx;
-      cfx[p] = px;
-      cfy[p] = py;
-      fx[p] += px;
-      fy[p] += py;
-      if (friction) tq[p] += -arm * ft;  // (−arm n) × (ft t)
+      Push f = ps->vertex_count(p) ? self->polygon_push(*ps, p, t) : self->disk_push(*ps, p, t);
+      cfx[p] = f.fx;
+      cfy[p] = f.fy;
+      fx[p] += f.fx;
+      fy[p] += f.fy;
+      if (tq) tq[p] += f.moment;
     });
     Vec2 sum{0, 0};
     for (long p = 0; p < n; ++p) sum.x -= cfx[p], sum.y -= cfy[p];  // the wall gets the opposite
@@ -79,6 +87,13 @@ class RigidWall : public Wall {
     const auto& P = w.particles;
     double e = 0;
     for (std::size_t p = 0; p < P.n; ++p) {
+      if (P.vertex_count(p)) {
+        ConvexOverlap o;
+        if (!polygon_region(P, p, t, o)) continue;
+        const double w_line = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
+        e += E_ * o.area * o.area / (2.0 * 2.0 * req_[p] * w_line);  // as polygon_overlap, L_c = 2 r_eq
+        continue;
+      }
       double nx, ny, dist;
       if (!closest(P.x[p], P.y[p], t, nx, ny, dist)) continue;
       const double d = P.radius[p] - dist;
@@ -91,11 +106,69 @@ class RigidWall : public Wall {
   // Normal (wall → centre) and distance of the point from the wall at time t;
   // false when the wall cannot touch it.
   virtual bool closest(double x, double y, double t, double& nx, double& ny, double& dist) const = 0;
+  // Overlap of a polygon (world vertices, particle centroid (x, y)) with the wall at time t.
+  virtual bool overlap(const double* wx, const double* wy, std::size_t nv, double x, double y, double t,
+                       ConvexOverlap& o) const = 0;
+  // Refuses polygon contact the wall cannot model (init, with polygons present).
+  virtual void check_polygons() const {}
   Vec2 v_;
 
  private:
+  static constexpr double kPi = 3.14159265358979323846;
+  struct Push {
+    double fx = 0, fy = 0, moment = 0;
+  };
+
+  // Force (on the particle) of the normal magnitude f0 along n at the contact
+  // point with lever arm (ax, ay) from the centre, plus damping and friction
+  // from the contact point's velocity relative to the wall.
+  Push push(const ParticleState& P, long p, double f0, double nx, double ny, double ax, double ay) const {
+    double vrx = P.vx[p] - v_.x, vry = P.vy[p] - v_.y;
+    const bool rot = P.has_rotations;
+    if (rot) vrx += -P.omega[p] * ay, vry += P.omega[p] * ax;
+    const double vn = vrx * nx + vry * ny;  // > 0 moving away from the wall
+    const double m = P.mass[p];
+    const double f = std::max(f0 - gn_ * m * vn, 0.0);
+    double ft = 0.0;  // along t = (−n_y, n_x)
+    if (rot && mu_ > 0 && gt_ > 0) ft = std::clamp(-m * gt_ * (-vrx * ny + vry * nx), -mu_ * f, mu_ * f);
+    Push r;
+    r.fx = f * nx - ft * ny, r.fy = f * ny + ft * nx;
+    r.moment = ax * r.fy - ay * r.fx;
+    return r;
+  }
+
+  Push disk_push(const ParticleState& P, long p, double t) const {
+    double nx, ny, dist;  // unit normal from the wall to the centre, and the distance
+    if (!closest(P.x[p], P.y[p], t, nx, ny, dist)) return {};
+    const double r = P.radius[p], d = r - dist;
+    if (d <= 0) return {};
+    const double arm = r - 0.5 * d;  // centre to contact point, along −n
+    return push(P, p, 4.0 / 3.0 * estar_ * std::sqrt(r) * d * std::sqrt(d), nx, ny, -arm * nx, -arm * ny);
+  }
+
+  bool polygon_region(const ParticleState& P, long p, double t, ConvexOverlap& o) const {
+    double nx, ny, dist;  // bounding circle first: most particles are far from the wall
+    if (closest(P.x[p], P.y[p], t, nx, ny, dist) && dist >= P.radius[p]) return false;
+    const std::uint32_t k0 = P.vertex_offset[p], nv = P.vertex_offset[p + 1] - k0;
+    double wx[kMaxPolygonVertices], wy[kMaxPolygonVertices];
+    const double th = P.has_rotations ? P.theta[p] : 0.0, c = std::cos(th), s = std::sin(th);
+    for (std::uint32_t k = 0; k < nv; ++k) {
+      const double bx = P.vertex_x[k0 + k], by = P.vertex_y[k0 + k];
+      wx[k] = P.x[p] + c * bx - s * by;
+      wy[k] = P.y[p] + s * bx + c * by;
+    }
+    return overlap(wx, wy, nv, P.x[p], P.y[p], t, o);
+  }
+
+  Push polygon_push(const ParticleState& P, long p, double t) const {
+    ConvexOverlap o;
+    if (!polygon_region(P, p, t, o)) return {};
+    return push(P, p, E_ * o.area / (2.0 * req_[p]), o.nx, o.ny, o.cx - P.x[p], o.cy - P.y[p]);
+  }
+
+ private:
   double E_, nu_, gn_, mu_, gt_, estar_;
-  std::vector<double> fx_, fy_;
+  std::vector<double> fx_, fy_, req_;
   Vec2 total_{0, 0};
 };
 
@@ -122,22 +195,33 @@ class HalfPlane final : public RigidWall {
     dist = (x - p0_.x - v_.x * t) * n_.x + (y - p0_.y - v_.y * t) * n_.y;
     return true;
   }
+  bool overlap(const double* wx, const double* wy, std::size_t nv, double, double, double t,
+               ConvexOverlap& o) const override {
+    return halfplane_overlap(wx, wy, nv, p0_.x + v_.x * t, p0_.y + v_.y * t, n_.x, n_.y, o);
+  }
 
  private:
   Vec2 p0_, n_;
 };
 
-// A segment from a to b, touched from both sides and at its ends.
+// A segment from a to b, touched from both sides and at its ends. With a
+// thickness h it is the capsule of radius h/2 around the segment for disks, and
+// the rectangle of width h centred on it for polygons.
 class Segment final : public RigidWall {
  public:
-  explicit Segment(const Params& p) : RigidWall(p), a_(p.vec2("a")), b_(p.vec2("b")) {
+  explicit Segment(const Params& p)
+      : RigidWall(p), a_(p.vec2("a")), b_(p.vec2("b")), half_(0.5 * p.number("thickness")), where_(p.where()) {
     const double dx = b_.x - a_.x, dy = b_.y - a_.y;
     len2_ = dx * dx + dy * dy;
     if (!(len2_ > 0)) throw std::runtime_error(p.where() + ": a and b must differ");
+    const double len = std::sqrt(len2_);
+    lx_ = -dy / len * half_, ly_ = dx / len * half_;
   }
   static void describe(Schema& s) {
     s.vec2("a").unit("m").required().doc("first end at t = 0");
     s.vec2("b").unit("m").required().doc("second end at t = 0");
+    s.number("thickness").unit("m").non_negative().fallback(0.0).doc(
+        "width h: a capsule of radius h/2 for disks, a rectangle for polygons (needs h > 0)");
     describe_material(s);
   }
 
@@ -150,12 +234,27 @@ class Segment final : public RigidWall {
     dist = std::sqrt(dx * dx + dy * dy);
     if (dist == 0) return false;  // a centre exactly on the segment has no normal: skip it
     nx = dx / dist, ny = dy / dist;
+    dist -= half_;
     return true;
+  }
+  bool overlap(const double* wx, const double* wy, std::size_t nv, double x, double y, double t,
+               ConvexOverlap& o) const override {
+    const double ax = a_.x + v_.x * t, ay = a_.y + v_.y * t, bx = b_.x + v_.x * t, by = b_.y + v_.y * t;
+    const double rx[4] = {ax - lx_, bx - lx_, bx + lx_, ax + lx_};  // counter-clockwise
+    const double ry[4] = {ay - ly_, by - ly_, by + ly_, ay + ly_};
+    return convex_overlap(rx, ry, 4, wx, wy, nv, 0.5 * (ax + bx), 0.5 * (ay + by), x, y, o);
+  }
+  void check_polygons() const override {
+    if (!(half_ > 0))
+      throw std::runtime_error(where_ + ".thickness: must be > 0 when the model has polygon particles (their "
+                               "contact force grows with the overlap area, and a segment without width has none)");
   }
 
  private:
   Vec2 a_, b_;
-  double len2_;
+  double half_;
+  std::string where_;
+  double len2_, lx_, ly_;
 };
 
 }  // namespace
