@@ -50,8 +50,7 @@ void BroadPhase::build(const World& w, ContactTable& table, bool rotations) {
   x_at_build_.assign(P.x.begin(), P.x.end());
   y_at_build_.assign(P.y.begin(), P.y.end());
   build_exclusions(w);
-  table.i.clear();
-  table.j.clear();
+  table.begin_rebuild();
   if (n == 0) {
     table.finalize(0, rotations);
     return;

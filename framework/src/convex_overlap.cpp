@@ -14,7 +14,10 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_2;
 
-// A ring vertex and the owner (0: A, 1: B) of the edge that leaves it.
+// Owner of a ring edge: on A's boundary, on B's, or on both (collinear edges).
+constexpr unsigned char kOnA = 0, kOnB = 1, kShared = 2;
+
+// A ring vertex and the owner of the edge that leaves it.
 struct Vertex {
   Point p;
   unsigned char owner;
@@ -42,6 +45,7 @@ class Ring {
   void close() {
     if (n_ > 1 && v_[n_ - 1].p == v_[0].p) --n_;
   }
+  Vertex& back() { return v_[n_ - 1]; }
 
  private:
   Vertex v_[kRing];
@@ -61,17 +65,25 @@ Point cut(const Point& a, const Point& b, const Point& c, const Point& d) {
 }
 
 // Keeps the part of `in` on the left of a → b (or on the line); edges along the
-// line get `owner`.
+// line get `owner`, subject edges lying on the line become shared.
 void clip(const Ring& in, const Point& a, const Point& b, unsigned char owner, Ring& out) {
   out.clear();
   const std::size_t m = in.size();
   if (m == 0) return;
   CGAL::Orientation side[kRing];
   for (std::size_t k = 0; k < m; ++k) side[k] = CGAL::orientation(a, b, in[k].p);
+  bool first_edge_shared = false;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t k1 = (k + 1) % m;
     const bool cin = side[k] != CGAL::RIGHT_TURN, nin = side[k1] != CGAL::RIGHT_TURN;
     if (cin && nin) {
+      // An edge with both ends on the line lies on both boundaries. Its owner
+      // sits on the vertex it leaves: the last one emitted (for k = 0, the one
+      // emitted last of all).
+      if (side[k] == CGAL::COLLINEAR && side[k1] == CGAL::COLLINEAR && owner != in[k].owner) {
+        if (k == 0) first_edge_shared = true;
+        else if (out.size() > 0) out.back().owner = kShared;
+      }
       out.push(in[k1].p, in[k1].owner);
     } else if (cin) {  // leaving: the boundary goes on along the clip line
       out.push(side[k] == CGAL::COLLINEAR ? in[k].p : cut(a, b, in[k].p, in[k1].p), owner);
@@ -80,6 +92,7 @@ void clip(const Ring& in, const Point& a, const Point& b, unsigned char owner, R
       out.push(in[k1].p, in[k1].owner);
     }
   }
+  if (first_edge_shared && out.size() > 0 && out.back().p == in[0].p) out.back().owner = kShared;
   out.close();
 }
 
@@ -103,24 +116,37 @@ bool finish(const Ring& r, double xa, double ya, double xb, double yb, bool fixe
   o.cx = ox + sx / (3.0 * a2);
   o.cy = oy + sy / (3.0 * a2);
 
-  // Crossing points: where the owner of the boundary changes.
-  std::size_t cross[kRing];
+  // Crossing points: where the boundary passes from A's to B's. A run of shared
+  // edges (collinear boundaries) counts as one crossing at its midpoint, so two
+  // aligned squares get a contact line parallel to their faces.
+  // The walk starts at a vertex whose incoming edge is not shared, so no run
+  // wraps past the start; with every edge shared (identical polygons) there is none.
+  Point cross[kRing];
   int nc = 0;
-  for (std::size_t k = 0; k < m; ++k)
-    if (r[(k + m - 1) % m].owner != r[k].owner) cross[nc++] = k;
+  std::size_t k0 = 0;
+  while (k0 < m && r[(k0 + m - 1) % m].owner == kShared) ++k0;
+  std::size_t run_start = 0;
+  for (std::size_t u = 0; k0 < m && u < m; ++u) {
+    const std::size_t k = (k0 + u) % m;
+    const unsigned char before = r[(k + m - 1) % m].owner, after = r[k].owner;
+    if (before == after) continue;
+    if (after == kShared) run_start = k;
+    else if (before == kShared) cross[nc++] = CGAL::midpoint(r[run_start].p, r[k].p);
+    else cross[nc++] = r[k].p;
+  }
   o.crossings = nc;
   o.line_length = 0;
   if (nc >= 2) {
-    std::size_t best_a = cross[0], best_b = cross[1];
+    int best_a = 0, best_b = 1;
     double best = -1;
     for (int u = 0; u < nc; ++u)
       for (int w = u + 1; w < nc; ++w) {
-        const double dx = r[cross[w]].p.x() - r[cross[u]].p.x(), dy = r[cross[w]].p.y() - r[cross[u]].p.y();
+        const double dx = cross[w].x() - cross[u].x(), dy = cross[w].y() - cross[u].y();
         const double d2 = dx * dx + dy * dy;
-        if (d2 > best) best = d2, best_a = cross[u], best_b = cross[w];
+        if (d2 > best) best = d2, best_a = u, best_b = w;
       }
-    o.p1x = r[best_a].p.x(), o.p1y = r[best_a].p.y();
-    o.p2x = r[best_b].p.x(), o.p2y = r[best_b].p.y();
+    o.p1x = cross[best_a].x(), o.p1y = cross[best_a].y();
+    o.p2x = cross[best_b].x(), o.p2y = cross[best_b].y();
     o.line_length = std::sqrt(best);
   }
   if (fixed_normal) return true;

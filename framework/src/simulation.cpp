@@ -69,7 +69,7 @@ std::uint32_t uf_find(std::vector<std::uint32_t>& parent, std::uint32_t a) {
 // frames; remove exactly the names fracdem writes, nothing else.
 void remove_previous_output(const std::string& dir) {
   static const std::regex ours(
-      R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds)_[0-9]+\.vtp)(\.tmp)?)");
+      R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds|polygons)_[0-9]+\.vtp)(\.tmp)?)");
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
     if (it->is_regular_file() && std::regex_match(it->path().filename().string(), ours)) fs::remove(it->path(), ec);
@@ -288,6 +288,7 @@ void Simulation::compute_forces() {
     gather_bond_forces(world_.bonds[l], P);
   }
   if (contact_) {
+    world_.contacts.dt = stepping_ ? world_.dt : 0.0;  // history grows with simulated time only
     contact_->compute(P, world_.contacts);
     gather_slot_forces(world_.contacts, P);
   }
@@ -333,6 +334,7 @@ void Simulation::step(bool timed) {
   prepare();
   // Stage II advances the clock and the step counter together: boundary
   // conditions, forces and breaks of this pass belong to step n+1 at t + dt.
+  stepping_ = true;
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     const auto ts = timed ? Clock::now() : Clock::time_point{};
     stages_[s].run();
@@ -342,6 +344,7 @@ void Simulation::step(bool timed) {
     }
     if (timed) stages_[s].seconds += seconds_since(ts);
   }
+  stepping_ = false;
   world_.dt = integrator_->next_dt(world_);
 }
 

@@ -113,6 +113,7 @@ class Simulation {
   int axis_ = 0;
   double gauge_length_ = 0;
   bool prepared_ = false;
+  bool stepping_ = false;  // inside step(): force evaluations advance contact history
   bool track_residual_ = false;
   std::size_t dropped_bonds_ = 0;
   double residual_ = 0;

@@ -218,6 +218,7 @@ struct Pair {
     p.set("gamma_n", gamma_n);
     p.set("mu", mu);
     p.set("gamma_t", gamma_t);
+    p.set("kt_ratio", 0.0);
     auto* raw = catalog.get("contact", "polygon_overlap").descriptor->create(p);
     law.reset(dynamic_cast<fracdem::ContactLaw*>(raw));
     auto& P = world.particles;
@@ -336,7 +337,7 @@ TEST(PolygonOverlap, ForceIsContinuousAsOnePolygonSlidesAcrossAVertex) {
 TEST(PolygonOverlap, RefusesDisks) {
   fracdem::PluginCatalog catalog;
   fracdem::Params p("contacts[0] (polygon_overlap)");
-  for (const char* k : {"E", "gamma_n", "mu", "gamma_t"}) p.set(k, 1.0);
+  for (const char* k : {"E", "gamma_n", "mu", "gamma_t", "kt_ratio"}) p.set(k, 1.0);
   std::unique_ptr<fracdem::ContactLaw> law(
       dynamic_cast<fracdem::ContactLaw*>(catalog.get("contact", "polygon_overlap").descriptor->create(p)));
   fracdem::World w;
@@ -347,4 +348,24 @@ TEST(PolygonOverlap, RefusesDisks) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("disks"), std::string::npos) << e.what();
   }
+}
+
+TEST(ConvexOverlap, CollinearSidesCountAsOneCrossingAtTheirMidpoint) {
+  // Two aligned squares, B pressed 0.1 into A from above: the shared vertical
+  // sides give crossings at their midpoints, so the contact line is horizontal
+  // and the normal vertical, whichever polygon is clipped.
+  ConvexOverlap ab, ba;
+  ASSERT_TRUE(overlap(box(0, 0, 1, 1), box(0, 0.9, 1, 1.9), ab));
+  ASSERT_TRUE(overlap(box(0, 0.9, 1, 1.9), box(0, 0, 1, 1), ba));
+  for (const ConvexOverlap* o : {&ab, &ba}) {
+    EXPECT_NEAR(o->area, 0.1, kTol);
+    EXPECT_EQ(o->crossings, 2);
+    EXPECT_NEAR(o->line_length, 1.0, kTol);
+    EXPECT_NEAR(std::fabs(o->ny), 1.0, kTol);
+    EXPECT_NEAR(o->nx, 0.0, kTol);
+    EXPECT_NEAR(o->p1y, 0.95, kTol);
+    EXPECT_NEAR(o->p2y, 0.95, kTol);
+  }
+  EXPECT_GT(ab.ny, 0.0);
+  EXPECT_LT(ba.ny, 0.0);
 }

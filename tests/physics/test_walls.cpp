@@ -97,7 +97,7 @@ struct PolygonOnWall {
   PolygonOnWall(const std::string& type, const std::vector<std::pair<std::string, fracdem::ParamValue>>& params,
                 const std::vector<fracdem::Vec2>& polygon) {
     fracdem::Params p("walls[0] (" + type + ")");
-    for (const char* k : {"gamma_n", "mu", "gamma_t", "thickness"}) p.set(k, 0.0);
+    for (const char* k : {"gamma_n", "mu", "gamma_t", "kt_ratio", "thickness"}) p.set(k, 0.0);
     p.set("velocity", fracdem::Vec2{0, 0});
     p.set("E", kE);
     p.set("nu", kNu);

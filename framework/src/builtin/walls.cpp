@@ -30,7 +30,7 @@ class RigidWall : public Wall {
  public:
   explicit RigidWall(const Params& p)
       : v_(p.vec2("velocity")), E_(p.number("E")), nu_(p.number("nu")), gn_(p.number("gamma_n")),
-        mu_(p.number("mu")), gt_(p.number("gamma_t")) {
+        mu_(p.number("mu")), gt_(p.number("gamma_t")), kt_(p.number("kt_ratio")) {
     estar_ = E_ / (1.0 - nu_ * nu_);
   }
   static void describe_material(Schema& s) {
@@ -40,12 +40,15 @@ class RigidWall : public Wall {
     s.number("gamma_n").unit("1/s").non_negative().fallback(0.0).doc("normal damping rate: −γ_n m v_n");
     s.number("mu").unit("1").non_negative().fallback(0.0).doc("Coulomb friction coefficient");
     s.number("gamma_t").unit("1/s").non_negative().fallback(0.0).doc("tangential damping rate");
+    s.number("kt_ratio").unit("1").non_negative().fallback(0.0).doc(
+        "static friction: tangential spring k_t = kt_ratio × normal contact stiffness; 0: viscous friction only");
   }
-  Needs needs() const override { return {mu_ > 0 && gt_ > 0}; }
+  Needs needs() const override { return {mu_ > 0 && (gt_ > 0 || kt_ > 0)}; }
   void init(World& w) override {
     const auto& P = w.particles;
     fx_.assign(P.n, 0.0);
     fy_.assign(P.n, 0.0);
+    if (mu_ > 0 && kt_ > 0) slip_.assign(P.n, 0.0);
     if (!P.has_polygons) return;
     req_.assign(P.n, 0.0);
     std::vector<Vec2> v;
@@ -70,8 +73,11 @@ class RigidWall : public Wall {
     double* tq = P.has_rotations ? P.torque.data() : nullptr;
     const RigidWall* self = this;
     const ParticleState* ps = &P;
+    // Tangential history grows with the time advanced since the last evaluation.
+    const History h{t - last_t_, slip_.empty() ? nullptr : slip_.data()};
+    last_t_ = t;
     parallel_for(n, [=](long p) {
-      Push f = ps->vertex_count(p) ? self->polygon_push(*ps, p, t) : self->disk_push(*ps, p, t);
+      Push f = ps->vertex_count(p) ? self->polygon_push(*ps, p, t, h) : self->disk_push(*ps, p, t, h);
       cfx[p] = f.fx;
       cfy[p] = f.fy;
       fx[p] += f.fx;
@@ -118,11 +124,17 @@ class RigidWall : public Wall {
   struct Push {
     double fx = 0, fy = 0, moment = 0;
   };
+  struct History {
+    double dt;    // time since the previous evaluation
+    double* slip; // per particle elastic tangential displacement; null without static friction
+  };
 
   // Force (on the particle) of the normal magnitude f0 along n at the contact
   // point with lever arm (ax, ay) from the centre, plus damping and friction
-  // from the contact point's velocity relative to the wall.
-  Push push(const ParticleState& P, long p, double f0, double nx, double ny, double ax, double ay) const {
+  // from the contact point's velocity relative to the wall; kn = dF_n/dδ for the
+  // tangential spring (Cundall–Strack, as in the contact laws).
+  Push push(const ParticleState& P, long p, double f0, double kn, double nx, double ny, double ax, double ay,
+            const History& h) const {
     double vrx = P.vx[p] - v_.x, vry = P.vy[p] - v_.y;
     const bool rot = P.has_rotations;
     if (rot) vrx += -P.omega[p] * ay, vry += P.omega[p] * ax;
@@ -130,20 +142,38 @@ class RigidWall : public Wall {
     const double m = P.mass[p];
     const double f = std::max(f0 - gn_ * m * vn, 0.0);
     double ft = 0.0;  // along t = (−n_y, n_x)
-    if (rot && mu_ > 0 && gt_ > 0) ft = std::clamp(-m * gt_ * (-vrx * ny + vry * nx), -mu_ * f, mu_ * f);
+    if (rot && mu_ > 0 && (gt_ > 0 || h.slip)) {
+      const double vt = -vrx * ny + vry * nx, cap = mu_ * f;
+      double spring = 0.0;
+      if (h.slip) {
+        const double k = kt_ * kn;
+        double xi = h.slip[p] + vt * h.dt;
+        if (k * std::fabs(xi) > cap) xi = k > 0 ? std::copysign(cap / k, xi) : 0.0;
+        h.slip[p] = xi;
+        spring = -k * xi;
+      }
+      ft = std::clamp(spring - m * gt_ * vt, -cap, cap);
+    }
     Push r;
     r.fx = f * nx - ft * ny, r.fy = f * ny + ft * nx;
     r.moment = ax * r.fy - ay * r.fx;
     return r;
   }
 
-  Push disk_push(const ParticleState& P, long p, double t) const {
+  // Not touching: no force, and the tangential history starts afresh.
+  static Push released(long p, const History& h) {
+    if (h.slip) h.slip[p] = 0.0;
+    return {};
+  }
+
+  Push disk_push(const ParticleState& P, long p, double t, const History& h) const {
     double nx, ny, dist;  // unit normal from the wall to the centre, and the distance
-    if (!closest(P.x[p], P.y[p], t, nx, ny, dist)) return {};
-    const double r = P.radius[p], d = r - dist;
-    if (d <= 0) return {};
+    const double r = P.radius[p];
+    const double d = closest(P.x[p], P.y[p], t, nx, ny, dist) ? r - dist : 0.0;
+    if (d <= 0) return released(p, h);
     const double arm = r - 0.5 * d;  // centre to contact point, along −n
-    return push(P, p, 4.0 / 3.0 * estar_ * std::sqrt(r) * d * std::sqrt(d), nx, ny, -arm * nx, -arm * ny);
+    const double sq = std::sqrt(r * d);
+    return push(P, p, 4.0 / 3.0 * estar_ * sq * d, 2.0 * estar_ * sq, nx, ny, -arm * nx, -arm * ny, h);
   }
 
   bool polygon_region(const ParticleState& P, long p, double t, ConvexOverlap& o) const {
@@ -160,15 +190,18 @@ class RigidWall : public Wall {
     return overlap(wx, wy, nv, P.x[p], P.y[p], t, o);
   }
 
-  Push polygon_push(const ParticleState& P, long p, double t) const {
+  Push polygon_push(const ParticleState& P, long p, double t, const History& h) const {
     ConvexOverlap o;
-    if (!polygon_region(P, p, t, o)) return {};
-    return push(P, p, E_ * o.area / (2.0 * req_[p]), o.nx, o.ny, o.cx - P.x[p], o.cy - P.y[p]);
+    if (!polygon_region(P, p, t, o)) return released(p, h);
+    const double w = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
+    const double lc = 2.0 * req_[p];
+    return push(P, p, E_ * o.area / lc, E_ * w / lc, o.nx, o.ny, o.cx - P.x[p], o.cy - P.y[p], h);
   }
 
  private:
-  double E_, nu_, gn_, mu_, gt_, estar_;
-  std::vector<double> fx_, fy_, req_;
+  double E_, nu_, gn_, mu_, gt_, kt_, estar_;
+  std::vector<double> fx_, fy_, req_, slip_;
+  double last_t_ = 0;
   Vec2 total_{0, 0};
 };
 

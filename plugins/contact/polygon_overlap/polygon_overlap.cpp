@@ -6,7 +6,15 @@
 // r = √(area/π) and m_eff = m_i m_j/(m_i + m_j):
 //   F_n = E A / L_c − γ_n m_eff v_n        (≥ 0: contacts push, never pull)
 //   F_t = −sign(v_t) min(γ_t m_eff |v_t|, μ F_n)
-// with v_n, v_t the components of the relative velocity of j with respect to i at
+// or, with static friction (kt_ratio > 0, Cundall–Strack tangential spring):
+//   ξ ← ξ + v_t Δt, |ξ| ≤ μ F_n / k_t,   F_t = clamp(−k_t ξ − γ_t m_eff v_t, ±μ F_n)
+// with k_t = kt_ratio · E w / L_c, the normal stiffness dF_n/dδ = E w / L_c of a
+// contact line of length w (w = √A without one). ξ is the pair's history
+// (ContactTable::slip), reset when the pair separates. The seed's law is the
+// first form; the spring lets a pile come to rest instead of creeping, which
+// matters here because the contact line of two polygons with straddling corners
+// is tilted by δ/w, a small sideways push that viscous friction alone only slows.
+// v_n, v_t are the components of the relative velocity of j with respect to i at
 // c, rotations included: v_rel = (v_j + ω_j × (c − x_j)) − (v_i + ω_i × (c − x_i)).
 // The seed writes the normal force with the sign of the force on the other body
 // and the damping as +γ_n m_eff v_n; PHYSICS.md §2.2 fixes the convention used here
@@ -37,7 +45,8 @@ constexpr double kPi = 3.14159265358979323846;
 class PolygonOverlap final : public fracdem::ContactLaw {
  public:
   explicit PolygonOverlap(const fracdem::Params& p)
-      : E_(p.number("E")), gn_(p.number("gamma_n")), mu_(p.number("mu")), gt_(p.number("gamma_t")) {}
+      : E_(p.number("E")), gn_(p.number("gamma_n")), mu_(p.number("mu")), gt_(p.number("gamma_t")),
+        kt_(p.number("kt_ratio")) {}
 
   static void describe(fracdem::Schema& s) {
     s.number("E").unit("Pa").positive().required().doc("elastic modulus of the overlap: F_n = E A / L_c");
@@ -45,6 +54,8 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     s.number("mu").unit("1").non_negative().fallback(0.0).doc("Coulomb friction coefficient");
     s.number("gamma_t").unit("1/s").non_negative().fallback(0.0).doc(
         "tangential damping rate: |F_t| = min(m_eff γ_t |v_t|, μ F_n)");
+    s.number("kt_ratio").unit("1").non_negative().fallback(0.0).doc(
+        "static friction: tangential spring k_t = kt_ratio × normal stiffness E w / L_c; 0: viscous friction only (seed)");
   }
 
   // Forces act at the overlap centroid, off the centre line: always moments.
@@ -73,6 +84,7 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     }
     wx_.resize(P.vertex_x.size());
     wy_.resize(P.vertex_y.size());
+    if (mu_ > 0 && kt_ > 0) w.contacts.keep_slip = true;
   }
 
   void compute(const fracdem::ParticleState& P, fracdem::ContactTable& t) override {
@@ -88,12 +100,16 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     double *ov = t.overlap.data(), *fn = t.normal_force.data(), *fxi = t.fxi.data(), *fyi = t.fyi.data();
     double* ti = rot ? t.ti.data() : nullptr;
     double* tj = rot ? t.tj.data() : nullptr;
-    const double E = E_, gn = gn_, mu = mu_, gt = gt_;
-    const bool friction = mu > 0 && gt > 0;
+    const double E = E_, gn = gn_, mu = mu_, gt = gt_, kt = kt_, dt = t.dt;
+    const bool spring = mu > 0 && kt > 0 && t.keep_slip;
+    const bool friction = mu > 0 && (gt > 0 || spring);
+    double* slip = spring ? t.slip.data() : nullptr;
     fracdem::parallel_for(m, [=](long c) {
       const std::uint32_t i = I[c], j = J[c];
       ov[c] = fn[c] = fxi[c] = fyi[c] = 0.0;
       if (rot) ti[c] = tj[c] = 0.0;
+      const double xi_old = spring ? slip[c] : 0.0;
+      if (spring) slip[c] = 0.0;  // kept below only while the pair touches
       fracdem::ConvexOverlap o;
       if (!touching(x, y, r, off, wx, wy, i, j) ||
           !fracdem::convex_overlap(wx + off[i], wy + off[i], off[i + 1] - off[i], wx + off[j], wy + off[j],
@@ -111,7 +127,19 @@ class PolygonOverlap final : public fracdem::ContactLaw {
       const double vn = vrx * nx + vry * ny;  // > 0 separating
       const double f = std::max(E * o.area / lc - gn * meff * vn, 0.0);
       double ft = 0.0;  // along t = (−n_y, n_x)
-      if (friction) ft = std::clamp(-meff * gt * (-vrx * ny + vry * nx), -mu * f, mu * f);
+      if (friction) {
+        const double vt = -vrx * ny + vry * nx, cap = mu * f;
+        double spring_force = 0.0;
+        if (spring) {
+          const double w = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
+          const double k = kt * E * w / lc;
+          double xi = xi_old + vt * dt;
+          if (k * std::fabs(xi) > cap) xi = std::copysign(cap / k, xi);  // sliding: the spring holds the limit
+          slip[c] = xi;
+          spring_force = -k * xi;
+        }
+        ft = std::clamp(spring_force - meff * gt * vt, -cap, cap);
+      }
       const double fjx = f * nx - ft * ny, fjy = f * ny + ft * nx;  // on j, at c
       ov[c] = o.area;
       fn[c] = f;
@@ -172,7 +200,7 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     return hi > lo;
   }
 
-  double E_, gn_, mu_, gt_;
+  double E_, gn_, mu_, gt_, kt_;
   std::vector<double> req_;
   mutable std::vector<double> wx_, wy_;
 };
