@@ -3,3 +3,4 @@ fracdem_add_plugin(triangular_lattice generator SOURCES triangular_lattice/trian
 fracdem_add_plugin(square_lattice generator SOURCES square_lattice/square_lattice.cpp)
 fracdem_add_plugin(honeycomb_lattice generator SOURCES honeycomb_lattice/honeycomb_lattice.cpp)
 fracdem_add_plugin(random_disks generator SOURCES random_disks/random_disks.cpp)
+fracdem_add_plugin(random_polygons generator SOURCES random_polygons/random_polygons.cpp)

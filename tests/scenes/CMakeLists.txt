@@ -7,3 +7,6 @@ fracdem_add_test(test_pipeline SOURCES test_pipeline.cpp)
 fracdem_add_test(test_docs SOURCES test_docs.cpp)
 
 fracdem_add_test(test_loadings SOURCES test_loadings.cpp)
+
+fracdem_add_test(test_vtk_polygons SOURCES test_vtk_polygons.cpp
+  LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)

@@ -1,8 +1,18 @@
 // VTK output for ParaView: particles_NNNNNN.vtp (vertices with id, radius,
-// displacement, velocity, force, rotation) and bonds_NNNNNN.vtp (lines with
-// type, strain, force, broken), VTK XML, compressed binary, written with VTK's
-// own writers. scene.pvd indexes them and is rewritten atomically after every
-// frame, so it is valid whenever the run stops.
+// displacement, velocity, force, rotation), bonds_NNNNNN.vtp (lines with
+// type, strain, force, broken) and, when the state has polygon particles,
+// polygons_NNNNNN.vtp: one polygon cell per polygon particle, its world vertices
+// (x, y) + R(θ) v at the frame's time, each polygon with points of its own (not
+// shared with its neighbours), and the particle's values as cell data (id,
+// radius, displacement, velocity, force, rotation, angular_velocity), so a
+// Surface representation coloured by a cell array shows every polygon in one
+// colour. The particles file keeps one vertex per particle, disks and polygons
+// alike (the bonds use its points); with polygons it has the point array
+// `vertices` (0 for a disk), so a Threshold picks the disks of a mixed scene.
+// VTK XML, compressed binary, written with VTK's own writers. scene.pvd
+// indexes them (parts numbered in the order particles, bonds, polygons, each
+// named) and is rewritten atomically after every frame, so it is valid
+// whenever the run stops.
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -13,12 +23,16 @@
 #include <vtkCellData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkUnsignedIntArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fracdem/atomic_file.hpp"
@@ -50,11 +64,14 @@ vtkNew<vtkDoubleArray> scalar(const char* name, std::size_t n) {
 class VtkOutput final : public fracdem::Output {
  public:
   explicit VtkOutput(const fracdem::Params& p)
-      : every_(p.integer("every")), bonds_(p.boolean("bonds")), compression_(p.string("compression")) {}
+      : every_(p.integer("every")), bonds_(p.boolean("bonds")), polygons_(p.boolean("polygons")),
+        compression_(p.string("compression")) {}
 
   static void describe(fracdem::Schema& s) {
     s.integer("every").min(1).fallback(std::int64_t{1000}).doc("steps between VTK frames");
     s.boolean("bonds").fallback(true).doc("also write bonds_NNNNNN.vtp (lines with strain, force, broken)");
+    s.boolean("polygons").fallback(true).doc(
+        "when the scene has polygon particles, also write polygons_NNNNNN.vtp (their shapes as polygon cells)");
     // LZ4 writes a 20k-particle frame about 4x faster than zlib for files about 1.4x larger.
     s.string("compression").fallback(std::string("lz4")).choices({"lz4", "zlib", "none"}).doc(
         "compression of the binary data: lz4 (fast), zlib (smaller), none");
@@ -107,6 +124,13 @@ class VtkOutput final : public fracdem::Output {
     pd->AddArray(force);
     pd->AddArray(rotation);
     pd->AddArray(omega);
+    if (P.has_polygons) {
+      vtkNew<vtkUnsignedIntArray> nv;
+      nv->SetName("vertices");
+      nv->SetNumberOfTuples(static_cast<vtkIdType>(n));
+      for (std::size_t p = 0; p < n; ++p) nv->SetValue(static_cast<vtkIdType>(p), static_cast<unsigned>(P.vertex_count(p)));
+      pd->AddArray(nv);
+    }
     const std::string pfile = frame_name("particles", w.step);
     write_polydata(particles, ctx.out_dir + "/" + pfile);
 
@@ -162,7 +186,12 @@ class VtkOutput final : public fracdem::Output {
       bfile = frame_name("bonds", w.step);
       write_polydata(bonds, ctx.out_dir + "/" + bfile);
     }
-    frames_.push_back(Frame{w.time, pfile, bfile});
+    std::string gfile;
+    if (polygons_ && P.has_polygons && !P.vertex_x.empty()) {
+      gfile = frame_name("polygons", w.step);
+      write_polydata(polygons(P), ctx.out_dir + "/" + gfile);
+    }
+    frames_.push_back(Frame{w.time, pfile, bfile, gfile});
     write_index();
   }
 
@@ -176,8 +205,61 @@ class VtkOutput final : public fracdem::Output {
  private:
   struct Frame {
     double time;
-    std::string particles, bonds;
+    std::string particles, bonds, polygons;
   };
+
+  // The polygon particles as polygon cells at their current position and angle.
+  static vtkSmartPointer<vtkPolyData> polygons(const fracdem::ParticleState& P) {
+    std::vector<std::size_t> which;
+    for (std::size_t p = 0; p < P.n; ++p)
+      if (P.vertex_count(p) >= 3) which.push_back(p);
+    const std::size_t m = which.size();
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    pts->SetNumberOfPoints(static_cast<vtkIdType>(P.vertex_x.size()));
+    vtkNew<vtkCellArray> cells;
+    std::vector<vtkIdType> ids;
+    vtkIdType next = 0;
+    for (std::size_t p : which) {
+      const double th = P.has_rotations ? P.theta[p] : 0.0, c = std::cos(th), s = std::sin(th);
+      ids.clear();
+      for (std::uint32_t k = P.vertex_offset[p]; k < P.vertex_offset[p + 1]; ++k) {
+        const double vx = P.vertex_x[k], vy = P.vertex_y[k];
+        pts->SetPoint(next, P.x[p] + c * vx - s * vy, P.y[p] + s * vx + c * vy, 0.0);
+        ids.push_back(next++);
+      }
+      cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    pts->SetNumberOfPoints(next);
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(pts);
+    pd->SetPolys(cells);
+    vtkNew<vtkIdTypeArray> id;
+    id->SetName("id");
+    id->SetNumberOfTuples(static_cast<vtkIdType>(m));
+    auto radius = scalar("radius", m), rotation = scalar("rotation", m), omega = scalar("angular_velocity", m);
+    auto disp = vec3("displacement", m), vel = vec3("velocity", m), force = vec3("force", m);
+    for (std::size_t c = 0; c < m; ++c) {
+      const std::size_t p = which[c];
+      const vtkIdType q = static_cast<vtkIdType>(c);
+      id->SetValue(q, static_cast<vtkIdType>(p));
+      radius->SetValue(q, P.radius[p]);
+      rotation->SetValue(q, P.has_rotations ? P.theta[p] - P.theta0[p] : 0.0);
+      omega->SetValue(q, P.has_rotations ? P.omega[p] : 0.0);
+      disp->SetTuple3(q, P.x[p] - P.x0[p], P.y[p] - P.y0[p], 0.0);
+      vel->SetTuple3(q, P.vx[p], P.vy[p], 0.0);
+      force->SetTuple3(q, P.fx[p], P.fy[p], 0.0);
+    }
+    auto* cd = pd->GetCellData();
+    cd->AddArray(id);
+    cd->AddArray(radius);
+    cd->AddArray(disp);
+    cd->AddArray(vel);
+    cd->AddArray(force);
+    cd->AddArray(rotation);
+    cd->AddArray(omega);
+    return pd;
+  }
 
   void write_polydata(vtkPolyData* pd, const std::string& path) const {
     vtkNew<vtkXMLPolyDataWriter> wr;
@@ -196,12 +278,14 @@ class VtkOutput final : public fracdem::Output {
         "  <Collection>\n";
     char buf[512];
     for (auto& f : frames_) {
-      std::snprintf(buf, sizeof buf, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" name=\"particles\" file=\"%s\"/>\n",
-                    f.time, f.particles.c_str());
-      s += buf;
-      if (!f.bonds.empty()) {
-        std::snprintf(buf, sizeof buf, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"1\" name=\"bonds\" file=\"%s\"/>\n",
-                      f.time, f.bonds.c_str());
+      // Parts numbered without gaps, in the order particles, bonds, polygons.
+      const std::pair<const char*, const std::string*> parts[] = {
+          {"particles", &f.particles}, {"bonds", &f.bonds}, {"polygons", &f.polygons}};
+      int part = 0;
+      for (const auto& [name, file] : parts) {
+        if (file->empty()) continue;
+        std::snprintf(buf, sizeof buf, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"%d\" name=\"%s\" file=\"%s\"/>\n",
+                      f.time, part++, name, file->c_str());
         s += buf;
       }
     }
@@ -210,7 +294,7 @@ class VtkOutput final : public fracdem::Output {
   }
 
   std::int64_t every_;
-  bool bonds_;
+  bool bonds_, polygons_;
   std::string compression_;
   std::string pvd_;
   std::vector<Frame> frames_;
@@ -218,5 +302,5 @@ class VtkOutput final : public fracdem::Output {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::output, "vtk", "1.0.0", VtkOutput,
-               "VTK XML frames (particles, bonds) and a scene.pvd time series for ParaView")
+FRACDEM_PLUGIN(fracdem::family::output, "vtk", "1.1.0", VtkOutput,
+               "VTK XML frames (particles, bonds, polygons) and a scene.pvd time series for ParaView")
