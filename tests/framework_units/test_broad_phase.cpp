@@ -3,7 +3,7 @@
 // 10), far-outlier and degenerate sets; the Verlet-skin guarantee (every touching
 // pair is a candidate) after every step of random motion, with a forced rebuild
 // equal to brute force; bonded-pair exclusion and the pair's return once the bond
-// breaks; the gather lists of the contact table.
+// breaks; the gather lists of the contact table; contact history carried by pair.
 
 #include <gtest/gtest.h>
 
@@ -316,3 +316,29 @@ TEST(BroadPhase, IntactBondsExcludedBrokenBondsReturn) {
 }
 
 }  // namespace
+
+TEST(BroadPhase, ContactHistoryFollowsItsPairAcrossRebuilds) {
+  // Four disks in a row, radius 0.5, 0.9 apart: pairs (0,1), (1,2), (2,3).
+  World w = make_world(4);
+  for (std::size_t p = 0; p < 4; ++p) set_particle(w, p, 0.9 * p, 0, 0.5);
+  ContactTable t;
+  t.keep_slip = true;
+  BroadPhase bp(0.05);
+  bp.build(w, t, false);
+  ASSERT_EQ(t.size(), 3u);
+  ASSERT_EQ(t.slip.size(), 3u);
+  for (std::size_t c = 0; c < 3; ++c) t.slip[c] = 10.0 + static_cast<double>(t.i[c]);
+  // Disk 3 leaves, a new disk position closes the gap to 0 from the left:
+  // (2,3) disappears, (0,3) appears; (0,1) and (1,2) keep their history.
+  w.particles.x[3] = -0.9;
+  bp.build(w, t, false);
+  ASSERT_EQ(t.size(), 3u);
+  std::set<std::pair<Pair, double>> got;
+  for (std::size_t c = 0; c < t.size(); ++c) got.insert({{t.i[c], t.j[c]}, t.slip[c]});
+  const std::set<std::pair<Pair, double>> want = {{{0, 1}, 10.0}, {{0, 3}, 0.0}, {{1, 2}, 11.0}};
+  EXPECT_EQ(got, want);
+  // Without keep_slip nothing is allocated.
+  ContactTable plain;
+  bp.build(w, plain, false);
+  EXPECT_TRUE(plain.slip.empty());
+}
