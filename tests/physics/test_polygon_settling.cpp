@@ -2,7 +2,10 @@
 // half-plane floor come to rest, with the static overlap areas that balance the
 // weights (E A / L_c = m g between them, E A / (2 r_eq) on the floor) and the
 // floor carrying both weights; a pile of jittered Voronoi polygons in a box of
-// three half-planes comes to rest too.
+// three half-planes comes to rest too. On an incline (tilted gravity) the
+// tangential spring holds a block below the friction angle, where the seed's
+// viscous friction lets it creep at g sin α / γ_t, and above it the block slides
+// with the Coulomb acceleration g (sin α − μ cos α), with and without the spring.
 
 #include <cmath>
 
@@ -89,5 +92,55 @@ TEST(PolygonSettling, AJitteredPileInABoxComesToRest) {
     EXPECT_GT(P.y[p], 0.0);
     EXPECT_GT(P.x[p], 0.0);
     EXPECT_LT(P.x[p], 4.0);
+  }
+}
+
+namespace {
+
+// A 0.9 × 0.9 block on a floor, gravity tilted by α along +x: an incline.
+struct Incline {
+  fracdem::test::Built b;
+  Incline(double alpha, double mu, double kt_ratio) {
+    const std::string contact = ", nu: 0, gamma_n: 100, mu: " + num(mu) + ", gamma_t: 100, kt_ratio: " + num(kt_ratio) + "}\n";
+    b = build("fracdem: 1\n"
+              "model: {type: random_polygons, nx: 1, ny: 1, spacing: 1.0, density: 1.0, jitter: 0, shrink: 0.9}\n"
+              "walls: [{type: half_plane, point: [0, 0], normal: [0, 1], E: " + num(kE) + contact + "]\n"
+              "gravity: {g: [" + num(kG * std::sin(alpha)) + ", " + num(-kG * std::cos(alpha)) + "]}\n"
+              "integrator: {type: velocity_verlet, dt: 1e-3}\nstop: {max_steps: 100000}\n");
+    b.sim->prepare();
+  }
+  void run(double seconds) {
+    for (int s = 0; s < static_cast<int>(std::lround(seconds / 1e-3)); ++s) b.sim->step();
+  }
+  fracdem::ParticleState& P() { return b.world().particles; }
+};
+
+}  // namespace
+
+TEST(PolygonSettling, StaticFrictionHoldsABlockOnAnInclineBelowTheFrictionAngle) {
+  const double alpha = 20 * M_PI / 180;  // tan α = 0.364 < μ = 0.5
+  Incline held(alpha, 0.5, 0.5);
+  held.run(3.0);
+  const double x3 = held.P().x[0];
+  held.run(1.0);
+  EXPECT_LT(std::fabs(held.P().x[0] - x3), 1e-9);
+  EXPECT_LT(std::fabs(held.P().vx[0]), 1e-9);
+  // Without the spring (the seed's viscous friction) the block creeps at
+  // v = g sin α / γ_t: the reason the spring exists.
+  Incline creeping(alpha, 0.5, 0.0);
+  creeping.run(4.0);
+  EXPECT_NEAR(creeping.P().vx[0], kG * std::sin(alpha) / 100, 1e-3 * kG * std::sin(alpha) / 100);
+}
+
+TEST(PolygonSettling, ABlockAboveTheFrictionAngleSlidesWithTheCoulombAcceleration) {
+  const double alpha = 20 * M_PI / 180, mu = 0.2;  // tan α > μ
+  for (double kt : {0.0, 0.5}) {
+    Incline s(alpha, mu, kt);
+    s.run(2.0);
+    const double v2 = s.P().vx[0];
+    s.run(1.0);
+    const double a = s.P().vx[0] - v2;  // over one second
+    const double expected = kG * (std::sin(alpha) - mu * std::cos(alpha));
+    EXPECT_NEAR(a, expected, 1e-3 * expected) << "kt_ratio " << kt;
   }
 }
