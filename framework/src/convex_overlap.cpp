@@ -185,8 +185,18 @@ bool convex_overlap(const double* ax, const double* ay, std::size_t na, const do
   load(r0, ax, ay, na, 0);
   Ring* in = &r0;
   Ring* res = &r1;
+  // An edge line of B with A's circumcircle (about xa, ya) strictly inside would
+  // leave the ring (a part of A) unchanged: skip it. About half of B's edges face
+  // away from A, so this halves the predicate calls of a typical contact.
+  double ra2 = 0;
+  for (std::size_t k = 0; k < na; ++k)
+    ra2 = std::max(ra2, (ax[k] - xa) * (ax[k] - xa) + (ay[k] - ya) * (ay[k] - ya));
+  ra2 *= 1 + 1e-9;  // margin for the rounding of this double-precision test
   for (std::size_t e = 0; e < nb && in->size() > 0; ++e) {
     const std::size_t e1 = (e + 1) % nb;
+    const double ex = bx[e1] - bx[e], ey = by[e1] - by[e];
+    const double d = ex * (ya - by[e]) - ey * (xa - bx[e]);  // |e| × distance of (xa, ya), > 0 inside
+    if (d > 0 && d * d > ra2 * (ex * ex + ey * ey)) continue;
     clip(*in, Point(bx[e], by[e]), Point(bx[e1], by[e1]), 1, *res);
     std::swap(in, res);
   }
