@@ -11,12 +11,17 @@ static std::string default_text(const ParamSpec& s) {
   return "optional";
 }
 
-static std::string schema_text(const Schema& schema) {
+// `indent` grows by four for the keys of a list's entries.
+static std::string schema_text(const Schema& schema, const std::string& indent = "  ") {
   std::string o;
   for (auto& s : schema.params()) {
-    o += "  " + s.name + ": " + expected_text(s) + "; " + default_text(s) + "\n      " + s.doc + "\n";
+    o += indent + s.name + ": " + expected_text(s) + "; " + default_text(s) + "\n" + indent + "    " + s.doc + "\n";
+    if (s.type == ParamType::List && s.item) {
+      o += indent + "    each entry:\n";
+      o += schema_text(*s.item, indent + "    ");
+    }
   }
-  for (auto& g : schema.one_of()) o += "  (give exactly one of: " + join(g) + ")\n";
+  for (auto& g : schema.one_of()) o += indent + "(give exactly one of: " + join(g) + ")\n";
   return o;
 }
 
@@ -40,8 +45,10 @@ static std::string md_escape(std::string s) {
   return o;
 }
 
-static std::string md_table(const Schema& schema) {
+// `prefix` names the keys of a list's entries by their list ("materials[].E").
+static std::string md_table(const Schema& schema, const std::string& prefix = "") {
   std::string o = "| key | type | unit | default | description |\n|---|---|---|---|---|\n";
+  std::string lists;
   for (auto& s : schema.params()) {
     std::string type = expected_text(s);
     if (!s.unit.empty() && s.unit != "1") {
@@ -49,11 +56,14 @@ static std::string md_table(const Schema& schema) {
       if (type.size() >= u.size() && type.compare(type.size() - u.size(), u.size(), u) == 0)
         type.resize(type.size() - u.size());
     }
-    o += "| `" + s.name + "` | " + md_escape(type) + " | " + md_escape(s.unit.empty() ? "-" : s.unit) + " | " +
-         md_escape(default_text(s)) + " | " + md_escape(s.doc) + " |\n";
+    o += "| `" + prefix + s.name + "` | " + md_escape(type) + " | " + md_escape(s.unit.empty() ? "-" : s.unit) +
+         " | " + md_escape(default_text(s)) + " | " + md_escape(s.doc) + " |\n";
+    if (s.type == ParamType::List && s.item)
+      lists += "\nEach entry of `" + prefix + s.name + "` is a map with these keys:\n\n" +
+               md_table(*s.item, prefix + s.name + "[].");
   }
   for (auto& g : schema.one_of()) o += "\nGive exactly one of: `" + join(g, "`, `") + "`.\n";
-  return o;
+  return o + lists;
 }
 
 std::string parameter_reference_markdown(const std::vector<const PluginInfo*>& plugins) {

@@ -1,5 +1,6 @@
 #include "param_parse.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -48,6 +49,13 @@ std::string expected_text(const ParamSpec& s) {
       t = "a number" + bounds_text(s) + " or {weibull: {scale: τ, shape: m}}";
       break;
     case ParamType::Group: t = "a group such as {x_below: 0.5} (keys x_below, x_above, y_below, y_above, all)"; break;
+    case ParamType::List: {
+      std::vector<std::string> keys;
+      if (s.item)
+        for (auto& p : s.item->params()) keys.push_back(p.name);
+      t = "a list of maps, each with the keys " + join(keys);
+      return t;  // the unit belongs to the entries' keys
+    }
   }
   if (!s.unit.empty() && s.unit != "1") t += " (" + s.unit + ")";
   return t;
@@ -209,6 +217,92 @@ static std::optional<ParamValue> parse_group(const ParamSpec& s, const YAML::Nod
   return g;
 }
 
+static std::optional<ParamValue> parse_list(const ParamSpec& s, const YAML::Node& n, const std::string& path,
+                                            const Report& report) {
+  if (!n.IsSequence()) {
+    report(n, path, "expected " + expected_text(s) + ", found " + describe_node(n));
+    return std::nullopt;
+  }
+  static const Schema kNone;
+  const Schema& item = s.item ? *s.item : kNone;
+  std::vector<std::string> keys;
+  for (auto& p : item.params()) keys.push_back(p.name);
+  const std::string owner = "a '" + s.name + "' entry";
+  ParamList out;
+  bool ok = true;
+  std::size_t errors = 0;
+  const Report counting = [&](const YAML::Node& at, const std::string& p, const std::string& msg) {
+    ++errors;
+    report(at, p, msg);
+  };
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const YAML::Node e = n[k];
+    const std::string ep = path + "[" + std::to_string(k) + "]";
+    if (!e.IsMap()) {
+      report(e, ep, "expected " + owner + ": a map with the keys " + join(keys) + ", found " + describe_node(e));
+      ok = false;
+      continue;
+    }
+    errors = 0;
+    Params p = parse_map(e, item, ep, owner, {}, counting);
+    if (errors) ok = false;
+    else out.items.push_back(std::move(p));
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+Params parse_map(const YAML::Node& map, const Schema& schema, const std::string& path, const std::string& owner,
+                 const std::vector<std::string>& reserved, const Report& report) {
+  Params p(path);
+  has_duplicates(map, path, report);
+  std::vector<std::string> valid;
+  for (auto& s : schema.params()) valid.push_back(s.name);
+  std::set<std::string> given;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    const std::string kp = path + "." + k;
+    if (std::find(reserved.begin(), reserved.end(), k) != reserved.end()) continue;
+    const ParamSpec* spec = schema.find(k);
+    if (!spec) {
+      std::vector<std::string> all = valid;
+      all.insert(all.end(), reserved.begin(), reserved.end());
+      std::string msg = "unknown key '" + k + "' for " + owner;
+      const std::string near = nearest_name(k, all);
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      msg += all.empty() ? "; it takes no parameters" : "; valid keys: " + join(all);
+      report(it->first, kp, msg);
+      continue;
+    }
+    if (!given.insert(k).second) continue;  // duplicate, reported above
+    if (auto v = parse_param(*spec, it->second, kp, report)) p.set(k, *v);
+  }
+  for (auto& s : schema.params()) {
+    if (given.count(s.name)) continue;
+    if (s.required)
+      report(map, path, "missing required parameter '" + s.name + "' of " + owner + ": " + s.doc + " (expected " +
+                            expected_text(s) + ")");
+    else if (s.default_value)
+      p.set(s.name, *s.default_value);
+  }
+  for (auto& group : schema.one_of()) {
+    std::vector<std::string> present;
+    for (auto& n : group)
+      if (given.count(n)) present.push_back(n);
+    if (present.size() != 1)
+      report(map, path, "expected exactly one of " + join(group, ", ") + " for " + owner + ", found " +
+                            (present.empty() ? std::string("none") : join(present, " and ")));
+  }
+  for (auto& [name, others] : schema.together_rules()) {
+    if (!given.count(name)) continue;
+    for (auto& o : others)
+      if (!given.count(o))
+        report(map, path, "'" + name + "' needs '" + o + "' as well for " + owner + ": " +
+                              (schema.find(o) ? schema.find(o)->doc : std::string()));
+  }
+  return p;
+}
+
 std::optional<ParamValue> parse_param(const ParamSpec& s, const YAML::Node& n, const std::string& path,
                                       const Report& report) {
   switch (s.type) {
@@ -266,12 +360,31 @@ std::optional<ParamValue> parse_param(const ParamSpec& s, const YAML::Node& n, c
     }
     case ParamType::Distribution: return parse_distribution(s, n, path, report);
     case ParamType::Group: return parse_group(s, n, path, report);
+    case ParamType::List: return parse_list(s, n, path, report);
   }
   return std::nullopt;
 }
 
-YAML::Node to_yaml(const ParamValue& v) {
+YAML::Node to_yaml(const ParamValue& v, const ParamSpec* spec) {
   YAML::Node n;
+  if (auto* l = std::get_if<ParamList>(&v)) {
+    n = YAML::Node(YAML::NodeType::Sequence);
+    for (auto& e : l->items) {
+      YAML::Node m(YAML::NodeType::Map);
+      if (spec && spec->item) {
+        for (auto& s : spec->item->params()) {
+          auto it = e.values().find(s.name);
+          if (it != e.values().end()) m[s.name] = to_yaml(it->second, &s);
+        }
+      } else {
+        for (auto& [k, val] : e.values()) m[k] = to_yaml(val);
+      }
+      m.SetStyle(YAML::EmitterStyle::Flow);
+      n.push_back(m);
+    }
+    if (l->items.empty()) n.SetStyle(YAML::EmitterStyle::Flow);
+    return n;
+  }
   if (auto* d = std::get_if<double>(&v)) n = *d;
   else if (auto* i = std::get_if<std::int64_t>(&v)) n = *i;
   else if (auto* b = std::get_if<bool>(&v)) n = *b;

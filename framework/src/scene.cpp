@@ -91,53 +91,7 @@ class Loader {
   // Validates a map against a schema; `reserved` keys are the kernel's and skipped.
   Params params(const YAML::Node& map, const Schema& schema, const std::string& path, const std::string& owner,
                 const std::vector<std::string>& reserved) {
-    Params p(path);
-    check_duplicates(map, path);
-    std::vector<std::string> valid;
-    for (auto& s : schema.params()) valid.push_back(s.name);
-    std::set<std::string> given;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      const std::string kp = path + "." + k;
-      if (std::find(reserved.begin(), reserved.end(), k) != reserved.end()) continue;
-      const ParamSpec* spec = schema.find(k);
-      if (!spec) {
-        std::vector<std::string> all = valid;
-        all.insert(all.end(), reserved.begin(), reserved.end());
-        std::string msg = "unknown key '" + k + "' for " + owner;
-        const std::string near = nearest_name(k, all);
-        if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-        msg += all.empty() ? "; it takes no parameters" : "; valid keys: " + join(all);
-        error(it->first, kp, msg);
-        continue;
-      }
-      if (!given.insert(k).second) continue;  // duplicate, reported above
-      if (auto v = parse_param(*spec, it->second, kp, reporter())) p.set(k, *v);
-    }
-    for (auto& s : schema.params()) {
-      if (given.count(s.name)) continue;
-      if (s.required)
-        error(map, path, "missing required parameter '" + s.name + "' of " + owner + ": " + s.doc +
-                             " (expected " + expected_text(s) + ")");
-      else if (s.default_value)
-        p.set(s.name, *s.default_value);
-    }
-    for (auto& group : schema.one_of()) {
-      std::vector<std::string> present;
-      for (auto& n : group)
-        if (given.count(n)) present.push_back(n);
-      if (present.size() != 1)
-        error(map, path, "expected exactly one of " + join(group, ", ") + " for " + owner + ", found " +
-                             (present.empty() ? std::string("none") : join(present, " and ")));
-    }
-    for (auto& [name, others] : schema.together_rules()) {
-      if (!given.count(name)) continue;
-      for (auto& o : others)
-        if (!given.count(o))
-          error(map, path, "'" + name + "' needs '" + o + "' as well for " + owner + ": " +
-                               (schema.find(o) ? schema.find(o)->doc : std::string()));
-    }
-    return p;
+    return parse_map(map, schema, path, owner, reserved, reporter());
   }
 
   // A plugin block: a map whose `type` names the plugin.
@@ -285,7 +239,7 @@ static YAML::Node block_yaml(const Block& b, const Schema& schema) {
   if (!b.bond_family.empty()) n["family"] = b.bond_family;
   for (auto& s : schema.params()) {
     auto it = b.params.values().find(s.name);
-    if (it != b.params.values().end()) n[s.name] = to_yaml(it->second);
+    if (it != b.params.values().end()) n[s.name] = to_yaml(it->second, &s);
   }
   return n;
 }
@@ -294,7 +248,7 @@ static YAML::Node params_yaml(const Params& p, const Schema& schema) {
   YAML::Node n(YAML::NodeType::Map);
   for (auto& s : schema.params()) {
     auto it = p.values().find(s.name);
-    if (it != p.values().end()) n[s.name] = to_yaml(it->second);
+    if (it != p.values().end()) n[s.name] = to_yaml(it->second, &s);
   }
   return n;
 }

@@ -16,6 +16,7 @@ const char* to_string(ParamType t) {
     case ParamType::Vec2: return "vector [x, y]";
     case ParamType::Distribution: return "number or {weibull: {scale, shape}}";
     case ParamType::Group: return "group {x_below, x_above, y_below, y_above, all}";
+    case ParamType::List: return "list of maps";
   }
   return "?";
 }
@@ -64,5 +65,6 @@ const Distribution& Params::distribution(const std::string& n) const {
 const GroupSelector& Params::group(const std::string& n) const {
   return as<GroupSelector>(get(n), where_, n);
 }
+const std::vector<Params>& Params::list(const std::string& n) const { return as<ParamList>(get(n), where_, n).items; }
 
 }  // namespace fracdem

@@ -396,3 +396,66 @@ TEST(InputRoundTrip, ResolvedSmallSceneWithOverridesReloads) {
   EXPECT_EQ(again.integrator.type, "gear5");
   EXPECT_TRUE(again.integrator.params.has("c0"));  // gear5's default filled in
 }
+
+// ---------------------------------------------------------------------------
+// Lists of sub-blocks (hertz_disk's materials): the resolved scene keeps every
+// entry, in the entry schema's key order, and reloads unchanged; --set reaches
+// into an entry and its errors name the entry's key.
+
+namespace {
+const std::string kMaterialsScene =
+    "fracdem: 1\n"
+    "model: {type: triangular_lattice, nx: 4, ny: 3, spacing: 1.0, radius: 0.5, density: 1.0}\n"
+    "contacts:\n"
+    "  - type: hertz_disk\n"
+    "    E: 1.0e9\n"
+    "    nu: 0.3\n"
+    "    materials:\n"
+    "      - {nu: 0.25, E: 2.0e11, group: {y_above: 1}}\n"
+    "      - {group: {x_below: 0.5, y_below: 0.5}, E: 7.0e10, nu: 0.33, mu: 0.4}\n"
+    "integrator: {type: velocity_verlet, dt: 1e-4}\n"
+    "stop: {max_steps: 1}\n";
+}  // namespace
+
+TEST(InputRoundTrip, ResolvedMaterialsListReloadsUnchanged) {
+  PluginCatalog catalog;
+  Diagnostics diag;
+  Scene first = load_scene_text(kMaterialsScene, "materials.yaml", {}, catalog, diag);
+  ASSERT_TRUE(diag.empty()) << diag.format();
+  const auto& m = first.contacts.at(0).params.list("materials");
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].where(), "contacts[0].materials[0]");
+  EXPECT_EQ(m[0].number("E"), 2.0e11);
+  EXPECT_FALSE(m[0].has("mu"));  // optional, no fallback: absent
+  EXPECT_EQ(*m[1].group("group").x_below, 0.5);
+  EXPECT_EQ(m[1].number("mu"), 0.4);
+  const std::string text = emit_yaml(first.resolved);
+  EXPECT_NE(text.find("{group: {y_above: 1}, E: 200000000000, nu: 0.25}"), std::string::npos) << text;
+  Scene again = load_scene_text(text, "resolved.yaml", {}, catalog, diag);
+  ASSERT_TRUE(diag.empty()) << diag.format() << text;
+  EXPECT_EQ(emit_yaml(again.resolved), text);
+  // Without the key, the list's fallback is the empty list, written out as [].
+  Diagnostics d2;
+  std::string none = kMaterialsScene;
+  none.erase(none.find("    materials:"), none.find("integrator:") - none.find("    materials:"));
+  Scene plain = load_scene_text(none, "plain.yaml", {}, catalog, d2);
+  ASSERT_TRUE(d2.empty()) << d2.format();
+  EXPECT_TRUE(plain.contacts.at(0).params.list("materials").empty());
+  EXPECT_TRUE(plain.resolved["contacts"][0]["materials"].IsSequence());
+  EXPECT_EQ(plain.resolved["contacts"][0]["materials"].size(), 0u);
+}
+
+TEST(InputSetOverride, ReachesIntoAListEntry) {
+  PluginCatalog catalog;
+  Diagnostics diag;
+  SceneOptions opts;
+  opts.set = {"contacts[0].materials[1].E=soft"};
+  load_scene_text(kMaterialsScene, "materials.yaml", opts, catalog, diag);
+  EXPECT_EQ(diag.format(), "--set contacts[0].materials[1].E=soft: error: contacts[0].materials[1].E: expected a "
+                           "number > 0 (Pa), found 'soft'\n");
+  Diagnostics ok;
+  opts.set = {"contacts.0.materials.1.E=3e10"};
+  Scene s = load_scene_text(kMaterialsScene, "materials.yaml", opts, catalog, ok);
+  ASSERT_TRUE(ok.empty()) << ok.format();
+  EXPECT_EQ(s.contacts.at(0).params.list("materials").at(1).number("E"), 3e10);
+}

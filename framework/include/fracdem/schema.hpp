@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -21,6 +22,7 @@ enum class ParamType {
   Vec2,          // [a, b]
   Distribution,  // a number (constant) or {weibull: {scale: τ, shape: m}}
   Group,         // particle selector {x_below:, x_above:, y_below:, y_above:, all:}
+  List,          // a list of maps, each checked against its own Schema (ParamSpec::item)
 };
 
 const char* to_string(ParamType t);
@@ -52,7 +54,15 @@ struct GroupSelector {
   }
 };
 
-using ParamValue = std::variant<double, std::int64_t, bool, std::string, Vec2, Distribution, GroupSelector>;
+class Params;
+class Schema;
+
+// The value of a List parameter: one validated Params per entry, in scene order.
+struct ParamList {
+  std::vector<Params> items;
+};
+
+using ParamValue = std::variant<double, std::int64_t, bool, std::string, Vec2, Distribution, GroupSelector, ParamList>;
 
 struct ParamSpec {
   std::string name;
@@ -65,6 +75,7 @@ struct ParamSpec {
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> choices;  // String only
+  std::shared_ptr<const Schema> item;  // List only: the schema of every entry
 };
 
 // Fluent builder: s.number("E").unit("Pa").required().positive().doc("...").
@@ -95,6 +106,18 @@ class Schema {
   ParamBuilder vec2(const std::string& name) { return add(name, ParamType::Vec2); }
   ParamBuilder distribution(const std::string& name) { return add(name, ParamType::Distribution); }
   ParamBuilder group(const std::string& name) { return add(name, ParamType::Group); }
+  // A list of sub-blocks, each a map validated against the schema `fill` declares:
+  //   s.list("materials", [](Schema& m) { m.group("group").required(); m.number("E")...; })
+  //       .fallback(ParamList{}).doc("...");
+  // Read with Params::list(name). Without a fallback an absent list is absent (has() false).
+  template <class Fill>
+  ParamBuilder list(const std::string& name, Fill&& fill) {
+    auto sub = std::make_shared<Schema>();
+    fill(*sub);
+    ParamBuilder b = add(name, ParamType::List);
+    params_.back().item = std::move(sub);
+    return b;
+  }
 
   // Exactly one of these optional parameters must be given (e.g. k or E).
   void exactly_one_of(std::vector<std::string> names) { one_of_.push_back(std::move(names)); }
@@ -141,6 +164,8 @@ class Params {
   Vec2 vec2(const std::string& name) const;
   const Distribution& distribution(const std::string& name) const;
   const GroupSelector& group(const std::string& name) const;
+  // The entries of a List parameter, each with its own where() ("contacts[0].materials[1]").
+  const std::vector<Params>& list(const std::string& name) const;
 
   void set(const std::string& name, ParamValue v) { values_[name] = std::move(v); }
   const std::map<std::string, ParamValue>& values() const { return values_; }

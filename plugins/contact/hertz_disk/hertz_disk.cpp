@@ -1,15 +1,30 @@
 // Hertz contact of disks (seed Eq. 4, PHYSICS.md §2.1).
-// Overlap δ = r_i + r_j − l > 0, 1/R* = 1/r_i + 1/r_j, 1/E* = 2 (1 − ν²)/E (one
-// material for all particles), normal force F_n = (4/3) E* √R* δ^(3/2), repulsive
-// (the seed prints 3/4 and the opposite overlap sign; PHYSICS.md corrects both).
-// Optional viscous normal damping −γ_n m_eff v_n (the total normal force is kept
+// Overlap δ = r_i + r_j − l > 0, 1/R* = 1/r_i + 1/r_j, and the two materials mixed as
+// 1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j; normal force F_n = (4/3) E* √R* δ^(3/2),
+// repulsive (the seed prints 3/4 and the opposite overlap sign; PHYSICS.md corrects
+// both). Optional viscous normal damping −γ_n m_eff v_n (the total normal force is kept
 // ≥ 0: contacts do not pull), and Coulomb friction with tangential damping,
-// |F_t| = min(m_eff γ_t |v_t|, μ F_n) against the tangential sliding velocity at
-// the contact point (rotations included). Friction gives moments, so the law
-// asks for rotational degrees of freedom only when μ γ_t > 0.
+// |F_t| = min(m_eff γ_t |v_t|, μ F_n) against the tangential sliding velocity at the
+// contact point (rotations included). Friction gives moments, so the law asks for
+// rotational degrees of freedom only when some μ > 0 and γ_t > 0.
+//
+// Materials: E, nu (and mu) of the block are material 0, that of every particle no
+// `materials` entry selects. Each entry {group, E, nu[, mu]} is a further material;
+// init() gives every particle the index of the last entry whose group holds its
+// reference position (later entries win where groups overlap), and an entry whose
+// group selects no particle is an error. A pair mixes the compliances
+// c = (1 − ν²)/E precomputed per material, E* = 1/(c_i + c_j), and takes the smaller
+// friction coefficient, μ = min(μ_i, μ_j) (the weaker surface decides when the pair
+// slides, as YADE's FrictMat does); an entry without mu has the block's mu. γ_n and γ_t
+// stay global: they are rates of the pair, not properties of one material.
+// Without `materials` the loop is the one-material loop, E* = E / (2 (1 − ν²)) as a
+// constant: the same cost and bit for bit the same forces as before materials existed.
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "fracdem/parallel.hpp"
@@ -17,26 +32,100 @@
 
 namespace {
 
+struct Material {
+  double compliance;  // (1 − ν²)/E
+  double mu;
+  fracdem::GroupSelector group;  // entries only
+  std::string where;             // "contacts[0].materials[1]", for messages
+};
+
 class HertzDisk final : public fracdem::ContactLaw {
  public:
   explicit HertzDisk(const fracdem::Params& p)
       : E_(p.number("E")), nu_(p.number("nu")), gn_(p.number("gamma_n")), mu_(p.number("mu")),
         gt_(p.number("gamma_t")) {
     estar_ = E_ / (2.0 * (1.0 - nu_ * nu_));
+    materials_.push_back(Material{(1.0 - nu_ * nu_) / E_, mu_, {}, p.where()});
+    for (const auto& m : p.list("materials")) {
+      const double E = m.number("E"), nu = m.number("nu");
+      materials_.push_back(Material{(1.0 - nu * nu) / E, m.has("mu") ? m.number("mu") : mu_, m.group("group"), m.where()});
+    }
+    if (materials_.size() > kMaxMaterials)
+      throw std::runtime_error(p.where() + ".materials: " + std::to_string(materials_.size() - 1) +
+                               " entries; at most " + std::to_string(kMaxMaterials - 1) + " are supported");
+    for (const auto& m : materials_) mu_max_ = std::max(mu_max_, m.mu);
   }
 
   static void describe(fracdem::Schema& s) {
-    s.number("E").unit("Pa").positive().required().doc("Young's modulus of the particles");
-    s.number("nu").unit("1").min(-1, true).max(0.5).required().doc("Poisson ratio of the particles");
+    s.number("E").unit("Pa").positive().required().doc(
+        "Young's modulus of the particles no materials entry selects (material 0)");
+    s.number("nu").unit("1").min(-1, true).max(0.5).required().doc(
+        "Poisson ratio of the particles no materials entry selects");
     s.number("gamma_n").unit("1/s").non_negative().fallback(0.0).doc("normal damping rate: force −γ_n m_eff v_n");
-    s.number("mu").unit("1").non_negative().fallback(0.0).doc("Coulomb friction coefficient");
+    s.number("mu").unit("1").non_negative().fallback(0.0).doc(
+        "Coulomb friction coefficient of material 0 and of entries without mu; a pair takes min(μ_i, μ_j)");
     s.number("gamma_t").unit("1/s").non_negative().fallback(0.0).doc(
         "tangential damping rate: |F_t| = min(m_eff γ_t |v_t|, μ F_n)");
+    s.list("materials", [](fracdem::Schema& m) {
+       m.group("group").required().doc("particles of this material, chosen by reference position");
+       m.number("E").unit("Pa").positive().required().doc("Young's modulus of the group's particles");
+       m.number("nu").unit("1").min(-1, true).max(0.5).required().doc("Poisson ratio of the group's particles");
+       m.number("mu").unit("1").non_negative().doc("friction coefficient of the group's particles (default: the block's mu)");
+     })
+        .fallback(fracdem::ParamList{})
+        .doc("further materials, by particle group; later entries win where groups overlap; a pair mixes "
+             "1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j");
   }
 
-  fracdem::Needs needs() const override { return {mu_ > 0 && gt_ > 0}; }
+  fracdem::Needs needs() const override { return {mu_max_ > 0 && gt_ > 0}; }
+
+  void init(fracdem::World& w) override {
+    const auto& P = w.particles;
+    material_.clear();
+    if (materials_.size() == 1) return;  // one material: no per-particle index
+    material_.assign(P.n, 0);
+    compliance_.clear();
+    mu_of_.clear();
+    for (const auto& m : materials_) compliance_.push_back(m.compliance), mu_of_.push_back(m.mu);
+    for (std::size_t k = 1; k < materials_.size(); ++k) {
+      const auto& g = materials_[k].group;
+      std::size_t count = 0;
+      for (std::size_t p = 0; p < P.n; ++p)
+        if (g.contains(P.x0[p], P.y0[p])) material_[p] = static_cast<std::uint16_t>(k), ++count;
+      if (count == 0)
+        throw std::runtime_error(materials_[k].where +
+                                 ".group: selects no particle; check the bounds against the model's extent");
+    }
+  }
 
   void compute(const fracdem::ParticleState& P, fracdem::ContactTable& t) override {
+    if (material_.empty()) run<false>(P, t);
+    else run<true>(P, t);
+  }
+
+  double energy(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const override {
+    const bool mixed = !material_.empty();
+    double e = 0;
+    for (std::size_t c = 0; c < t.size(); ++c) {
+      const std::uint32_t i = t.i[c], j = t.j[c];
+      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+      const double reach = P.radius[i] + P.radius[j];
+      const double d = reach - std::sqrt(dx * dx + dy * dy);
+      if (d <= 0) continue;
+      const double rstar = P.radius[i] * P.radius[j] / reach;
+      const double es = mixed ? 1.0 / (compliance_[material_[i]] + compliance_[material_[j]]) : estar_;
+      e += 8.0 / 15.0 * es * std::sqrt(rstar) * d * d * std::sqrt(d);  // ∫ F_n dδ
+    }
+    return e;
+  }
+
+ private:
+  static constexpr std::size_t kMaxMaterials = 65535;  // indices are 16 bits
+
+  // Mixed: E* and μ of each pair from the materials of its particles; otherwise the
+  // block's constants (the loop as it was before materials).
+  template <bool Mixed>
+  void run(const fracdem::ParticleState& P, fracdem::ContactTable& t) {
     const long m = static_cast<long>(t.size());
     const std::uint32_t *I = t.i.data(), *J = t.j.data();
     const double *x = P.x.data(), *y = P.y.data(), *vx = P.vx.data(), *vy = P.vy.data();
@@ -46,8 +135,11 @@ class HertzDisk final : public fracdem::ContactLaw {
     double *ov = t.overlap.data(), *fn = t.normal_force.data(), *fxi = t.fxi.data(), *fyi = t.fyi.data();
     double* ti = rot ? t.ti.data() : nullptr;
     double* tj = rot ? t.tj.data() : nullptr;
-    const double k4 = 4.0 / 3.0 * estar_, gn = gn_, mu = mu_, gt = gt_;
-    const bool friction = mu > 0 && gt > 0;
+    const std::uint16_t* mat = Mixed ? material_.data() : nullptr;
+    const double* comp = Mixed ? compliance_.data() : nullptr;
+    const double* muk = Mixed ? mu_of_.data() : nullptr;
+    const double k4u = 4.0 / 3.0 * estar_, gn = gn_, mu_u = mu_, gt = gt_;
+    const bool friction = mu_max_ > 0 && gt > 0;
     fracdem::parallel_for(m, [=](long c) {
       const std::uint32_t i = I[c], j = J[c];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -58,6 +150,12 @@ class HertzDisk final : public fracdem::ContactLaw {
         fn[c] = fxi[c] = fyi[c] = 0.0;
         if (rot) ti[c] = tj[c] = 0.0;
         return;
+      }
+      double k4 = k4u, mu = mu_u;
+      if constexpr (Mixed) {
+        const std::uint16_t a = mat[i], b = mat[j];
+        k4 = (4.0 / 3.0) / (comp[a] + comp[b]);
+        mu = std::min(muk[a], muk[b]);
       }
       const double l = std::sqrt(l2);
       const double d = reach - l;
@@ -94,25 +192,15 @@ class HertzDisk final : public fracdem::ContactLaw {
     });
   }
 
-  double energy(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const override {
-    double e = 0;
-    for (std::size_t c = 0; c < t.size(); ++c) {
-      const std::uint32_t i = t.i[c], j = t.j[c];
-      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-      const double reach = P.radius[i] + P.radius[j];
-      const double d = reach - std::sqrt(dx * dx + dy * dy);
-      if (d <= 0) continue;
-      const double rstar = P.radius[i] * P.radius[j] / reach;
-      e += 8.0 / 15.0 * estar_ * std::sqrt(rstar) * d * d * std::sqrt(d);  // ∫ F_n dδ
-    }
-    return e;
-  }
-
- private:
   double E_, nu_, gn_, mu_, gt_, estar_;
+  double mu_max_ = 0;                    // largest μ of all materials
+  std::vector<Material> materials_;      // 0: the block's own; then the entries in order
+  std::vector<std::uint16_t> material_;  // per particle; empty with one material
+  std::vector<double> compliance_, mu_of_;  // per material
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::contact, "hertz_disk", "1.0.0", HertzDisk,
-               "Hertz contact of disks with damping and Coulomb friction, seed Eq. 4, PHYSICS.md §2.1")
+FRACDEM_PLUGIN(fracdem::family::contact, "hertz_disk", "1.1.0", HertzDisk,
+               "Hertz contact of disks with damping and Coulomb friction, per-group materials, seed Eq. 4, "
+               "PHYSICS.md §2.1")
