@@ -12,6 +12,7 @@ add_library(fracdem_kernel SHARED
   src/scene.cpp
   src/schema.cpp
   src/simulation.cpp
+  src/stability.cpp
   src/builtin/loadings.cpp
   src/builtin/viscous_damping.cpp
   src/builtin/walls.cpp)

@@ -153,13 +153,16 @@ int cmd_run(const Args& a, bool check_only) {
     std::printf("%s: ok (%zu particles)\n", a.scene.c_str(), sim->world().particles.n);
     return kExitOk;
   }
+  // The first neighbour build, the initial forces and the time-step check,
+  // before any step runs (and for --dry-run, so the contact count is real).
+  try {
+    sim->prepare();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", a.scene.c_str(), e.what());
+    return kExitRunFailed;
+  }
+  for (const auto& w : sim->warnings()) std::fprintf(stderr, "%s\n", w.c_str());
   if (a.dry_run) {
-    try {
-      sim->prepare();  // the first neighbour build, so the contact count is real
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s: error: %s\n", a.scene.c_str(), e.what());
-      return kExitRunFailed;
-    }
     std::fputs(sim->describe_pipeline().c_str(), stdout);
     return kExitOk;
   }

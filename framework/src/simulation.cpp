@@ -323,9 +323,44 @@ void Simulation::prepare() {
   if (prepared_) return;
   for (auto& l : loadings_) l->apply(world_, world_.time);
   update_neighbors(true);
+  check_time_step();
   compute_forces();
   integrator_->init(world_);
   prepared_ = true;
+}
+
+double Simulation::critical_dt() const {
+  return mode_.omega_max > 0 ? integrator_->stability_limit() / mode_.omega_max : HUGE_VAL;
+}
+
+std::string Simulation::describe_mode(const char* what) const {
+  const std::size_t p = mode_.particle;
+  std::ostringstream os;
+  os << what << " " << critical_dt() << " = " << integrator_->stability_limit() << " / omega_max ("
+     << scene_.integrator.type << "), omega_max = " << mode_.omega_max << " rad/s, a mode largest at particle " << p
+     << (mode_.rotation ? " (rotation)" : "") << " at (" << mode_.x << ", " << mode_.y << ")";
+  return os.str();
+}
+
+// The scene's highest frequency against the integrator's stability limit
+// (docs/physics.md "Critical time step"): a warning past half the limit, where
+// the fastest mode gets fewer than 2π / (limit/2) steps per period (about 6 for
+// Verlet) and is badly resolved, and a louder one past the limit, where the
+// run cannot stay stable.
+void Simulation::check_time_step() {
+  mode_ = estimate_highest_frequency(world_, [this] { compute_forces(); }, 40, world_.seed);
+  warnings_.clear();
+  if (!(mode_.omega_max > 0)) return;
+  const double wdt = mode_.omega_max * world_.dt, limit = integrator_->stability_limit();
+  if (wdt <= 0.5 * limit) return;
+  std::ostringstream os;
+  const Location& at = scene_.integrator.where;
+  os << at.file << ":" << at.line << ":" << at.column << ": warning: integrator.dt = " << world_.dt << " gives omega_max dt = " << wdt
+     << (wdt > limit ? ", beyond the stability limit " : ", more than half the stability limit ") << limit
+     << (wdt > limit ? ": the run will blow up. " : ": the fastest mode is resolved by fewer than "
+                                                    "6 steps per period. ")
+     << describe_mode("Critical time step") << ". Reduce integrator.dt (to 0.2 of the critical step for accuracy).";
+  warnings_.push_back(os.str());
 }
 
 void Simulation::step() { step(false); }
@@ -449,8 +484,26 @@ void Simulation::check_finite() const {
          << "), force (" << P.fx[p] << ", " << P.fy[p] << ")";
       if (P.has_rotations)
         os << ", rotation " << P.theta[p] << ", angular velocity " << P.omega[p] << ", moment " << P.torque[p];
-      os << ". Likely cause: the time step " << world_.dt
-         << " is too large for the stiffest bond (reduce integrator.dt)";
+      os << ". Likely cause: the time step " << world_.dt << " is too large; "
+         << describe_mode("critical time step at the start") << " (reduce integrator.dt)";
+      throw InstabilityError(os.str());
+    }
+  }
+  // Runaway: a free particle moving more than half its radius in one step has
+  // left any stable, resolved motion (a contact would jump from apart to deep
+  // overlap); stop before the numbers turn into NaN.
+  const double dt = world_.dt;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    if (!(P.radius[p] > 0)) continue;
+    const double sx = P.inv_mass_x[p] != 0 ? P.vx[p] : 0.0, sy = P.inv_mass_y[p] != 0 ? P.vy[p] : 0.0;
+    const double per_step = std::sqrt(sx * sx + sy * sy) * dt;
+    if (per_step > 0.5 * P.radius[p]) {
+      std::ostringstream os;
+      os << "the motion ran away at step " << world_.step << " (t = " << world_.time << "): particle " << p
+         << " at (" << P.x[p] << ", " << P.y[p] << ") moves " << per_step / P.radius[p]
+         << " of its radius per step (speed " << std::sqrt(sx * sx + sy * sy) << ", dt " << dt
+         << "). Likely cause: an instability; " << describe_mode("critical time step at the start")
+         << " (reduce integrator.dt), or a loading or initial velocity far faster than intended";
       throw InstabilityError(os.str());
     }
   }
@@ -498,7 +551,13 @@ std::string Simulation::describe_pipeline() const {
      << (P.has_rotations ? "integrated (a plugin needs them)" : "not integrated (no plugin needs them)") << "\n";
   os << "bond columns: i j id rest_length broken strain axial_force fxi fyi"
      << (P.has_rotations ? " phi_i phi_j ti tj shear_force" : "") << "\n";
-  os << "time step: " << world_.dt << " (" << scene_.integrator.type << ")\n";
+  os << "time step: " << world_.dt << " (" << scene_.integrator.type << ")";
+  if (prepared_ && mode_.omega_max > 0)
+    os << "; omega_max dt = " << mode_.omega_max * world_.dt << "; " << describe_mode("critical time step");
+  else if (prepared_)
+    os << "; no stiff element at the initial state (no critical time step)";
+  os << "\n";
+  if (P.has_polygons) os << "polygon columns: vertex_offset vertex_x vertex_y (" << P.vertex_x.size() << " vertices)\n";
   if (lo_load_ >= 0)
     os << "strain: loading groups " << scene_.loading[lo_load_].path << " and " << scene_.loading[hi_load_].path
        << " along " << (axis_ ? "y" : "x") << ", gauge length " << gauge_length_ << "\n";

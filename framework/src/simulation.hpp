@@ -12,6 +12,7 @@
 #include "fracdem/plugin.hpp"
 #include "broad_phase.hpp"
 #include "scene.hpp"
+#include "stability.hpp"
 
 namespace fracdem {
 
@@ -81,6 +82,14 @@ class Simulation {
 
   RunResult run(const RunOptions& opts);
 
+  // Highest natural frequency at the prepared initial state (power iteration,
+  // stability.hpp) and the critical step limit / ω_max of the integrator.
+  const ModeEstimate& highest_mode() const { return mode_; }
+  double critical_dt() const;
+  // What the user should hear before the run starts (time step near or past
+  // the stability limit); filled by prepare().
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
   std::string describe_pipeline() const;  // what `--dry-run` prints
   const std::vector<Stage>& stages() const { return stages_; }
   const std::vector<std::string>& bond_law_names() const { return bond_names_; }
@@ -91,6 +100,8 @@ class Simulation {
   void build_world();
   void build_pipeline();
   void check_finite() const;
+  void check_time_step();
+  std::string describe_mode(const char* what) const;
 
   const Scene& scene_;
   PluginCatalog& catalog_;
@@ -118,6 +129,8 @@ class Simulation {
   std::size_t dropped_bonds_ = 0;
   double residual_ = 0;
   std::size_t breaks_seen_ = 0;
+  ModeEstimate mode_;
+  std::vector<std::string> warnings_;
   mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()
   mutable std::vector<std::uint8_t> uf_mark_;
 };

@@ -162,7 +162,10 @@ TEST(EndToEnd, UnstableRunStopsNamingStepAndParticleAndKeepsFilesValid) {
   // ω_max Δt = √6 · 1.0 = 2.45 > 2: velocity Verlet diverges.
   const SceneRun r = run_scene("unstable", "--set integrator.dt=1.0 --set damping.gamma=0 --set fracture=[]");
   EXPECT_EQ(r.status, 3) << r.log;
-  EXPECT_TRUE(std::regex_search(r.log, std::regex("non-finite at step [0-9]+ .*particle [0-9]+"))) << r.log;
+  // The time-step check warns before the first step; the runaway guard stops the
+  // run before the numbers turn into NaN (the non-finite check is the last line).
+  EXPECT_NE(r.log.find("warning: integrator.dt"), std::string::npos) << r.log;
+  EXPECT_TRUE(std::regex_search(r.log, std::regex("(ran away|non-finite) at step [0-9]+ .*particle [0-9]+"))) << r.log;
   EXPECT_NE(r.log.find("reduce integrator.dt"), std::string::npos) << r.log;
   const std::string json = slurp(r.dir / "run.json");
   EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos) << json;

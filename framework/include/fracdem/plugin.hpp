@@ -86,6 +86,10 @@ class Integrator : public Plugin {
   virtual void correct(World& world) = 0;  // use the forces at t + dt
   // The step the integrator wants next; fixed-step schemes return world.dt.
   virtual double next_dt(const World& world) { return world.dt; }
+  // Largest ω Δt for which the scheme is stable on an undamped harmonic
+  // oscillator (2 for Verlet and leapfrog); the kernel compares it with the
+  // scene's highest natural frequency to warn about the time step.
+  virtual double stability_limit() const { return 2.0; }
 };
 
 // Builds particles and candidate bonds (stage I of seed Table 1).
