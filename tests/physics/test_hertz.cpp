@@ -1,6 +1,8 @@
 // Hertz contact of disks, seed Eq. 4 / PHYSICS.md §2.1: the force law, a head-on
 // collision (restitution, largest overlap and contact duration against the
-// analytic Hertz values), damping, friction balance, and bonds that shield contacts.
+// analytic Hertz values), damping, friction balance, bonds that shield contacts,
+// and the tangential spring (static friction): elastic loading k_t v t, sliding at
+// μ F_n, history forgotten when the pair opens.
 
 #include <cmath>
 #include <random>
@@ -179,4 +181,59 @@ TEST(Hertz, ContactStagesOnlyInScenesWithAContactLaw) {
   EXPECT_FALSE(b.world().particles.has_rotations) << "no friction: no rotations";
   ASSERT_NE(b.sim->broad_phase(), nullptr);
   EXPECT_DOUBLE_EQ(b.sim->broad_phase()->skin(), 0.2 * kR);  // default: 0.2 × largest radius
+}
+
+TEST(Hertz, TangentialSpringLoadsElasticallyThenSlidesAtTheCoulombLimit) {
+  // Disk 0 clamped, disk 1 pressed against it (overlap d) and moved along the
+  // tangent at speed v: F_t = k_t v t with k_t = kt_ratio · 2 E* √(R* δ), until
+  // it reaches μ F_n, then stays there (sliding).
+  const double d = 1e-3, v = 1e-4, dt = 1e-3, kt_ratio = 0.8, mu = 0.3;
+  auto b = build(pair(1.0 - d, ", mu: " + num(mu) + ", kt_ratio: " + num(kt_ratio),
+                      "integrator: {type: velocity_verlet, dt: " + num(dt) + "}\n"
+                      "loading:\n"
+                      "  - {type: velocity, group: {x_below: 0.1}, v: [0, 0], dofs: xyt}\n"
+                      "  - {type: velocity, group: {x_above: 0.5}, v: [0, " + num(v) + "], dofs: xyt}\n"
+                      "stop: {max_steps: 1}\n"));
+  b.sim->prepare();
+  const auto& C = b.world().contacts;
+  ASSERT_EQ(C.size(), 1u);
+  ASSERT_FALSE(C.slip.empty());
+  const double fn = 4.0 / 3.0 * kEstar * std::sqrt(kR / 2) * std::pow(d, 1.5);
+  const double kt = kt_ratio * 2 * kEstar * std::sqrt(kR / 2 * d);
+  const double t_slip = mu * fn / (kt * v);
+  bool slid = false;
+  for (int s = 1; s <= static_cast<int>(3 * t_slip / dt); ++s) {
+    b.sim->step();
+    const double t = b.world().time;
+    // Tangential part of the force on disk 0, along t = (−n_y, n_x) of the centre line.
+    const auto& P = b.world().particles;
+    const double l = std::hypot(P.x[1] - P.x[0], P.y[1] - P.y[0]);
+    const double nx = (P.x[1] - P.x[0]) / l, ny = (P.y[1] - P.y[0]) / l;
+    const double ft_on_0 = -C.fxi[0] * ny + C.fyi[0] * nx;  // disk 1 drags disk 0 along +t
+    if (t < 0.9 * t_slip) {
+      // The centre line turns by v t / l: the overlap and the frame change to second order.
+      EXPECT_NEAR(ft_on_0, kt * v * t, 1e-3 * kt * v * t + 1e-15) << "t = " << t;
+    } else if (t > 1.1 * t_slip) {
+      EXPECT_NEAR(ft_on_0, mu * C.normal_force[0], 1e-9 * fn) << "t = " << t;
+      slid = true;
+    }
+  }
+  EXPECT_TRUE(slid);
+  EXPECT_GT(C.slip[0], 0.0);
+  // A pair that opens forgets its history: disk 1 now also leaves along the
+  // normal and is apart after d / v_x = 1 s.
+  auto apart = build(pair(1.0 - d, ", mu: " + num(mu) + ", kt_ratio: " + num(kt_ratio),
+                          "integrator: {type: velocity_verlet, dt: " + num(dt) + "}\n"
+                          "loading:\n"
+                          "  - {type: velocity, group: {x_below: 0.1}, v: [0, 0], dofs: xyt}\n"
+                          "  - {type: velocity, group: {x_above: 0.5}, v: [" + num(d) + ", " + num(v) + "], dofs: xyt}\n"
+                          "stop: {max_steps: 1}\n"));
+  apart.sim->prepare();
+  const auto& A = apart.world().contacts;
+  for (int s = 0; s < 500; ++s) apart.sim->step();
+  ASSERT_GT(A.overlap[0], 0.0);
+  EXPECT_GT(A.slip[0], 0.0);
+  for (int s = 0; s < 600; ++s) apart.sim->step();
+  EXPECT_EQ(A.overlap[0], 0.0);
+  EXPECT_EQ(A.slip[0], 0.0);
 }

@@ -6,7 +6,12 @@
 // ≥ 0: contacts do not pull), and Coulomb friction with tangential damping,
 // |F_t| = min(m_eff γ_t |v_t|, μ F_n) against the tangential sliding velocity at the
 // contact point (rotations included). Friction gives moments, so the law asks for
-// rotational degrees of freedom only when some μ > 0 and γ_t > 0.
+// rotational degrees of freedom only when some μ > 0 and γ_t > 0 (or kt_ratio > 0).
+// Static friction (kt_ratio > 0, Cundall–Strack tangential spring): the pair keeps
+// an elastic tangential displacement ξ (ContactTable::slip, across rebuilds),
+// ξ ← ξ + v_t Δt, |ξ| ≤ μ F_n / k_t, F_t = clamp(−k_t ξ − γ_t m_eff v_t, ±μ F_n),
+// k_t = kt_ratio · dF_n/dδ = kt_ratio · 2 E* √(R* δ); ξ = 0 when the pair separates.
+// Without it (the seed's law) a loaded packing creeps at v = F_t / (m_eff γ_t).
 //
 // Materials: E, nu (and mu) of the block are material 0, that of every particle no
 // `materials` entry selects. Each entry {group, E, nu[, mu]} is a further material;
@@ -43,7 +48,7 @@ class HertzDisk final : public fracdem::ContactLaw {
  public:
   explicit HertzDisk(const fracdem::Params& p)
       : E_(p.number("E")), nu_(p.number("nu")), gn_(p.number("gamma_n")), mu_(p.number("mu")),
-        gt_(p.number("gamma_t")) {
+        gt_(p.number("gamma_t")), kt_(p.number("kt_ratio")) {
     estar_ = E_ / (2.0 * (1.0 - nu_ * nu_));
     materials_.push_back(Material{(1.0 - nu_ * nu_) / E_, mu_, {}, p.where()});
     for (const auto& m : p.list("materials")) {
@@ -66,6 +71,8 @@ class HertzDisk final : public fracdem::ContactLaw {
         "Coulomb friction coefficient of material 0 and of entries without mu; a pair takes min(μ_i, μ_j)");
     s.number("gamma_t").unit("1/s").non_negative().fallback(0.0).doc(
         "tangential damping rate: |F_t| = min(m_eff γ_t |v_t|, μ F_n)");
+    s.number("kt_ratio").unit("1").non_negative().fallback(0.0).doc(
+        "static friction: tangential spring k_t = kt_ratio × normal stiffness 2 E* √(R* δ); 0: viscous friction only (seed)");
     s.list("materials", [](fracdem::Schema& m) {
        m.group("group").required().doc("particles of this material, chosen by reference position");
        m.number("E").unit("Pa").positive().required().doc("Young's modulus of the group's particles");
@@ -77,10 +84,11 @@ class HertzDisk final : public fracdem::ContactLaw {
              "1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j");
   }
 
-  fracdem::Needs needs() const override { return {mu_max_ > 0 && gt_ > 0}; }
+  fracdem::Needs needs() const override { return {mu_max_ > 0 && (gt_ > 0 || kt_ > 0)}; }
 
   void init(fracdem::World& w) override {
     const auto& P = w.particles;
+    if (mu_max_ > 0 && kt_ > 0) w.contacts.keep_slip = true;
     material_.clear();
     if (materials_.size() == 1) return;  // one material: no per-particle index
     material_.assign(P.n, 0);
@@ -138,8 +146,10 @@ class HertzDisk final : public fracdem::ContactLaw {
     const std::uint16_t* mat = Mixed ? material_.data() : nullptr;
     const double* comp = Mixed ? compliance_.data() : nullptr;
     const double* muk = Mixed ? mu_of_.data() : nullptr;
-    const double k4u = 4.0 / 3.0 * estar_, gn = gn_, mu_u = mu_, gt = gt_;
-    const bool friction = mu_max_ > 0 && gt > 0;
+    const double k4u = 4.0 / 3.0 * estar_, gn = gn_, mu_u = mu_, gt = gt_, kt = kt_, dt = t.dt;
+    const bool spring = mu_max_ > 0 && kt > 0 && t.keep_slip;
+    const bool friction = mu_max_ > 0 && (gt > 0 || spring);
+    double* slip = spring ? t.slip.data() : nullptr;
     fracdem::parallel_for(m, [=](long c) {
       const std::uint32_t i = I[c], j = J[c];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
@@ -149,6 +159,7 @@ class HertzDisk final : public fracdem::ContactLaw {
         ov[c] = 0.0;
         fn[c] = fxi[c] = fyi[c] = 0.0;
         if (rot) ti[c] = tj[c] = 0.0;
+        if (spring) slip[c] = 0.0;  // apart: the tangential spring starts afresh
         return;
       }
       double k4 = k4u, mu = mu_u;
@@ -176,7 +187,15 @@ class HertzDisk final : public fracdem::ContactLaw {
       if (friction) {
         const double vt = -vrx * ny + vry * nx;
         const double cap = mu * f;
-        ft = std::clamp(-meff * gt * vt, -cap, cap);
+        if (spring) {
+          const double k = kt * 1.5 * k4 * std::sqrt(rstar * d);  // kt_ratio · dF_n/dδ
+          double xi = slip[c] + vt * dt;
+          if (k * std::fabs(xi) > cap) xi = k > 0 ? std::copysign(cap / k, xi) : 0.0;  // sliding
+          slip[c] = xi;
+          ft = std::clamp(-k * xi - meff * gt * vt, -cap, cap);
+        } else {
+          ft = std::clamp(-meff * gt * vt, -cap, cap);
+        }
       }
       // Force on j: f n + ft t; on i the opposite.
       const double fjx = f * nx - ft * ny, fjy = f * ny + ft * nx;
@@ -192,7 +211,7 @@ class HertzDisk final : public fracdem::ContactLaw {
     });
   }
 
-  double E_, nu_, gn_, mu_, gt_, estar_;
+  double E_, nu_, gn_, mu_, gt_, kt_, estar_;
   double mu_max_ = 0;                    // largest μ of all materials
   std::vector<Material> materials_;      // 0: the block's own; then the entries in order
   std::vector<std::uint16_t> material_;  // per particle; empty with one material
@@ -201,6 +220,6 @@ class HertzDisk final : public fracdem::ContactLaw {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::contact, "hertz_disk", "1.1.0", HertzDisk,
-               "Hertz contact of disks with damping and Coulomb friction, per-group materials, seed Eq. 4, "
+FRACDEM_PLUGIN(fracdem::family::contact, "hertz_disk", "1.2.0", HertzDisk,
+               "Hertz contact of disks with damping, Coulomb friction (optional tangential spring), per-group materials, seed Eq. 4, "
                "PHYSICS.md §2.1")
