@@ -13,7 +13,7 @@
 //                      own end time), over the RMS displacement of the reference.
 //  hertz_collision     two disks meeting head-on, undamped (non-smooth force at
 //                      δ = 0); errors against the analytic Hertz values: the
-//                      restitution (1), the contact duration t_c = 2.9432 δ_max/v0
+//                      restitution (1), the contact duration t_c = 2.94328 δ_max/v0
 //                      and the largest overlap δ_max = (5 m_eff v0²/(4K))^(2/5);
 //                      entry and exit are located by linear interpolation of the
 //                      overlap between steps; error = the largest relative one.
@@ -202,7 +202,8 @@ HertzExact hertz_exact() {
   const double estar = kE / (2 * (1 - kNu * kNu)), K = 4.0 / 3.0 * estar * std::sqrt(kR / 2);
   const double v0 = 2 * kV, meff = 0.5;
   const double dmax = std::pow(5 * meff * v0 * v0 / (4 * K), 0.4);
-  return {dmax, 2 * 1.4716178 * dmax / v0};
+  // ∫₀¹ dx / √(1 − x^(5/2)) = √π Γ(7/5) / Γ(9/10) = 1.4716376
+  return {dmax, 2 * std::sqrt(M_PI) * std::tgamma(1.4) / std::tgamma(0.9) * dmax / v0};
 }
 
 // ---- lattice_first_break ----------------------------------------------------------

@@ -18,6 +18,9 @@ namespace {
 constexpr double kE = 1.0e4, kNu = 0.3, kR = 0.5;
 const double kEstar = kE / (2 * (1 - kNu * kNu));  // same material on both sides
 const double kDensity = 1.0 / (M_PI * kR * kR);    // mass 1
+// ∫₀¹ dx / √(1 − x^(5/2)) = √π Γ(7/5) / Γ(9/10): the Hertz contact duration is
+// 2 · this · δ_max / v0.
+const double kHertzDuration = std::sqrt(M_PI) * std::tgamma(1.4) / std::tgamma(0.9);
 
 // Two loose disks of radius 0.5 on the x axis, `spacing` apart.
 std::string pair(double spacing, const std::string& contact, const std::string& extra) {
@@ -84,9 +87,9 @@ Collision collide(double v, double dt, double gamma_n) {
 TEST(Hertz, HeadOnCollisionReturnsTheImpactSpeedWithHertzDurationAndOverlap) {
   const double v = 0.1, v0 = 2 * v, meff = 0.5;
   const double K = 4.0 / 3.0 * kEstar * std::sqrt(kR / 2);
-  // Energy balance ½ m_eff v0² = (2/5) K δ_max^(5/2); duration 2 ∫ dδ / v(δ) = 2.9432 δ_max / v0.
+  // Energy balance ½ m_eff v0² = (2/5) K δ_max^(5/2); duration 2 ∫ dδ / v(δ) = 2.94328 δ_max / v0.
   const double dmax = std::pow(5 * meff * v0 * v0 / (4 * K), 0.4);
-  const double tc = 2 * 1.4716178 * dmax / v0;
+  const double tc = 2 * kHertzDuration * dmax / v0;
   const auto c = collide(v, tc / 4000, 0.0);
   std::printf("restitution %.9f, max overlap %.6g (Hertz %.6g), duration %.6g (Hertz %.6g)\n", c.restitution,
               c.max_overlap, dmax, c.duration, tc);
@@ -100,7 +103,7 @@ TEST(Hertz, HeadOnCollisionReturnsTheImpactSpeedWithHertzDurationAndOverlap) {
 TEST(Hertz, RestitutionFallsMonotonicallyWithNormalDamping) {
   const double v = 0.1;
   const double K = 4.0 / 3.0 * kEstar * std::sqrt(kR / 2);
-  const double tc = 2 * 1.4716178 * std::pow(5 * 0.5 * 0.04 / (4 * K), 0.4) / 0.2;
+  const double tc = 2 * kHertzDuration * std::pow(5 * 0.5 * 0.04 / (4 * K), 0.4) / 0.2;
   double previous = 1.0;
   for (double g : {5.0, 20.0, 50.0, 100.0}) {
     const double e = collide(v, tc / 2000, g).restitution;
