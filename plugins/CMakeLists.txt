@@ -2,6 +2,7 @@ fracdem_add_plugin(central_spring bond SOURCES bond/central_spring/central_sprin
 fracdem_add_plugin(strain_rotation fracture SOURCES fracture/strain_rotation/strain_rotation.cpp)
 fracdem_add_plugin(velocity_verlet integrator SOURCES integrator/velocity_verlet/velocity_verlet.cpp)
 fracdem_add_plugin(gear5 integrator SOURCES integrator/gear5/gear5.cpp)
+fracdem_add_plugin(leapfrog integrator SOURCES integrator/leapfrog/leapfrog.cpp)
 fracdem_add_plugin(csv output SOURCES output/csv/csv_output.cpp)
 
 # Only this plugin links VTK: a scene without VTK output never loads it.

@@ -4,8 +4,26 @@
 // Predict with the Pascal triangle, correct with Δ = a Δt²/2 - r2^p:
 //   r_k += c_k Δ,  c = (c0, 251/360, 1, 11/18, 1/6, 1/60), c0 = 3/16 by default
 // (3/20 for forces that depend on positions only, Allen & Tildesley).
-// Fixed step for now; next_dt() is where the adaptive step will go (issue 5).
+//
+// Adaptive step (PHYSICS.md §3.1, seed: "sum of the correction terms"), only
+// with `tolerance`: the local error estimate of a step is the largest
+// correction the corrector applies to a free coordinate, e = max c0 |Δ|
+// (a rotation counts as radius × c0 |Δθ|, the arc its surface point is moved).
+// On smooth motion Δ ∝ Δt⁶, so the next step is
+//   Δt' = Δt · clamp(safety (tolerance / e)^(1/6), shrink, grow),
+// kept within [dt_min, dt_max]. A step over the tolerance is accepted (the
+// kernel has already evaluated forces and fracture on it) and only the next
+// one is shrunk. When the step is already dt_min and e still exceeds the
+// tolerance, the run stops with an error naming the coordinate. On a change
+// of Δt every stored r_k is rescaled by (Δt'/Δt)^k before the next predict
+// (r1 = v Δt is held as v and needs nothing). Without `tolerance` nothing of
+// this runs and the fixed-step arithmetic is the one it always was.
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "fracdem/plugin.hpp"
@@ -13,13 +31,57 @@
 
 namespace {
 
+// Largest entry of e[0..m), a non-finite entry counting as +inf. A max is
+// exact, so the result is the same for any thread count and split.
+double largest(const double* e, long m) {
+  double r = 0;
+  if (m > fracdem::kParallelGrain) {
+#pragma omp parallel for schedule(static) reduction(max : r)
+    for (long k = 0; k < m; ++k) r = std::max(r, std::isfinite(e[k]) ? e[k] : HUGE_VAL);
+  } else {
+    for (long k = 0; k < m; ++k) r = std::max(r, std::isfinite(e[k]) ? e[k] : HUGE_VAL);
+  }
+  return r;
+}
+
 class Gear5 final : public fracdem::Integrator {
  public:
-  explicit Gear5(const fracdem::Params& p) : dt_(p.number("dt")), c0_(p.number("c0")) {}
+  explicit Gear5(const fracdem::Params& p)
+      : dt_(p.number("dt")),
+        c0_(p.number("c0")),
+        adaptive_(p.has("tolerance")),
+        tol_(adaptive_ ? p.number("tolerance") : 0.0),
+        dt_min_(p.has("dt_min") ? p.number("dt_min") : 0.0),
+        dt_max_(p.has("dt_max") ? p.number("dt_max") : 0.0),
+        grow_(p.number("grow")),
+        shrink_(p.number("shrink")),
+        safety_(p.number("safety")) {
+    if (adaptive_ && !(dt_min_ <= dt_ && dt_ <= dt_max_)) {
+      std::ostringstream os;
+      os << p.where() << ".dt: the first step " << dt_ << " must lie between dt_min = " << dt_min_
+         << " and dt_max = " << dt_max_;
+      throw std::invalid_argument(os.str());
+    }
+  }
   static void describe(fracdem::Schema& s) {
-    s.number("dt").unit("s").positive().required().doc("time step Δt");
+    s.number("dt").unit("s").positive().required().doc("time step Δt (with tolerance: the first step)");
     s.number("c0").unit("1").fallback(3.0 / 16.0).min(0).max(1).doc(
         "corrector coefficient c0: 3/16 with velocity-dependent forces (damping), 3/20 for position-only forces");
+    s.number("tolerance").unit("m").positive().doc(
+        "adaptive step: largest local error estimate c0 |Δ| allowed per step on a free coordinate (a rotation "
+        "counts as radius × angle); absent: fixed step");
+    s.number("dt_min").unit("s").positive().doc(
+        "with tolerance: smallest step; the run stops when the tolerance would need a smaller one");
+    s.number("dt_max").unit("s").positive().doc("with tolerance: largest step");
+    s.number("grow").unit("1").fallback(1.2).min(1).max(10).doc(
+        "with tolerance: largest factor by which one step may exceed the one before");
+    s.number("shrink").unit("1").fallback(0.5).min(0, true).max(1).doc(
+        "with tolerance: smallest factor by which one step may fall below the one before");
+    s.number("safety").unit("1").fallback(0.875).min(0, true).max(1).doc(
+        "with tolerance: the step aims at safety^6 × tolerance, so that the next error stays within it");
+    s.together("tolerance", {"dt_min", "dt_max"});
+    s.together("dt_min", {"tolerance"});
+    s.together("dt_max", {"tolerance"});
   }
   double initial_dt() const override { return dt_; }
   bool integrates_rotations() const override { return true; }
@@ -28,6 +90,8 @@ class Gear5 final : public fracdem::Integrator {
     auto& P = w.particles;
     ncoord_ = P.has_rotations ? 3 : 2;
     for (auto& r : r_) r.assign(ncoord_ * P.n, 0.0);
+    if (adaptive_) err_.assign(ncoord_ * P.n, 0.0);
+    h_ = w.dt;
     // Start from rest in the higher derivatives: r2 from the initial forces.
     const double h2 = 0.5 * w.dt * w.dt;
     for (std::size_t p = 0; p < P.n; ++p) {
@@ -40,6 +104,8 @@ class Gear5 final : public fracdem::Integrator {
   void predict(fracdem::World& w) override {
     auto& P = w.particles;
     const long n = static_cast<long>(P.n);
+    if (w.dt != h_) rescale(w.dt / h_, ncoord_ * n);
+    h_ = w.dt;
     const double h = w.dt, ih = 1.0 / w.dt;
     double* pos[3] = {P.x.data(), P.y.data(), P.has_rotations ? P.theta.data() : nullptr};
     double* vel[3] = {P.vx.data(), P.vy.data(), P.has_rotations ? P.omega.data() : nullptr};
@@ -64,14 +130,13 @@ class Gear5 final : public fracdem::Integrator {
   void correct(fracdem::World& w) override {
     auto& P = w.particles;
     const long n = static_cast<long>(P.n);
-    const double h = w.dt, h2 = 0.5 * w.dt * w.dt, ih = 1.0 / w.dt;
+    const double h2 = 0.5 * w.dt * w.dt, ih = 1.0 / w.dt;
     const double c0 = c0_, c1 = 251.0 / 360.0, c3 = 11.0 / 18.0, c4 = 1.0 / 6.0, c5 = 1.0 / 60.0;
     double* pos[3] = {P.x.data(), P.y.data(), P.has_rotations ? P.theta.data() : nullptr};
     double* vel[3] = {P.vx.data(), P.vy.data(), P.has_rotations ? P.omega.data() : nullptr};
     const double* frc[3] = {P.fx.data(), P.fy.data(), P.has_rotations ? P.torque.data() : nullptr};
     const double* inv[3] = {P.inv_mass_x.data(), P.inv_mass_y.data(),
                             P.has_rotations ? P.inv_inertia.data() : nullptr};
-    (void)h;
     for (int c = 0; c < ncoord_; ++c) {
       double* x = pos[c];
       double* v = vel[c];
@@ -81,6 +146,22 @@ class Gear5 final : public fracdem::Integrator {
       double* r3 = r_[1].data() + c * n;
       double* r4 = r_[2].data() + c * n;
       double* r5 = r_[3].data() + c * n;
+      if (!adaptive_) {
+        fracdem::parallel_for(n, [=](long p) {
+          const double d = h2 * f[p] * im[p] - r2[p];
+          x[p] += c0 * d;
+          v[p] += c1 * d * ih;
+          r2[p] += d;
+          r3[p] += c3 * d;
+          r4[p] += c4 * d;
+          r5[p] += c5 * d;
+        });
+        continue;
+      }
+      // The same correction, and the estimate of each free coordinate: the
+      // distance c0 |Δ| it moves x (for θ, times the radius: a length too).
+      double* e = err_.data() + c * n;
+      const double* len = c == 2 ? P.radius.data() : nullptr;
       fracdem::parallel_for(n, [=](long p) {
         const double d = h2 * f[p] * im[p] - r2[p];
         x[p] += c0 * d;
@@ -89,17 +170,67 @@ class Gear5 final : public fracdem::Integrator {
         r3[p] += c3 * d;
         r4[p] += c4 * d;
         r5[p] += c5 * d;
+        e[p] = im[p] != 0.0 ? c0 * std::fabs(d) * (len ? len[p] : 1.0) : 0.0;
       });
     }
   }
 
+  double next_dt(const fracdem::World& w) override {
+    if (!adaptive_) return w.dt;
+    const double e = largest(err_.data(), static_cast<long>(err_.size()));
+    const double h = w.dt;
+    if (!(e < HUGE_VAL)) fail(w, e, "is not finite: the motion blew up");
+    const double f = e > 0 ? std::clamp(safety_ * std::pow(tol_ / e, 1.0 / 6.0), shrink_, grow_) : grow_;
+    double next = h * f;
+    if (next < dt_min_) {
+      if (e > tol_ && h <= dt_min_) fail(w, e, "exceeds the tolerance with the step already at dt_min");
+      next = dt_min_;
+    }
+    return std::min(next, dt_max_);
+  }
+
  private:
+  // r_k *= q^k (k = 2..5): the same derivatives in the units of the new step.
+  void rescale(double q, long m) {
+    const double q2 = q * q, q3 = q2 * q, q4 = q3 * q, q5 = q4 * q;
+    double *r2 = r_[0].data(), *r3 = r_[1].data(), *r4 = r_[2].data(), *r5 = r_[3].data();
+    fracdem::parallel_for(m, [=](long k) {
+      r2[k] *= q2;
+      r3[k] *= q3;
+      r4[k] *= q4;
+      r5[k] *= q5;
+    });
+  }
+
+  // Stops the run: names the step, the time and the coordinate with the
+  // largest estimate (the first one in particle order, whatever the threads).
+  [[noreturn]] void fail(const fracdem::World& w, double e, const char* what) const {
+    const auto& P = w.particles;
+    const std::size_t n = P.n;
+    std::size_t k = 0;
+    while (k + 1 < err_.size() && !(err_[k] >= e || !std::isfinite(err_[k]))) ++k;
+    const std::size_t p = k % n, c = k / n;
+    static const char* names[3] = {"x", "y", "rotation"};
+    std::ostringstream os;
+    os << "gear5: at step " << w.step << " (t = " << w.time << ") the local error estimate " << e << " (tolerance "
+       << tol_ << ") " << what << " (dt = " << w.dt << ", dt_min = " << dt_min_ << "): particle " << p
+       << ", coordinate " << names[c] << ", at (" << P.x[p] << ", " << P.y[p] << "), velocity (" << P.vx[p] << ", "
+       << P.vy[p] << "). Likely cause: a contact or bond around this particle too stiff for the tolerance (its "
+       << "period needs steps below dt_min), or a blow-up of the motion; raise integrator.tolerance or lower "
+       << "integrator.dt_min if the stiffness is intended";
+    throw std::runtime_error(os.str());
+  }
+
   double dt_, c0_;
+  bool adaptive_;
+  double tol_, dt_min_, dt_max_, grow_, shrink_, safety_;
   int ncoord_ = 2;
-  std::vector<double> r_[4];  // r2..r5, coordinate-major: [x | y | θ]
+  double h_ = 0;                // the step r2..r5 are scaled with
+  std::vector<double> r_[4];    // r2..r5, coordinate-major: [x | y | θ]
+  std::vector<double> err_;     // with tolerance: the last step's estimate per coordinate, same layout
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::integrator, "gear5", "1.0.0", Gear5,
-               "Gear fifth-order predictor-corrector (six values), seed Eq. 8, PHYSICS.md §3.1")
+FRACDEM_PLUGIN(fracdem::family::integrator, "gear5", "1.1.0", Gear5,
+               "Gear fifth-order predictor-corrector (six values), seed Eq. 8, PHYSICS.md §3.1; adaptive step with tolerance")
