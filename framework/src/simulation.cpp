@@ -342,24 +342,29 @@ std::string Simulation::describe_mode(const char* what) const {
   return os.str();
 }
 
-// The scene's highest frequency against the integrator's stability limit
-// (docs/physics.md "Critical time step"): a warning past half the limit, where
-// the fastest mode gets fewer than 2π / (limit/2) steps per period (about 6 for
-// Verlet) and is badly resolved, and a louder one past the limit, where the
-// run cannot stay stable.
+// The scene's highest frequency against the integrator's stability limit L
+// (docs/physics.md "Critical time step"): a warning when ω_max Δt > 1, where the
+// fastest mode gets fewer than 2π ≈ 6 steps per period and is badly resolved
+// by any scheme; a stronger one within 10 % of L; the strongest past L, where
+// the run cannot stay stable.
 void Simulation::check_time_step() {
   mode_ = estimate_highest_frequency(world_, [this] { compute_forces(); }, 40, world_.seed);
   warnings_.clear();
   if (!(mode_.omega_max > 0)) return;
   const double wdt = mode_.omega_max * world_.dt, limit = integrator_->stability_limit();
-  if (wdt <= 0.5 * limit) return;
+  if (wdt <= std::min(1.0, 0.9 * limit)) return;
   std::ostringstream os;
   const Location& at = scene_.integrator.where;
-  os << at.file << ":" << at.line << ":" << at.column << ": warning: integrator.dt = " << world_.dt << " gives omega_max dt = " << wdt
-     << (wdt > limit ? ", beyond the stability limit " : ", more than half the stability limit ") << limit
-     << (wdt > limit ? ": the run will blow up. " : ": the fastest mode is resolved by fewer than "
-                                                    "6 steps per period. ")
-     << describe_mode("Critical time step") << ". Reduce integrator.dt (to 0.2 of the critical step for accuracy).";
+  os << at.file << ":" << at.line << ":" << at.column << ": warning: integrator.dt = " << world_.dt
+     << " gives omega_max dt = " << wdt;
+  if (wdt > limit)
+    os << ", beyond the stability limit " << limit << " of " << scene_.integrator.type << ": the run will blow up. ";
+  else if (wdt > 0.9 * limit)
+    os << ", within 10 % of the stability limit " << limit << " of " << scene_.integrator.type
+       << ": the run may blow up as contacts stiffen. ";
+  else
+    os << " > 1: the fastest mode is resolved by fewer than 6 steps per period. ";
+  os << describe_mode("Critical time step") << ". Reduce integrator.dt (to 0.2 of the critical step for accuracy).";
   warnings_.push_back(os.str());
 }
 

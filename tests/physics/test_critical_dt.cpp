@@ -46,7 +46,7 @@ TEST(CriticalDt, TriangularLatticeApproachesSqrtSixFromBelow) {
   EXPECT_TRUE(b.sim->warnings().empty());
 }
 
-TEST(CriticalDt, WarnsPastHalfTheLimitAndLouderPastIt) {
+TEST(CriticalDt, WarnsAboveOneNearTheLimitAndPastIt) {
   auto probe = build(fracdem::test::lattice(10, 10) + "integrator: {type: velocity_verlet, dt: 0.01}\nstop: {max_steps: 1}\n");
   probe.sim->prepare();
   const double w = probe.sim->highest_mode().omega_max;
@@ -57,15 +57,33 @@ TEST(CriticalDt, WarnsPastHalfTheLimitAndLouderPastIt) {
     return b.sim->warnings();
   };
   EXPECT_TRUE(at(0.9).empty());
-  const auto half = at(1.5);
-  ASSERT_EQ(half.size(), 1u);
-  EXPECT_NE(half[0].find("more than half the stability limit 2"), std::string::npos) << half[0];
-  EXPECT_NE(half[0].find("integrator.dt"), std::string::npos);
-  EXPECT_NE(half[0].find("test-scene:"), std::string::npos);  // located at the integrator block
+  const auto coarse = at(1.5);
+  ASSERT_EQ(coarse.size(), 1u);
+  EXPECT_NE(coarse[0].find("fewer than 6 steps per period"), std::string::npos) << coarse[0];
+  EXPECT_NE(coarse[0].find("integrator.dt"), std::string::npos);
+  EXPECT_NE(coarse[0].find("test-scene:"), std::string::npos);  // located at the integrator block
+  const auto near = at(1.9);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NE(near[0].find("within 10 % of the stability limit 2"), std::string::npos) << near[0];
   const auto past = at(2.5);
   ASSERT_EQ(past.size(), 1u);
   EXPECT_NE(past[0].find("beyond the stability limit"), std::string::npos) << past[0];
   EXPECT_NE(past[0].find("blow up"), std::string::npos);
+}
+
+TEST(CriticalDt, Gear5KnowsItsOwnLimit) {
+  // Amplification-matrix limit of the fifth-order Gear corrector on an
+  // oscillator: 0.313 with c0 = 3/16 (PHYSICS.md §3.2 expects about 0.3).
+  auto b = build(fracdem::test::lattice(10, 10) + "integrator: {type: gear5, dt: 0.01}\nstop: {max_steps: 1}\n");
+  b.sim->prepare();
+  const double w = b.sim->highest_mode().omega_max;
+  EXPECT_NEAR(b.sim->critical_dt() * w, 0.3129, 5e-4);
+  auto over = build(fracdem::test::lattice(10, 10) + "integrator: {type: gear5, dt: " + num(0.35 / w) +
+                    "}\nstop: {max_steps: 1}\n");
+  over.sim->prepare();
+  ASSERT_EQ(over.sim->warnings().size(), 1u);
+  EXPECT_NE(over.sim->warnings()[0].find("beyond the stability limit 0.31"), std::string::npos)
+      << over.sim->warnings()[0];
 }
 
 TEST(CriticalDt, RunawayGuardStopsAnUnstableRunBeforeNaN) {

@@ -85,6 +85,11 @@ class Gear5 final : public fracdem::Integrator {
   }
   double initial_dt() const override { return dt_; }
   bool integrates_rotations() const override { return true; }
+  // Largest ω Δt at which one step on x'' = −ω² x does not amplify
+  // (|λ| ≤ 1 + 1e-9 for every eigenvalue of the amplification matrix): 0.313
+  // for c0 = 3/16; c0 = 3/20 grows slightly at any step (|λ| − 1 = 7e-10 at
+  // ω Δt = 0.1), so its practical limit is where that growth passes 1e-9.
+  double stability_limit() const override { return limit_; }
 
   void init(fracdem::World& w) override {
     auto& P = w.particles;
@@ -221,7 +226,54 @@ class Gear5 final : public fracdem::Integrator {
     throw std::runtime_error(os.str());
   }
 
+  // The one-step amplification matrix A = (I + c gᵀ) P on the oscillator
+  // (P the Pascal predictor, g the corrector's Δ = −(ωΔt)²/2 r0 − r2), and its
+  // spectral radius as ‖A^(2^m)‖^(1/2^m) by repeated squaring (no eigen solver).
+  static double spectral_radius(double wh, double c0) {
+    const double c[6] = {c0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
+    double P[6][6] = {}, A[6][6];
+    for (int k = 0; k < 6; ++k) {
+      double binom = 1;  // C(j, k) for j = k, k+1, …
+      for (int j = k; j < 6; ++j) {
+        P[k][j] = binom;
+        binom = binom * (j + 1) / (j + 1 - k);
+      }
+    }
+    const double g[6] = {-0.5 * wh * wh, 0, -1, 0, 0, 0};
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double gp = 0;
+        for (int k = 0; k < 6; ++k) gp += g[k] * P[k][j];
+        A[i][j] = P[i][j] + c[i] * gp;
+      }
+    double log_scale = 0;  // A^(2^m) = e^log_scale · A (normalised each time)
+    const int squarings = 50;  // 2^50 steps: a Jordan block adds only log(n)/n ≈ 3e-14
+    for (int m = 0; m < squarings; ++m) {
+      double B[6][6] = {}, mx = 0;
+      for (int i = 0; i < 6; ++i)
+        for (int k = 0; k < 6; ++k)
+          for (int j = 0; j < 6; ++j) B[i][j] += A[i][k] * A[k][j];
+      for (auto& row : B)
+        for (double v : row) mx = std::max(mx, std::fabs(v));
+      if (!(mx > 0)) return 0;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) A[i][j] = B[i][j] / mx;
+      log_scale = 2 * log_scale + std::log(mx);
+    }
+    return std::exp(log_scale / std::ldexp(1.0, squarings));
+  }
+  static double find_limit(double c0) {
+    double lo = 0.001, hi = 2.0;  // stable at lo for every c0 in [0, 1] used in practice
+    if (spectral_radius(lo, c0) > 1 + 1e-9) return lo;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (spectral_radius(mid, c0) > 1 + 1e-9 ? hi : lo) = mid;
+    }
+    return lo;
+  }
+
   double dt_, c0_;
+  double limit_ = find_limit(c0_);
   bool adaptive_;
   double tol_, dt_min_, dt_max_, grow_, shrink_, safety_;
   int ncoord_ = 2;
