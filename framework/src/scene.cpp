@@ -22,6 +22,9 @@ void describe_stop(Schema& s) {
   s.number("residual_force").unit("N").positive().doc(
       "stop at static equilibrium: when the largest force or moment on a free component (damping "
       "excluded) falls to this (damped dynamic relaxation)");
+  s.number("max_kinetic_energy").unit("J").positive().doc(
+      "guard against an energy blow-up: the run stops with an error naming the step and the most energetic "
+      "particle once the kinetic energy exceeds this (checked every 16 steps)");
   s.integer("check_every").fallback(std::int64_t{100}).min(1).doc(
       "steps between connectivity checks for broken_in_two (only steps after a break are checked)");
 }

@@ -494,6 +494,27 @@ void Simulation::check_finite() const {
       throw InstabilityError(os.str());
     }
   }
+  // Energy blow-up beyond the scene's threshold (stop.max_kinetic_energy).
+  if (scene_.stop.has("max_kinetic_energy")) {
+    const double limit = scene_.stop.number("max_kinetic_energy");
+    double e = 0, top = -1;
+    std::size_t who = 0;
+    for (std::size_t p = 0; p < P.n; ++p) {
+      double ep = 0.5 * P.mass[p] * (P.vx[p] * P.vx[p] + P.vy[p] * P.vy[p]);
+      if (P.has_rotations) ep += 0.5 * P.inertia[p] * P.omega[p] * P.omega[p];
+      e += ep;
+      if (ep > top) top = ep, who = p;
+    }
+    if (e > limit) {
+      std::ostringstream os;
+      os << "the kinetic energy " << e << " passed stop.max_kinetic_energy = " << limit << " at step " << world_.step
+         << " (t = " << world_.time << "); the most energetic particle is " << who << " at (" << P.x[who] << ", "
+         << P.y[who] << ") with " << top << ". Likely cause: an instability; "
+         << describe_mode("critical time step at the start") << " (reduce integrator.dt), or loads doing more work "
+         << "than the threshold allows";
+      throw InstabilityError(os.str());
+    }
+  }
   // Runaway: a free particle moving more than half its radius in one step has
   // left any stable, resolved motion (a contact would jump from apart to deep
   // overlap); stop before the numbers turn into NaN.

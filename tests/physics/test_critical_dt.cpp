@@ -123,3 +123,28 @@ TEST(CriticalDt, NoSceneOfTheRepositoryWarns) {
   }
   EXPECT_GE(checked, 6);
 }
+
+TEST(CriticalDt, KineticEnergyThresholdStopsABlowUp) {
+  // An unstable step (ω Δt = 2.2) with a kinetic-energy limit: the guard fires
+  // on its threshold, naming step and particle; a stable run under the same
+  // limit is not stopped.
+  auto probe = build(fracdem::test::lattice(10, 10) + "integrator: {type: velocity_verlet, dt: 0.01}\nstop: {max_steps: 1}\n");
+  probe.sim->prepare();
+  const double w = probe.sim->highest_mode().omega_max;
+  auto scene = [&](double wdt) {
+    return fracdem::test::lattice(10, 10) + "integrator: {type: velocity_verlet, dt: " + num(wdt / w) + "}\n"
+           "loading:\n"
+           "  - {type: velocity, group: {x_below: 0.5}, v: [0, 0], dofs: x}\n"
+           "  - {type: velocity, group: {x_above: 9}, v: [1e-3, 0], dofs: x}\n"
+           "stop: {max_steps: 400, max_kinetic_energy: 1e-3}\n";
+  };
+  fracdem::RunOptions ro;
+  ro.quiet = true;
+  auto bad = build(scene(2.2));
+  const auto r = bad.sim->run(ro);
+  ASSERT_EQ(r.status, fracdem::RunStatus::Failed);
+  EXPECT_NE(r.stop_reason.find("passed stop.max_kinetic_energy = 0.001 at step"), std::string::npos) << r.stop_reason;
+  EXPECT_NE(r.stop_reason.find("most energetic particle"), std::string::npos);
+  auto good = build(scene(0.5));
+  EXPECT_EQ(good.sim->run(ro).status, fracdem::RunStatus::Completed);
+}
