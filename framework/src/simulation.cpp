@@ -259,7 +259,10 @@ void Simulation::build_pipeline() {
   // see: checked after the corrector, a pair could approach by 2|v|Δt unseen.
   if (contact_)
     stages_.push_back({"II.5 neighbors", "broad phase: cell grid, Verlet skin " + std::to_string(broad_phase_->skin()),
-                       [this] { update_neighbors(); }});
+                       [this] {
+                         update_neighbors(force_neighbors_);  // forced after a rejected step
+                         force_neighbors_ = false;
+                       }});
   std::string forces;
   for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
   if (contact_) forces += (forces.empty() ? "" : ", ") + lib(scene_.contacts[0]);
@@ -269,6 +272,7 @@ void Simulation::build_pipeline() {
     if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading[k].type + " (loading)";
   if (scene_.damping) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping);
   stages_.push_back({"III forces", forces.empty() ? "none" : forces, [this] { compute_forces(); }});
+  corrector_stage_ = stages_.size();
   stages_.push_back({"IV corrector", lib(scene_.integrator), [this] { integrator_->correct(world_); }});
   if (!fracture_.empty()) {
     std::string d;
@@ -287,8 +291,8 @@ void Simulation::compute_forces() {
     bond_laws_[l]->compute(P, world_.bonds[l]);
     gather_bond_forces(world_.bonds[l], P);
   }
+  world_.contacts.dt = stepping_ ? world_.dt : 0.0;  // history grows with simulated time only (walls too)
   if (contact_) {
-    world_.contacts.dt = stepping_ ? world_.dt : 0.0;  // history grows with simulated time only
     contact_->compute(P, world_.contacts);
     gather_slot_forces(world_.contacts, P);
   }
@@ -327,6 +331,38 @@ void Simulation::prepare() {
   compute_forces();
   integrator_->init(world_);
   prepared_ = true;
+}
+
+// State at the start of a step, for an integrator that may reject it: what the
+// predictor, the loadings and the force laws change (positions, velocities,
+// rotations, the clock, contact pairs and their history). Reuses its buffers.
+void Simulation::save_step_start() {
+  const auto& P = world_.particles;
+  auto& S = step_start_;
+  S.x = P.x, S.y = P.y, S.vx = P.vx, S.vy = P.vy;
+  if (P.has_rotations) S.theta = P.theta, S.omega = P.omega;
+  S.time = world_.time;
+  S.step = world_.step;
+  const auto& C = world_.contacts;
+  if (broad_phase_) S.ci = C.i, S.cj = C.j, S.slip = C.slip;
+}
+
+void Simulation::restore_step_start() {
+  auto& P = world_.particles;
+  const auto& S = step_start_;
+  P.x = S.x, P.y = S.y, P.vx = S.vx, P.vy = S.vy;
+  if (P.has_rotations) P.theta = S.theta, P.omega = S.omega;
+  world_.time = S.time;
+  world_.step = S.step;
+  // world_.dt stays the rejected trial's: next_dt() shrinks from it, so every
+  // retry is strictly shorter and the redo ends (at dt_min at the latest).
+  if (broad_phase_) {
+    // The pairs and their history as they were; the retry's neighbour stage
+    // rebuilds the list from these positions (and carries the history over).
+    auto& C = world_.contacts;
+    C.i = S.ci, C.j = S.cj, C.slip = S.slip;
+    force_neighbors_ = true;
+  }
 }
 
 double Simulation::critical_dt() const {
@@ -374,6 +410,8 @@ void Simulation::step(bool timed) {
   prepare();
   // Stage II advances the clock and the step counter together: boundary
   // conditions, forces and breaks of this pass belong to step n+1 at t + dt.
+  const bool may_reject = integrator_->rejects_steps();
+  if (may_reject) save_step_start();
   stepping_ = true;
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     const auto ts = timed ? Clock::now() : Clock::time_point{};
@@ -383,6 +421,12 @@ void Simulation::step(bool timed) {
       ++world_.step;
     }
     if (timed) stages_[s].seconds += seconds_since(ts);
+    if (may_reject && s == corrector_stage_ && !integrator_->accept(world_)) {
+      restore_step_start();
+      world_.dt = integrator_->next_dt(world_);
+      ++rejected_steps_;
+      s = static_cast<std::size_t>(-1);  // the whole step again, from the predictor
+    }
   }
   stepping_ = false;
   world_.dt = integrator_->next_dt(world_);

@@ -89,6 +89,8 @@ class Simulation {
   // What the user should hear before the run starts (time step near or past
   // the stability limit); filled by prepare().
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // Steps the integrator rejected and redid with a smaller Δt.
+  std::int64_t rejected_steps() const { return rejected_steps_; }
 
   std::string describe_pipeline() const;  // what `--dry-run` prints
   const std::vector<Stage>& stages() const { return stages_; }
@@ -101,6 +103,8 @@ class Simulation {
   void build_pipeline();
   void check_finite() const;
   void check_time_step();
+  void save_step_start();
+  void restore_step_start();
   std::string describe_mode(const char* what) const;
 
   const Scene& scene_;
@@ -131,6 +135,16 @@ class Simulation {
   std::size_t breaks_seen_ = 0;
   ModeEstimate mode_;
   std::vector<std::string> warnings_;
+  // Step rejection (Integrator::rejects_steps): the state at the start of the step.
+  struct StepStart {
+    std::vector<double> x, y, vx, vy, theta, omega, slip;
+    std::vector<std::uint32_t> ci, cj;
+    double time = 0;
+    std::int64_t step = 0;
+  } step_start_;
+  std::size_t corrector_stage_ = 0;
+  bool force_neighbors_ = false;
+  std::int64_t rejected_steps_ = 0;
   mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()
   mutable std::vector<std::uint8_t> uf_mark_;
 };

@@ -48,6 +48,7 @@ fracdem::Params gear_params(const Control& c) {
   p.set("grow", c.grow);
   p.set("shrink", c.shrink);
   p.set("safety", c.safety);
+  p.set("reject", false);  // these tests drive predict/correct themselves, without the kernel's redo
   if (c.adaptive) {
     p.set("tolerance", c.tolerance);
     p.set("dt_min", c.dt_min);

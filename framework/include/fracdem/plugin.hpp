@@ -90,6 +90,14 @@ class Integrator : public Plugin {
   // oscillator (2 for Verlet and leapfrog); the kernel compares it with the
   // scene's highest natural frequency to warn about the time step.
   virtual double stability_limit() const { return 2.0; }
+  // Step rejection (adaptive schemes): when rejects_steps() is true the kernel
+  // snapshots the state before each step and calls accept() right after
+  // correct(). Returning false means "redo this step": the integrator has put
+  // its own history back as it was before predict(); the kernel restores the
+  // particles, the clock and the contact history, asks next_dt() for the
+  // smaller step and runs the step again. Fracture is only checked on accepted steps.
+  virtual bool rejects_steps() const { return false; }
+  virtual bool accept(World& world) { (void)world; return true; }
 };
 
 // Builds particles and candidate bonds (stage I of seed Table 1).

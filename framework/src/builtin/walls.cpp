@@ -73,9 +73,10 @@ class RigidWall : public Wall {
     double* tq = P.has_rotations ? P.torque.data() : nullptr;
     const RigidWall* self = this;
     const ParticleState* ps = &P;
-    // Tangential history grows with the time advanced since the last evaluation.
-    const History h{t - last_t_, slip_.empty() ? nullptr : slip_.data()};
-    last_t_ = t;
+    // Tangential history grows with the time the kernel advanced since the last
+    // evaluation (ContactTable::dt: Δt inside a step, 0 otherwise), as for contacts.
+    (void)t;
+    const History h{w.contacts.dt, slip_.empty() ? nullptr : slip_.data()};
     parallel_for(n, [=](long p) {
       Push f = ps->vertex_count(p) ? self->polygon_push(*ps, p, t, h) : self->disk_push(*ps, p, t, h);
       cfx[p] = f.fx;
@@ -201,7 +202,6 @@ class RigidWall : public Wall {
  private:
   double E_, nu_, gn_, mu_, gt_, kt_, estar_;
   std::vector<double> fx_, fy_, req_, slip_;
-  double last_t_ = 0;
   Vec2 total_{0, 0};
 };
 

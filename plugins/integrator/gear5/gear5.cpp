@@ -11,10 +11,13 @@
 // (a rotation counts as radius × c0 |Δθ|, the arc its surface point is moved).
 // On smooth motion Δ ∝ Δt⁶, so the next step is
 //   Δt' = Δt · clamp(safety (tolerance / e)^(1/6), shrink, grow),
-// kept within [dt_min, dt_max]. A step over the tolerance is accepted (the
-// kernel has already evaluated forces and fracture on it) and only the next
-// one is shrunk. When the step is already dt_min and e still exceeds the
-// tolerance, the run stops with an error naming the coordinate. On a change
+// kept within [dt_min, dt_max]. A step whose estimate exceeds the tolerance is
+// rejected (`reject: true`, the default): the history r2..r5 goes back to the
+// start of the step, the kernel restores the particles and contacts and the
+// step is redone with the shrunk Δt (before any fracture check). With
+// `reject: false` it is accepted and only the next step shrinks. When the step
+// is already dt_min and e still exceeds the tolerance, the run stops with an
+// error naming the coordinate. On a change
 // of Δt every stored r_k is rescaled by (Δt'/Δt)^k before the next predict
 // (r1 = v Δt is held as v and needs nothing). Without `tolerance` nothing of
 // this runs and the fixed-step arithmetic is the one it always was.
@@ -55,7 +58,8 @@ class Gear5 final : public fracdem::Integrator {
         dt_max_(p.has("dt_max") ? p.number("dt_max") : 0.0),
         grow_(p.number("grow")),
         shrink_(p.number("shrink")),
-        safety_(p.number("safety")) {
+        safety_(p.number("safety")),
+        reject_(p.boolean("reject")) {
     if (adaptive_ && !(dt_min_ <= dt_ && dt_ <= dt_max_)) {
       std::ostringstream os;
       os << p.where() << ".dt: the first step " << dt_ << " must lie between dt_min = " << dt_min_
@@ -79,6 +83,9 @@ class Gear5 final : public fracdem::Integrator {
         "with tolerance: smallest factor by which one step may fall below the one before");
     s.number("safety").unit("1").fallback(0.875).min(0, true).max(1).doc(
         "with tolerance: the step aims at safety^6 × tolerance, so that the next error stays within it");
+    s.boolean("reject").fallback(true).doc(
+        "with tolerance: redo a step whose error estimate exceeds the tolerance with the smaller step (false: accept "
+        "it and shrink the next)");
     s.together("tolerance", {"dt_min", "dt_max"});
     s.together("dt_min", {"tolerance"});
     s.together("dt_max", {"tolerance"});
@@ -90,6 +97,18 @@ class Gear5 final : public fracdem::Integrator {
   // for c0 = 3/16; c0 = 3/20 grows slightly at any step (|λ| − 1 = 7e-10 at
   // ω Δt = 0.1), so its practical limit is where that growth passes 1e-9.
   double stability_limit() const override { return limit_; }
+  bool rejects_steps() const override { return adaptive_ && reject_; }
+  // After correct(): a step over the tolerance goes back (r2..r5 and the step
+  // they are scaled with, as before predict); the kernel redoes it with
+  // next_dt(), which shrinks by the same rule. At dt_min nothing can shrink:
+  // accept, and next_dt() stops the run.
+  bool accept(fracdem::World& w) override {
+    const double e = largest(err_.data(), static_cast<long>(err_.size()));
+    if (!(e > tol_) || w.dt <= dt_min_) return true;
+    for (int k = 0; k < 4; ++k) r_[k].swap(saved_r_[k]);
+    h_ = saved_h_;
+    return false;
+  }
 
   void init(fracdem::World& w) override {
     auto& P = w.particles;
@@ -109,6 +128,10 @@ class Gear5 final : public fracdem::Integrator {
   void predict(fracdem::World& w) override {
     auto& P = w.particles;
     const long n = static_cast<long>(P.n);
+    if (adaptive_ && reject_) {  // the history at the start of the step, for accept()
+      for (int k = 0; k < 4; ++k) saved_r_[k] = r_[k];
+      saved_h_ = h_;
+    }
     if (w.dt != h_) rescale(w.dt / h_, ncoord_ * n);
     h_ = w.dt;
     const double h = w.dt, ih = 1.0 / w.dt;
@@ -276,13 +299,16 @@ class Gear5 final : public fracdem::Integrator {
   double limit_ = find_limit(c0_);
   bool adaptive_;
   double tol_, dt_min_, dt_max_, grow_, shrink_, safety_;
+  bool reject_;
   int ncoord_ = 2;
   double h_ = 0;                // the step r2..r5 are scaled with
   std::vector<double> r_[4];    // r2..r5, coordinate-major: [x | y | θ]
   std::vector<double> err_;     // with tolerance: the last step's estimate per coordinate, same layout
+  std::vector<double> saved_r_[4];  // r2..r5 at the start of the step (rejection)
+  double saved_h_ = 0;
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::integrator, "gear5", "1.1.0", Gear5,
+FRACDEM_PLUGIN(fracdem::family::integrator, "gear5", "1.2.0", Gear5,
                "Gear fifth-order predictor-corrector (six values), seed Eq. 8, PHYSICS.md §3.1; adaptive step with tolerance")
