@@ -16,3 +16,15 @@ if(FRACDEM_BUILD_TESTS)
   add_test(NAME bench_accuracy_quick COMMAND bench_accuracy --quick --check --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
   set_tests_properties(bench_accuracy_quick PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
+# Stability limits, energy drift and stress scenes (issue 5, docs/accuracy.md "Stability").
+add_executable(bench_stability bench_stability.cpp)
+target_link_libraries(bench_stability PRIVATE fracdem_kernel_private)
+get_property(fracdem_all_plugins GLOBAL PROPERTY FRACDEM_PLUGINS)
+add_dependencies(bench_stability ${fracdem_all_plugins})
+if(FRACDEM_BUILD_TESTS)
+  # The quick run with its acceptance checks as the exit status: Verlet's limit
+  # within 1 % of 2, Gear5's within 5 % of 0.313, no stress scene in silent NaN.
+  add_test(NAME stability_bench_quick
+           COMMAND bench_stability --quick --check --out ${CMAKE_CURRENT_BINARY_DIR}/stability_quick)
+  set_tests_properties(stability_bench_quick PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
+endif()
