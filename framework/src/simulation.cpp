@@ -746,6 +746,9 @@ RunResult Simulation::run(const RunOptions& opts) {
 
       progress.update(world_, [this] { return observe().get("strain"); });
     }
+    // The guards once more on the final state: a run that ends between two
+    // checks must not report success with a blown-up state.
+    if (world_.step % finite_every != 0) check_finite();
     write_outputs(true);
     close_all();
     opened = 0;

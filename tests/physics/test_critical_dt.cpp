@@ -148,3 +148,15 @@ TEST(CriticalDt, KineticEnergyThresholdStopsABlowUp) {
   auto good = build(scene(0.5));
   EXPECT_EQ(good.sim->run(ro).status, fracdem::RunStatus::Completed);
 }
+
+TEST(CriticalDt, TheGuardsCheckTheFinalStateToo) {
+  // 15 steps end between two checks (every 16): a blow-up in them must still fail the run.
+  auto b = build(fracdem::test::lattice(10, 10) + "integrator: {type: velocity_verlet, dt: 1e6}\n"
+                 "loading: [{type: force, group: {x_above: 9}, F: [1, 0]}]\n"
+                 "stop: {max_steps: 15}\n");
+  fracdem::RunOptions ro;
+  ro.quiet = true;
+  const auto r = b.sim->run(ro);
+  EXPECT_EQ(r.status, fracdem::RunStatus::Failed) << r.stop_reason;
+  EXPECT_EQ(r.steps, 15);
+}
