@@ -61,6 +61,36 @@ vtkNew<vtkDoubleArray> scalar(const char* name, std::size_t n) {
   return a;
 }
 
+// The particle's values, one row per point (particles file) or per cell
+// (polygons file): row q holds particle particle_of(q), in this array order.
+template <class Map>
+void add_particle_arrays(vtkDataSetAttributes* out, const fracdem::ParticleState& P, std::size_t rows,
+                         Map&& particle_of) {
+  vtkNew<vtkIdTypeArray> id;
+  id->SetName("id");
+  id->SetNumberOfTuples(static_cast<vtkIdType>(rows));
+  auto radius = scalar("radius", rows), rotation = scalar("rotation", rows), omega = scalar("angular_velocity", rows);
+  auto disp = vec3("displacement", rows), vel = vec3("velocity", rows), force = vec3("force", rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t p = particle_of(r);
+    const vtkIdType q = static_cast<vtkIdType>(r);
+    id->SetValue(q, static_cast<vtkIdType>(p));
+    radius->SetValue(q, P.radius[p]);
+    rotation->SetValue(q, P.has_rotations ? P.theta[p] - P.theta0[p] : 0.0);
+    omega->SetValue(q, P.has_rotations ? P.omega[p] : 0.0);
+    disp->SetTuple3(q, P.x[p] - P.x0[p], P.y[p] - P.y0[p], 0.0);
+    vel->SetTuple3(q, P.vx[p], P.vy[p], 0.0);
+    force->SetTuple3(q, P.fx[p], P.fy[p], 0.0);
+  }
+  out->AddArray(id);
+  out->AddArray(radius);
+  out->AddArray(disp);
+  out->AddArray(vel);
+  out->AddArray(force);
+  out->AddArray(rotation);
+  out->AddArray(omega);
+}
+
 class VtkOutput final : public fracdem::Output {
  public:
   explicit VtkOutput(const fracdem::Params& p)
@@ -101,29 +131,8 @@ class VtkOutput final : public fracdem::Output {
       verts->InsertNextCell(1, &id);
     }
     particles->SetVerts(verts);
-    vtkNew<vtkIdTypeArray> ids;
-    ids->SetName("id");
-    ids->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    auto radius = scalar("radius", n), rotation = scalar("rotation", n), omega = scalar("angular_velocity", n);
-    auto disp = vec3("displacement", n), vel = vec3("velocity", n), force = vec3("force", n);
-    for (std::size_t p = 0; p < n; ++p) {
-      const vtkIdType q = static_cast<vtkIdType>(p);
-      ids->SetValue(q, q);
-      radius->SetValue(q, P.radius[p]);
-      rotation->SetValue(q, P.has_rotations ? P.theta[p] - P.theta0[p] : 0.0);
-      omega->SetValue(q, P.has_rotations ? P.omega[p] : 0.0);
-      disp->SetTuple3(q, P.x[p] - P.x0[p], P.y[p] - P.y0[p], 0.0);
-      vel->SetTuple3(q, P.vx[p], P.vy[p], 0.0);
-      force->SetTuple3(q, P.fx[p], P.fy[p], 0.0);
-    }
     auto* pd = particles->GetPointData();
-    pd->AddArray(ids);
-    pd->AddArray(radius);
-    pd->AddArray(disp);
-    pd->AddArray(vel);
-    pd->AddArray(force);
-    pd->AddArray(rotation);
-    pd->AddArray(omega);
+    add_particle_arrays(pd, P, n, [](std::size_t q) { return q; });
     if (P.has_polygons) {
       vtkNew<vtkUnsignedIntArray> nv;
       nv->SetName("vertices");
@@ -234,30 +243,7 @@ class VtkOutput final : public fracdem::Output {
     auto pd = vtkSmartPointer<vtkPolyData>::New();
     pd->SetPoints(pts);
     pd->SetPolys(cells);
-    vtkNew<vtkIdTypeArray> id;
-    id->SetName("id");
-    id->SetNumberOfTuples(static_cast<vtkIdType>(m));
-    auto radius = scalar("radius", m), rotation = scalar("rotation", m), omega = scalar("angular_velocity", m);
-    auto disp = vec3("displacement", m), vel = vec3("velocity", m), force = vec3("force", m);
-    for (std::size_t c = 0; c < m; ++c) {
-      const std::size_t p = which[c];
-      const vtkIdType q = static_cast<vtkIdType>(c);
-      id->SetValue(q, static_cast<vtkIdType>(p));
-      radius->SetValue(q, P.radius[p]);
-      rotation->SetValue(q, P.has_rotations ? P.theta[p] - P.theta0[p] : 0.0);
-      omega->SetValue(q, P.has_rotations ? P.omega[p] : 0.0);
-      disp->SetTuple3(q, P.x[p] - P.x0[p], P.y[p] - P.y0[p], 0.0);
-      vel->SetTuple3(q, P.vx[p], P.vy[p], 0.0);
-      force->SetTuple3(q, P.fx[p], P.fy[p], 0.0);
-    }
-    auto* cd = pd->GetCellData();
-    cd->AddArray(id);
-    cd->AddArray(radius);
-    cd->AddArray(disp);
-    cd->AddArray(vel);
-    cd->AddArray(force);
-    cd->AddArray(rotation);
-    cd->AddArray(omega);
+    add_particle_arrays(pd->GetCellData(), P, m, [&](std::size_t q) { return which[q]; });
     return pd;
   }
 
