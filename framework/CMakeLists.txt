@@ -5,8 +5,10 @@ add_library(fracdem_kernel SHARED
   src/convex_overlap.cpp
   src/describe.cpp
   src/diagnostics.cpp
+  src/groups.cpp
   src/json.cpp
   src/param_parse.cpp
+  src/quasi_static.cpp
   src/plugin_catalog.cpp
   src/run_report.cpp
   src/scene.cpp

@@ -48,7 +48,7 @@ std::string expected_text(const ParamSpec& s) {
     case ParamType::Distribution:
       t = "a number" + bounds_text(s) + " or {weibull: {scale: τ, shape: m}}";
       break;
-    case ParamType::Group: t = "a group such as {x_below: 0.5} (keys x_below, x_above, y_below, y_above, all)"; break;
+    case ParamType::Group: t = "a group such as {x_below: 0.5} (keys name, x_below, x_above, y_below, y_above, all)"; break;
     case ParamType::List: {
       std::vector<std::string> keys;
       if (s.item)
@@ -176,7 +176,7 @@ static std::optional<ParamValue> parse_group(const ParamSpec& s, const YAML::Nod
     return std::nullopt;
   }
   if (has_duplicates(n, path, report)) return std::nullopt;
-  static const std::vector<std::string> keys = {"x_below", "x_above", "y_below", "y_above", "all"};
+  static const std::vector<std::string> keys = {"name", "x_below", "x_above", "y_below", "y_above", "all"};
   GroupSelector g;
   bool ok = true;
   ParamSpec num;
@@ -194,6 +194,15 @@ static std::optional<ParamValue> parse_group(const ParamSpec& s, const YAML::Nod
       g.all = b;
       continue;
     }
+    if (k == "name") {
+      if (!it->second.IsScalar() || it->second.Scalar().empty()) {
+        report(it->second, kp, "expected the name of a particle group of the model, found " + describe_node(it->second));
+        ok = false;
+      } else {
+        g.name = it->second.Scalar();
+      }
+      continue;
+    }
     auto slot = k == "x_below" ? &g.x_below : k == "x_above" ? &g.x_above : k == "y_below" ? &g.y_below
               : k == "y_above" ? &g.y_above : nullptr;
     if (!slot) {
@@ -208,8 +217,8 @@ static std::optional<ParamValue> parse_group(const ParamSpec& s, const YAML::Nod
     if (!v) { ok = false; continue; }
     *slot = *v;
   }
-  if (ok && !g.all && !g.x_below && !g.x_above && !g.y_below && !g.y_above) {
-    report(n, path, "expected bounds (x_below, x_above, y_below, y_above) or all: true, found a group that "
+  if (ok && !g.all && g.name.empty() && !g.x_below && !g.x_above && !g.y_below && !g.y_above) {
+    report(n, path, "expected a name, bounds (x_below, x_above, y_below, y_above) or all: true, found a group that "
                     "names none: it would select every particle");
     ok = false;
   }
@@ -401,6 +410,7 @@ YAML::Node to_yaml(const ParamValue& v, const ParamSpec* spec) {
       n.SetStyle(YAML::EmitterStyle::Flow);
     }
   } else if (auto* g = std::get_if<GroupSelector>(&v)) {
+    if (!g->name.empty()) n["name"] = g->name;
     if (g->all) n["all"] = true;
     if (g->x_below) n["x_below"] = *g->x_below;
     if (g->x_above) n["x_above"] = *g->x_above;

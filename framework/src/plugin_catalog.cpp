@@ -154,7 +154,7 @@ std::vector<std::string> PluginCatalog::available(const std::string& family) con
 std::vector<const PluginInfo*> PluginCatalog::load_all(std::vector<std::string>& errors) {
   std::vector<const PluginInfo*> out;
   for (const char* fam : {family::generator, family::bond, family::contact, family::wall, family::fracture,
-                          family::integrator, family::loading, family::damping, family::output}) {
+                          family::integrator, family::loading, family::damping, family::analysis, family::output}) {
     for (auto& n : available(fam)) {
       try {
         out.push_back(&get(fam, n));

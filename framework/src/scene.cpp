@@ -45,11 +45,35 @@ void describe_measure(Schema& s) {
       "stress the force on the upper group over the section");
 }
 
+void describe_quasi_static(Schema& s) {
+  s.number("strain_step").unit("1").positive().required().doc(
+      "strain increment of each load step: the loadings advance by the load time that raises the measured strain by this");
+  s.number("max_strain").unit("1").positive().required().doc("stop once the strain of the next load step would pass this");
+  s.number("kinetic_energy_ratio").unit("1").positive().fallback(1e-9).doc(
+      "a load step is relaxed when the kinetic energy is at most this times the potential energy (and quiet_steps passed)");
+  s.integer("quiet_steps").min(1).fallback(std::int64_t{100}).doc(
+      "a load step is relaxed only after this many steps without a new break (and at least this many steps)");
+  s.integer("max_relax_steps").min(1).fallback(std::int64_t{200000}).doc(
+      "steps after which a load step is recorded even if not relaxed (its 'relaxed' column is 0, with a warning)");
+  s.integer("check_every").min(1).fallback(std::int64_t{10}).doc("steps between two checks of the relaxation criterion");
+  s.boolean("affine").fallback(false).doc(
+      "also move every free particle by the homogeneous strain increment along the axis at the start of a load step, "
+      "so relaxation starts near equilibrium (for uniform stretching; not for bending)");
+  s.list("until", [](Schema& u) {
+     u.string("observable").required().doc("an observable column (kernel or analysis), e.g. segmentation_cracks");
+     u.number("at_least").unit("").doc("stop once the observable reaches this value");
+     u.integer("unchanged_for").min(1).doc("stop once the observable is nonzero and has not changed for this many load steps");
+     u.exactly_one_of({"at_least", "unchanged_for"});
+   })
+      .fallback(ParamList{})
+      .doc("further stop conditions, checked after every load step (saturation, full delamination)");
+}
+
 namespace {
 
 const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "model", "bonds", "fracture",
                                            "contacts", "walls", "integrator", "loading", "damping", "gravity", "output",
-                                           "neighbors", "stop", "measure"};
+                                           "analyses", "quasi_static", "neighbors", "stop", "measure"};
 
 // "a bond", "an integrator": for messages.
 std::string article(const std::string& word) {
@@ -362,6 +386,7 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   scene.walls = L.block_list(get("walls"), family::wall, "walls");
   scene.loading = L.block_list(get("loading"), family::loading, "loading");
   scene.output = L.block_list(get("output"), family::output, "output");
+  scene.analyses = L.block_list(get("analyses"), family::analysis, "analyses");
 
   // Bond family selectors.
   {
@@ -387,8 +412,16 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     L.error(v, "stop", "expected a map with max_steps or max_time, found " + describe_node(v));
   } else {
     scene.stop = L.params(v, stop_schema, "stop", "the stop block", {});
-    if (!scene.stop.has("max_steps") && !scene.stop.has("max_time"))
-      L.error(v, "stop", "expected max_steps or max_time (or both), found neither: a run needs an end");
+    if (!scene.stop.has("max_steps") && !scene.stop.has("max_time") && !get("quasi_static").IsDefined())
+      L.error(v, "stop", "expected max_steps or max_time (or both), found neither: a run needs an end (a quasi_static "
+                         "run ends at its max_strain: give stop: {} there)");
+  }
+  if (YAML::Node v = get("quasi_static"); v.IsDefined()) {
+    Schema qs;
+    describe_quasi_static(qs);
+    if (!v.IsMap()) L.error(v, "quasi_static", "expected a map such as {strain_step: 1e-5, max_strain: 0.01}, found " + describe_node(v));
+    else scene.quasi_static = L.params(v, qs, "quasi_static", "the quasi_static block", {});
+    scene.quasi_static_where = L.loc(v, "quasi_static");
   }
   for (const char* key : {"neighbors", "gravity"}) {
     YAML::Node v = get(key);
@@ -432,6 +465,12 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   list("loading", scene.loading);
   if (scene.damping) r["damping"] = block_yaml(*scene.damping, scene.damping->plugin->schema);
   list("output", scene.output);
+  if (!scene.analyses.empty()) list("analyses", scene.analyses);
+  if (scene.quasi_static) {
+    Schema qs;
+    describe_quasi_static(qs);
+    r["quasi_static"] = params_yaml(*scene.quasi_static, qs);
+  }
   if (scene.gravity) {
     Schema g;
     describe_gravity(g);

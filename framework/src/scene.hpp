@@ -31,12 +31,14 @@ struct Scene {
   std::uint64_t seed = 1;
   std::vector<std::string> plugin_path;  // resolved against the scene's folder
   Block model;
-  std::vector<Block> bonds, fracture, contacts, walls, loading, output;
+  std::vector<Block> bonds, fracture, contacts, walls, loading, output, analyses;
   std::optional<Block> damping;
   Block integrator;
   Params stop, measure;
   std::optional<Params> neighbors;  // broad-phase settings (scenes with a contact law)
   std::optional<Params> gravity;    // body force m g
+  std::optional<Params> quasi_static;  // load-step driver (quasi_static.cpp)
+  Location quasi_static_where;         // of that block, for build errors
   YAML::Node resolved;  // the scene with every default filled in
 };
 
@@ -62,6 +64,7 @@ void describe_stop(Schema& s);
 void describe_measure(Schema& s);
 void describe_neighbors(Schema& s);
 void describe_gravity(Schema& s);
+void describe_quasi_static(Schema& s);
 
 std::string emit_yaml(const YAML::Node& n);
 

@@ -101,6 +101,7 @@ void Simulation::build_world() {
   for (auto& b : scene_.loading) loadings_.push_back(create<Loading>(b));
   if (scene_.damping) damping_ = create<ForceField>(*scene_.damping);
   for (auto& b : scene_.output) outputs_.push_back(create<Output>(b));
+  for (auto& b : scene_.analyses) analyses_.push_back(create<Analysis>(b));
 
   bool rotations = false;
   auto need = [&](const Plugin& p) { rotations |= p.needs().rotations; };
@@ -110,6 +111,7 @@ void Simulation::build_world() {
   if (damping_) need(*damping_);
   if (contact_) need(*contact_);
   for (auto& wl : walls_) need(*wl);
+  for (auto& a : analyses_) need(*a);
   need(*integrator_);
   if (rotations && !integrator_->integrates_rotations()) {
     std::string who;
@@ -164,6 +166,10 @@ void Simulation::build_world() {
   }
   world_.section_x = model.section_x;
   world_.section_y = model.section_y;
+  if (model.group_names.size() > 32)
+    fail(scene_.model, "", "generator '" + scene_.model.type + "' names " + std::to_string(model.group_names.size()) +
+                               " particle groups; the group flags hold 32");
+  world_.group_names = model.group_names;
 
   // Assign each generated bond family to exactly one bond law.
   std::vector<int> law_of_family(model.families.size(), -1);
@@ -227,6 +233,17 @@ void Simulation::build_world() {
   for (std::size_t k = 0; k < walls_.size(); ++k) located(scene_.walls[k], [&] { walls_[k]->init(world_); });
   world_.dt = integrator_->initial_dt();
   track_residual_ = scene_.stop.has("residual_force");
+  for (std::size_t k = 0; k < analyses_.size(); ++k) {
+    located(scene_.analyses[k], [&] { analyses_[k]->init(world_); });
+    analysis_columns_.push_back(analyses_[k]->columns());
+  }
+  for (std::size_t k = 0; k < loadings_.size(); ++k)
+    if (loadings_[k]->imposes_strain()) {
+      if (strain_loading_ >= 0)
+        fail(scene_.loading[k], "", "a second loading that imposes the strain; " + scene_.loading[strain_loading_].path +
+                                        " already does (the strain observable needs one)");
+      strain_loading_ = static_cast<int>(k);
+    }
 
   // Strain and stress come from the outermost loading groups along the axis.
   axis_ = scene_.measure.has("axis") && scene_.measure.string("axis") == "y" ? 1 : 0;
@@ -242,6 +259,7 @@ void Simulation::build_world() {
   }
   if (lo_load_ == hi_load_) lo_load_ = hi_load_ = -1;
   gauge_length_ = lo_load_ >= 0 ? cmax - cmin : 0.0;
+  if (scene_.quasi_static) setup_quasi_static();
 }
 
 void Simulation::build_pipeline() {
@@ -253,7 +271,8 @@ void Simulation::build_pipeline() {
   if (!moving.empty())
     stages_.push_back({"II.4 boundary conditions", moving, [this] {
                          for (auto& l : loadings_)
-                           if (l->prescribes_motion()) l->apply(world_, world_.time);
+                           if (l->prescribes_motion()) l->apply(world_, load_clock());
+                         if (quasi_static_) hold_prescribed();
                        }});
   // Table 1's neighbour update (VI.2) runs here, on the positions the forces will
   // see: checked after the corrector, a pair could approach by 2|v|Δt unseen.
@@ -296,7 +315,7 @@ void Simulation::compute_forces() {
     contact_->compute(P, world_.contacts);
     gather_slot_forces(world_.contacts, P);
   }
-  for (auto& wl : walls_) wl->add_forces(world_, world_.time);
+  for (auto& wl : walls_) wl->add_forces(world_, load_clock());
   if (gravity_) {
     double *fx = P.fx.data(), *fy = P.fy.data();
     const double *m = P.mass.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
@@ -307,7 +326,7 @@ void Simulation::compute_forces() {
     });
   }
   for (auto& l : loadings_)
-    if (l->adds_forces()) l->add_forces(world_, world_.time);
+    if (l->adds_forces()) l->add_forces(world_, load_clock());
   // The out-of-balance load of the free components, before damping adds its share.
   if (track_residual_) residual_ = free_force_max();
   if (damping_) damping_->add_forces(world_);
@@ -325,7 +344,8 @@ void Simulation::update_neighbors(bool force) {
 
 void Simulation::prepare() {
   if (prepared_) return;
-  for (auto& l : loadings_) l->apply(world_, world_.time);
+  for (auto& l : loadings_) l->apply(world_, load_clock());
+  if (quasi_static_) hold_prescribed();
   update_neighbors(true);
   check_time_step();
   compute_forces();
@@ -461,17 +481,28 @@ double Simulation::potential_energy() const {
   return e;
 }
 
+double Simulation::current_strain() const {
+  const auto& P = world_.particles;
+  if (strain_loading_ >= 0) return loadings_[strain_loading_]->imposed_strain(load_clock());
+  if (lo_load_ < 0) return 0.0;
+  auto mean_u = [&](const Loading& l) {
+    double u = 0;
+    for (auto p : l.members()) u += axis_ ? P.y[p] - P.y0[p] : P.x[p] - P.x0[p];
+    return u / l.members().size();
+  };
+  return (mean_u(*loadings_[hi_load_]) - mean_u(*loadings_[lo_load_])) / gauge_length_;
+}
+
 Observables Simulation::observe() const {
   Observables o;
   const auto& P = world_.particles;
-  double strain = 0, stress = 0, load = 0;
-  if (lo_load_ >= 0) {
-    auto mean_u = [&](const Loading& l) {
-      double u = 0;
-      for (auto p : l.members()) u += axis_ ? P.y[p] - P.y0[p] : P.x[p] - P.x0[p];
-      return u / l.members().size();
-    };
-    strain = (mean_u(*loadings_[hi_load_]) - mean_u(*loadings_[lo_load_])) / gauge_length_;
+  const double strain = current_strain();
+  double stress = 0, load = 0;
+  if (strain_loading_ >= 0) {
+    const Loading& l = *loadings_[strain_loading_];
+    stress = l.imposed_stress(world_);
+    load = stress * (l.strain_axis() ? world_.section_y : world_.section_x);
+  } else if (lo_load_ >= 0) {
     // The material pulls the upper group back: its reaction is minus the force on it.
     for (auto p : loadings_[hi_load_]->members()) load -= axis_ ? P.fy[p] : P.fx[p];
     stress = load / (axis_ ? world_.section_y : world_.section_x);
@@ -480,6 +511,7 @@ Observables Simulation::observe() const {
   for (auto& t : world_.bonds) bonds += t.size();
   o.names = {"time", "step", "dt", "strain", "stress", "load", "broken_bonds", "intact_bonds", "kinetic_energy",
              "potential_energy"};
+  if (quasi_static_) o.names.insert(o.names.end(), {"load_step", "relax_steps", "relaxed"});
   if (track_residual_) o.names.push_back("residual_force");
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     o.names.push_back("wall" + std::to_string(k) + "_fx");
@@ -495,12 +527,22 @@ Observables Simulation::observe() const {
               static_cast<double>(bonds - world_.broken_count()),
               kinetic_energy(),
               potential_energy()};
+  if (quasi_static_)
+    common.insert(common.end(), {static_cast<double>(load_step_), static_cast<double>(relax_steps_), relaxed_ ? 1.0 : 0.0});
   if (track_residual_) common.push_back(residual_);
   for (auto& wl : walls_) {
     common.push_back(wl->force().x);
     common.push_back(wl->force().y);
   }
   o.values = std::move(common);
+  // Analyses see the kernel's columns and append their own.
+  for (std::size_t k = 0; k < analyses_.size(); ++k) {
+    const auto& cols = analysis_columns_[k];
+    analysis_values_.assign(cols.size(), 0.0);
+    analyses_[k]->evaluate(world_, o, analysis_values_.data());
+    o.names.insert(o.names.end(), cols.begin(), cols.end());
+    o.values.insert(o.values.end(), analysis_values_.begin(), analysis_values_.end());
+  }
   return o;
 }
 
@@ -676,20 +718,39 @@ RunResult Simulation::run(const RunOptions& opts) {
   }
   Observables obs;
   OutputContext octx{world_, obs, opts.out_dir, bond_names_};
-  std::size_t opened = 0;
+  std::size_t opened = 0, analyses_opened = 0;
   auto close_all = [&] {
     for (std::size_t k = 0; k < opened; ++k) outputs_[k]->close(octx);
+    for (std::size_t k = 0; k < analyses_opened; ++k) analyses_[k]->close();
   };
+  // Outputs are due every `every` steps, or every `every` load steps in a
+  // quasi-static run (whose rows are its relaxed load steps).
   std::int64_t last_written = -1;
+  auto counter = [&] { return quasi_static_ ? load_step_ : world_.step; };
+  auto emit = [&](bool force) {
+    for (auto& o : outputs_)
+      if (force || counter() % o->every() == 0) o->write(octx);
+    for (auto& a : analyses_) a->record(world_, obs);
+    last_written = world_.step;
+  };
   auto write_outputs = [&](bool force) {
     if (outputs_.empty() || !write) return;
     bool any = false;
-    for (auto& o : outputs_) any |= force || world_.step % o->every() == 0;
+    for (auto& o : outputs_) any |= force || counter() % o->every() == 0;
     if (!any || last_written == world_.step) return;
     obs = observe();
-    for (auto& o : outputs_)
-      if (force || world_.step % o->every() == 0) o->write(octx);
-    last_written = world_.step;
+    emit(force);
+  };
+  // Quasi-static: every load step is observed (its stop conditions need the
+  // analyses); the outputs that are due write it.
+  auto record_load_step = [&](bool force) -> const Observables& {
+    obs = observe();
+    if (!outputs_.empty() && write && last_written != world_.step) {
+      bool any = false;
+      for (auto& o : outputs_) any |= force || counter() % o->every() == 0;
+      if (any) emit(force);
+    }
+    return obs;
   };
 
   const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
@@ -706,15 +767,24 @@ RunResult Simulation::run(const RunOptions& opts) {
   Stage updates_stage{"VI updates", "", {}};
 
   try {
-    if (write)
+    if (write) {
       for (auto& o : outputs_) {
         o->open(octx);
         ++opened;
       }
+      for (auto& a : analyses_) {
+        a->open(opts.out_dir);
+        ++analyses_opened;
+      }
+    }
     prepare();
     check_finite();
-    write_outputs(true);
-    for (;;) {
+    if (quasi_static_) {
+      record_load_step(true);
+      run_quasi_static(opts, result, progress, record_load_step);
+    }
+    if (!quasi_static_) write_outputs(true);
+    for (; !quasi_static_;) {
       if (max_steps >= 0 && world_.step >= max_steps) { result.stop_reason = "max_steps reached"; break; }
       // Half a step of slack: the clock is a sum of steps and carries their rounding.
       if (max_time > 0 && world_.time >= max_time - 0.5 * world_.dt) { result.stop_reason = "max_time reached"; break; }
@@ -744,20 +814,22 @@ RunResult Simulation::run(const RunOptions& opts) {
         break;
       }
 
-      progress.update(world_, [this] { return observe().get("strain"); });
+      progress.update(world_, [this] { return current_strain(); });
     }
     // The guards once more on the final state: a run that ends between two
     // checks must not report success with a blown-up state.
     if (world_.step % finite_every != 0) check_finite();
-    write_outputs(true);
+    if (quasi_static_) record_load_step(true);
+    else write_outputs(true);
     close_all();
-    opened = 0;
+    opened = analyses_opened = 0;
   } catch (const std::exception& e) {
     result.status = RunStatus::Failed;
     result.stop_reason = e.what();
     // Keep what was written readable: write the state that failed, close every output.
     try {
-      write_outputs(true);
+      if (quasi_static_) record_load_step(true);
+      else write_outputs(true);
     } catch (...) {
     }
     close_all();

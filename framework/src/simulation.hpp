@@ -51,6 +51,8 @@ struct Stage {
   double seconds = 0;
 };
 
+class ProgressLine;
+
 class Simulation {
  public:
   Simulation(const Scene& scene, PluginCatalog& catalog);
@@ -92,6 +94,14 @@ class Simulation {
   // Steps the integrator rejected and redid with a smaller Δt.
   std::int64_t rejected_steps() const { return rejected_steps_; }
 
+  // Quasi-static driver (quasi_static.cpp): true when the scene has a quasi_static block.
+  bool quasi_static() const { return quasi_static_; }
+  // The time the loadings and walls see: the clock in a dynamic run, the load
+  // time of the current load step in a quasi-static one (frozen while relaxing).
+  double load_clock() const { return quasi_static_ ? load_time_ : world_.time; }
+  // The measured strain (cheap: no analyses).
+  double current_strain() const;
+
   std::string describe_pipeline() const;  // what `--dry-run` prints
   const std::vector<Stage>& stages() const { return stages_; }
   const std::vector<std::string>& bond_law_names() const { return bond_names_; }
@@ -99,6 +109,16 @@ class Simulation {
 
  private:
   void step(bool timed);  // timed: add each stage's wall time to Stage::seconds
+  // Quasi-static driver (quasi_static.cpp).
+  struct QsSettings;
+  void setup_quasi_static();
+  void hold_prescribed();  // zero velocity of every prescribed component (held while relaxing)
+  double strain_per_load_time();
+  void affine_increment(double from_strain, double to_strain);
+  bool relax(const RunOptions& opts, RunResult& result, ProgressLine& progress);
+  std::string until_reached(const Observables& o);
+  void run_quasi_static(const RunOptions& opts, RunResult& result, ProgressLine& progress,
+                        const std::function<const Observables&(bool)>& record);
   void build_world();
   void build_pipeline();
   void check_finite() const;
@@ -120,6 +140,18 @@ class Simulation {
   std::unique_ptr<ContactLaw> contact_;
   std::vector<std::unique_ptr<Wall>> walls_;
   std::unique_ptr<BroadPhase> broad_phase_;
+  std::vector<std::unique_ptr<Analysis>> analyses_;
+  std::vector<std::vector<std::string>> analysis_columns_;
+  mutable std::vector<double> analysis_values_;
+  int strain_loading_ = -1;  // a loading that imposes the strain (stretch), or -1
+  // Quasi-static driver state.
+  bool quasi_static_ = false;
+  double load_time_ = 0;
+  double load_time_per_step_ = 0;  // load time that raises the strain by strain_step
+  std::int64_t load_step_ = 0, relax_steps_ = 0;
+  bool relaxed_ = true;
+  std::int64_t unrelaxed_steps_ = 0;  // load steps recorded before relaxing
+  std::vector<std::vector<double>> until_history_;
   bool gravity_ = false;
   Vec2 g_{0, 0};
   std::vector<std::unique_ptr<Output>> outputs_;

@@ -62,6 +62,8 @@ class Wall : public Plugin {
   virtual void add_forces(World& world, double t) = 0;
   // Force the particles exert on the wall at the last evaluation.
   virtual Vec2 force() const = 0;
+  // True if the wall has a prescribed velocity (a quasi-static run cannot hold it yet).
+  virtual bool moving() const { return false; }
   // Elastic energy stored in the wall's contacts (observation steps only).
   virtual double energy(const World& world, double t) const = 0;
 };
@@ -100,6 +102,11 @@ class Integrator : public Plugin {
   virtual bool accept(World& world) { (void)world; return true; }
 };
 
+// The particles a scene group selects: in the named group (if it names one) and
+// within the bounds, by reference position. `where` names the scene key for the
+// errors (an unknown name lists the model's groups; an empty selection is an error).
+std::vector<std::uint32_t> select_members(const World& w, const GroupSelector& g, const std::string& where);
+
 // Builds particles and candidate bonds (stage I of seed Table 1).
 struct GeneratedBond {
   std::uint32_t i, j;
@@ -110,6 +117,8 @@ struct GeneratedModel {
   std::vector<std::string> families;
   std::vector<GeneratedBond> bonds;
   double section_x = 1.0, section_y = 1.0;  // see World
+  // Names of the bits of ParticleState::group (at most 32), see World::group_names.
+  std::vector<std::string> group_names;
 };
 class Generator : public Plugin {
  public:
@@ -141,18 +150,23 @@ class Loading : public Plugin {
   // clamp; infinity for a constant-rate motion). Static equilibrium is only
   // declared after every loading is steady.
   virtual double steady_from() const { return 0.0; }
+  // A loading that imposes a homogeneous strain on its group (a stretch of the
+  // rails) reports it: the kernel's strain observable is then this strain at the
+  // load time t, and its stress the reaction work-conjugate to it over the
+  // volume (imposed_stress), instead of the two-group measurement.
+  virtual bool imposes_strain() const { return false; }
+  virtual double imposed_strain(double t) const { (void)t; return 0.0; }
+  virtual double imposed_stress(const World& w) const { (void)w; return 0.0; }
+  // Axis (0 x, 1 y) and centre of the imposed stretch: u = ε (x0 − centre).
+  virtual int strain_axis() const { return 0; }
+  virtual double strain_center() const { return 0.0; }
   const std::vector<std::uint32_t>& members() const { return members_; }
 
  protected:
   // Fills members_ with the particles whose reference position the selector
   // holds; `where` names the scene block for the error when it selects none.
   void select(const World& w, const GroupSelector& g, const std::string& where) {
-    const auto& P = w.particles;
-    members_.clear();
-    for (std::size_t p = 0; p < P.n; ++p)
-      if (g.contains(P.x0[p], P.y0[p])) members_.push_back(static_cast<std::uint32_t>(p));
-    if (members_.empty())
-      throw std::runtime_error(where + ".group: selects no particle; check the bounds against the model's extent");
+    members_ = select_members(w, g, where + ".group");
   }
   std::vector<std::uint32_t> members_;
 };
@@ -166,6 +180,25 @@ struct Observables {
       if (names[k] == name) return values[k];
     return 0.0;
   }
+};
+
+// Model-specific observables (segmentation cracks, damage, ...), added as
+// columns to the kernel's observables on every observation step (every
+// recorded load step of a quasi-static run), so the CSV output writes them.
+class Analysis : public Plugin {
+ public:
+  virtual void init(const World& world) { (void)world; }
+  // Names of the columns this analysis adds; fixed once init() has run.
+  virtual std::vector<std::string> columns() const = 0;
+  // Computes the columns (out has columns().size() slots) from the state and
+  // the kernel's observables of this observation (strain, stress, energies).
+  virtual void evaluate(const World& world, const Observables& kernel, double* out) = 0;
+  // Own output files (a per-crack table) in out_dir, when the run writes any:
+  // open() before the first observation, record() on each written one with the
+  // values evaluate() just produced, close() on every exit.
+  virtual void open(const std::string& out_dir) { (void)out_dir; }
+  virtual void record(const World& world, const Observables& all) { (void)world; (void)all; }
+  virtual void close() noexcept {}
 };
 
 struct OutputContext {
@@ -194,6 +227,7 @@ inline constexpr const char* loading = "loading";
 inline constexpr const char* damping = "damping";
 inline constexpr const char* output = "output";
 inline constexpr const char* wall = "wall";
+inline constexpr const char* analysis = "analysis";
 }  // namespace family
 
 // What a plugin library exports through its one C entry point. abi_version

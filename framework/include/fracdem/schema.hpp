@@ -44,6 +44,10 @@ struct Distribution {
 struct GroupSelector {
   std::optional<double> x_below, x_above, y_below, y_above;
   bool all = false;
+  // A named group of the generator (GeneratedModel::group_names), e.g. "rails";
+  // with bounds too, a particle must be in both. Resolved by select_members().
+  std::string name;
+  // The positional part only; select_members() adds the name.
   bool contains(double x, double y) const {
     if (all) return true;
     if (x_below && !(x < *x_below)) return false;

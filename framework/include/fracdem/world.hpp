@@ -44,6 +44,10 @@ struct World {
   // model, unit thickness): the cross-sections that turn forces into stresses.
   double section_x = 1.0, section_y = 1.0;
 
+  // Named particle groups of the generator: bit k of ParticleState::group is
+  // membership of group_names[k] (scene groups select them by {name: ...}).
+  std::vector<std::string> group_names;
+
   std::size_t broken_count() const { return breaks.size(); }
 
   // Marks bond b of table t broken and records why. Thread-unsafe by design:

@@ -1,6 +1,7 @@
 // Built-in loadings: prescribed velocity, prescribed (ramped) displacement and
 // rotation, and a force (and moment) on a group.
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -61,6 +62,85 @@ class DisplacementLoading final : public PrescribedMotion {
  private:
   Vec2 u_;
   double theta_, ramp_;
+};
+
+// Homogeneous stretch of a group along an axis: u = ε(t) (x0 − c) with
+// ε(t) = strain_rate t about the centre c (the middle of the group's reference
+// extent unless given): stiff sub-laminates (rails) stretched with the
+// specimen, a strain-controlled test without end effects in the device.
+// The stress it reports is the reaction work-conjugate to ε over the volume,
+// σ = Σ R_p (x0_p − c) / (L A) with R = −f the force the device supplies, L the
+// group's extent along the axis and A the section: for a uniform bar under
+// stress σ it returns σ (dW = δε Σ R_p (x0_p − c) = δε σ L A).
+class StretchLoading final : public Loading {
+ public:
+  explicit StretchLoading(const Params& p)
+      : group_(p.group("group")), axis_(p.string("axis") == "y" ? 1 : 0), rate_(p.number("strain_rate")),
+        hold_other_(p.string("dofs") == "xy"), where_(p.where()) {
+    if (p.has("center")) center_ = p.number("center"), has_center_ = true;
+  }
+  static void describe(Schema& s) {
+    s.group("group").required().doc("particles stretched, chosen by name or reference position");
+    s.string("axis").fallback(std::string("x")).choices({"x", "y"}).doc("direction of the stretch");
+    s.number("strain_rate").unit("1/s").required().doc(
+        "ε̇: the imposed strain is ε̇ t (in a quasi-static run only its sign and the ratios to other loadings matter)");
+    s.number("center").unit("m").doc("fixed point c of the stretch along the axis; default: middle of the group's extent");
+    s.string("dofs").fallback(std::string("xy")).choices({"xy", "axis"}).doc(
+        "xy: the other component is held at its reference too; axis: only the stretch direction is prescribed");
+  }
+  void init(World& w) override {
+    select(w, group_, where_);
+    auto& P = w.particles;
+    const auto& ref = axis_ ? P.y0 : P.x0;
+    double lo = 1e300, hi = -1e300;
+    for (auto p : members_) lo = std::min(lo, ref[p]), hi = std::max(hi, ref[p]);
+    if (!(hi > lo))
+      throw std::runtime_error(where_ + ".group: all its particles sit at one " + (axis_ ? "y" : "x") +
+                               "; a stretch needs an extent along its axis");
+    extent_ = hi - lo;
+    if (!has_center_) center_ = 0.5 * (lo + hi);
+    for (auto p : members_) {
+      (axis_ ? P.inv_mass_y : P.inv_mass_x)[p] = 0.0;
+      if (hold_other_) (axis_ ? P.inv_mass_x : P.inv_mass_y)[p] = 0.0;
+    }
+  }
+  void apply(World& w, double t) override {
+    auto& P = w.particles;
+    const double e = rate_ * t;
+    auto& pos = axis_ ? P.y : P.x;
+    auto& vel = axis_ ? P.vy : P.vx;
+    const auto& ref = axis_ ? P.y0 : P.x0;
+    auto& opos = axis_ ? P.x : P.y;
+    auto& ovel = axis_ ? P.vx : P.vy;
+    const auto& oref = axis_ ? P.x0 : P.y0;
+    for (auto p : members_) {
+      pos[p] = ref[p] + e * (ref[p] - center_);
+      vel[p] = rate_ * (ref[p] - center_);
+      if (hold_other_) opos[p] = oref[p], ovel[p] = 0.0;
+    }
+  }
+  double steady_from() const override { return rate_ == 0 ? 0.0 : std::numeric_limits<double>::infinity(); }
+  bool imposes_strain() const override { return true; }
+  double imposed_strain(double t) const override { return rate_ * t; }
+  double imposed_stress(const World& w) const override {
+    const auto& P = w.particles;
+    const auto& f = axis_ ? P.fy : P.fx;
+    const auto& ref = axis_ ? P.y0 : P.x0;
+    double g = 0;
+    for (auto p : members_) g -= f[p] * (ref[p] - center_);
+    return g / (extent_ * (axis_ ? w.section_y : w.section_x));
+  }
+  int strain_axis() const override { return axis_; }
+  double strain_center() const override { return center_; }
+
+ private:
+  GroupSelector group_;
+  int axis_;
+  double rate_;
+  bool hold_other_;
+  double center_ = 0, extent_ = 1;
+  bool has_center_ = false;
+  std::string where_;
 };
 
 // An external force F (and moment M) on a group, ramped over ramp_time (0: at once).
@@ -141,11 +221,14 @@ class InitialVelocity final : public Loading {
 using fracdem::DisplacementLoading;
 using fracdem::ForceLoading;
 using fracdem::InitialVelocity;
+using fracdem::StretchLoading;
 using fracdem::VelocityLoading;
 FRACDEM_BUILTIN(fracdem::family::loading, "velocity", "1.1.0", VelocityLoading,
                 "prescribed constant velocity (and angular velocity) of a particle group")
 FRACDEM_BUILTIN(fracdem::family::loading, "displacement", "1.1.0", DisplacementLoading,
                 "prescribed displacement (and rotation) of a particle group, ramped linearly")
+FRACDEM_BUILTIN(fracdem::family::loading, "stretch", "1.0.0", StretchLoading,
+                "homogeneous stretch u = ε̇ t (x0 − c) of a particle group along an axis (rails, strain control)")
 FRACDEM_BUILTIN(fracdem::family::loading, "force", "1.0.0", ForceLoading,
                 "external force and moment on a particle group, optionally ramped")
 FRACDEM_BUILTIN(fracdem::family::loading, "initial_velocity", "1.0.0", InitialVelocity,

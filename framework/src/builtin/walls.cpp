@@ -65,6 +65,7 @@ class RigidWall : public Wall {
     check_polygons();
   }
   Vec2 force() const override { return total_; }
+  bool moving() const override { return v_.x != 0.0 || v_.y != 0.0; }
 
   void add_forces(World& w, double t) override {
     auto& P = w.particles;

@@ -38,8 +38,8 @@
 namespace {
 
 struct Material {
-  double compliance;  // (1 − ν²)/E
-  double mu;
+  double compliance = 0;  // (1 − ν²)/E
+  double mu = 0;
   fracdem::GroupSelector group;  // entries only
   std::string where;             // "contacts[0].materials[1]", for messages
 };
@@ -50,7 +50,11 @@ class HertzDisk final : public fracdem::ContactLaw {
       : E_(p.number("E")), nu_(p.number("nu")), gn_(p.number("gamma_n")), mu_(p.number("mu")),
         gt_(p.number("gamma_t")), kt_(p.number("kt_ratio")) {
     estar_ = E_ / (2.0 * (1.0 - nu_ * nu_));
-    materials_.push_back(Material{(1.0 - nu_ * nu_) / E_, mu_, {}, p.where()});
+    Material base;  // material 0: every particle no entry selects
+    base.compliance = (1.0 - nu_ * nu_) / E_;
+    base.mu = mu_;
+    base.where = p.where();
+    materials_.push_back(std::move(base));
     for (const auto& m : p.list("materials")) {
       const double E = m.number("E"), nu = m.number("nu");
       materials_.push_back(Material{(1.0 - nu * nu) / E, m.has("mu") ? m.number("mu") : mu_, m.group("group"), m.where()});
@@ -96,13 +100,8 @@ class HertzDisk final : public fracdem::ContactLaw {
     mu_of_.clear();
     for (const auto& m : materials_) compliance_.push_back(m.compliance), mu_of_.push_back(m.mu);
     for (std::size_t k = 1; k < materials_.size(); ++k) {
-      const auto& g = materials_[k].group;
-      std::size_t count = 0;
-      for (std::size_t p = 0; p < P.n; ++p)
-        if (g.contains(P.x0[p], P.y0[p])) material_[p] = static_cast<std::uint16_t>(k), ++count;
-      if (count == 0)
-        throw std::runtime_error(materials_[k].where +
-                                 ".group: selects no particle; check the bounds against the model's extent");
+      for (auto p : fracdem::select_members(w, materials_[k].group, materials_[k].where + ".group"))
+        material_[p] = static_cast<std::uint16_t>(k);
     }
   }
 
