@@ -4,3 +4,5 @@ fracdem_add_plugin(square_lattice generator SOURCES square_lattice/square_lattic
 fracdem_add_plugin(honeycomb_lattice generator SOURCES honeycomb_lattice/honeycomb_lattice.cpp)
 fracdem_add_plugin(random_disks generator SOURCES random_disks/random_disks.cpp)
 fracdem_add_plugin(random_polygons generator SOURCES random_polygons/random_polygons.cpp)
+fracdem_add_plugin(transverse_ply generator SOURCES transverse_ply/transverse_ply.cpp)
+fracdem_add_plugin(transverse_ply analysis SOURCES transverse_ply/ply_analysis.cpp)

@@ -151,7 +151,7 @@ class ForceLoading final : public Loading {
       : group_(p.group("group")), F_(p.vec2("F")), M_(p.number("moment")), ramp_(p.number("ramp_time")),
         each_(p.string("per") == "particle"), where_(p.where()) {}
   static void describe(Schema& s) {
-    s.group("group").required().doc("particles that carry the load, chosen by reference position");
+    s.group("group").required().doc("particles that carry the load, chosen by name or reference position");
     s.vec2("F").unit("N").required().doc("force [Fx, Fy] (per unit thickness)");
     s.number("moment").unit("N m").fallback(0.0).doc("moment about z; needs rotational degrees of freedom");
     s.number("ramp_time").unit("s").non_negative().fallback(0.0).doc("time over which the load rises linearly; 0: at once");
@@ -192,7 +192,7 @@ class InitialVelocity final : public Loading {
   explicit InitialVelocity(const Params& p)
       : group_(p.group("group")), v_(p.vec2("v")), omega_(p.number("omega")), where_(p.where()) {}
   static void describe(Schema& s) {
-    s.group("group").required().doc("particles that start moving, chosen by reference position");
+    s.group("group").required().doc("particles that start moving, chosen by name or reference position");
     s.vec2("v").unit("m/s").required().doc("initial velocity [vx, vy]");
     s.number("omega").unit("rad/s").fallback(0.0).doc("initial angular velocity; needs rotational degrees of freedom");
   }

@@ -14,7 +14,7 @@ class PrescribedMotion : public Loading {
       : group_(p.group("group")), dofs_(p.string("dofs")), where_(p.where()) {}
 
   static void describe_common(Schema& s) {
-    s.group("group").required().doc("particles whose motion is prescribed, chosen by reference position");
+    s.group("group").required().doc("particles whose motion is prescribed, chosen by name or reference position");
     s.string("dofs").fallback(std::string("xy")).choices({"xy", "x", "y", "xyt", "xt", "yt", "t"}).doc(
         "components prescribed (t: the rotation); the others stay free, e.g. x for free lateral "
         "contraction, xyt for a clamp");

@@ -78,7 +78,7 @@ class HertzDisk final : public fracdem::ContactLaw {
     s.number("kt_ratio").unit("1").non_negative().fallback(0.0).doc(
         "static friction: tangential spring k_t = kt_ratio × normal stiffness 2 E* √(R* δ); 0: viscous friction only (seed)");
     s.list("materials", [](fracdem::Schema& m) {
-       m.group("group").required().doc("particles of this material, chosen by reference position");
+       m.group("group").required().doc("particles of this material, chosen by name or reference position");
        m.number("E").unit("Pa").positive().required().doc("Young's modulus of the group's particles");
        m.number("nu").unit("1").min(-1, true).max(0.5).required().doc("Poisson ratio of the group's particles");
        m.number("mu").unit("1").non_negative().doc("friction coefficient of the group's particles (default: the block's mu)");

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "fracdem/plugin.hpp"
 #include "fracdem/random.hpp"
@@ -26,8 +28,10 @@ double draw(const Distribution& d, std::uint64_t seed, std::uint64_t id, std::ui
 
 class StrainRotation final : public fracdem::FractureLaw {
  public:
-  explicit StrainRotation(const fracdem::Params& p) : eps_(p.distribution("eps_max")) {
+  explicit StrainRotation(const fracdem::Params& p)
+      : eps_(p.distribution("eps_max")), factor_(p.number("strength_factor")), where_(p.where()) {
     if (p.has("theta_max")) theta_ = p.distribution("theta_max"), has_theta_ = true;
+    if (p.has("family")) family_ = p.string("family");
   }
 
   static void describe(fracdem::Schema& s) {
@@ -35,21 +39,35 @@ class StrainRotation final : public fracdem::FractureLaw {
         "tensile strain threshold ε_max per element (constant or Weibull)");
     s.distribution("theta_max").unit("rad").positive().doc(
         "end-rotation threshold θ_max per element; omit to break on strain only (always so for central springs)");
+    s.string("family").doc(
+        "only the bonds of this generated family (the bond block with this 'family:'); default: every bond table");
+    s.number("strength_factor").unit("1").positive().fallback(1.0).doc(
+        "multiplies every drawn threshold: an interface a_i times as strong as the bulk, with the same disorder");
   }
 
   void init(fracdem::World& w) override {
-    tables_.resize(w.bonds.size());
+    tables_.assign(w.bonds.size(), {});
+    std::size_t taken = 0;
     for (std::size_t t = 0; t < w.bonds.size(); ++t) {
       const auto& tab = w.bonds[t];
+      if (!family_.empty() && tab.family != family_) continue;
+      ++taken;
       auto& th = tables_[t];
+      th.active = true;
       th.inv_eps.resize(tab.size());
       th.inv_theta.assign(tab.size(), 0.0);
       th.flag.assign(tab.size(), 0);
       const long m = static_cast<long>(tab.size());
       fracdem::parallel_for(m, [&](long b) {
-        th.inv_eps[b] = 1.0 / draw(eps_, w.seed, tab.id[b], kStreamStrain);
-        if (has_theta_) th.inv_theta[b] = 1.0 / draw(theta_, w.seed, tab.id[b], kStreamRotation);
+        th.inv_eps[b] = 1.0 / (factor_ * draw(eps_, w.seed, tab.id[b], kStreamStrain));
+        if (has_theta_) th.inv_theta[b] = 1.0 / (factor_ * draw(theta_, w.seed, tab.id[b], kStreamRotation));
       });
+    }
+    if (!family_.empty() && taken == 0) {
+      std::string fams;
+      for (const auto& tab : w.bonds) fams += (fams.empty() ? "" : ", ") + (tab.family.empty() ? "(all)" : tab.family);
+      throw std::runtime_error(where_ + ".family: no bond block takes family '" + family_ +
+                               "'; the bond tables' families are: " + fams);
     }
   }
 
@@ -61,6 +79,7 @@ class StrainRotation final : public fracdem::FractureLaw {
     for (std::size_t t = 0; t < w.bonds.size(); ++t) {
       auto& tab = w.bonds[t];
       auto& th = tables_[t];
+      if (!th.active) continue;
       const bool rot = has_theta_ && !tab.phi_i.empty();
       const long m = static_cast<long>(tab.size());
       const double* strain = tab.strain.data();
@@ -103,15 +122,18 @@ class StrainRotation final : public fracdem::FractureLaw {
 
  private:
   struct Thresholds {
+    bool active = false;  // this law checks the table
     std::vector<double> inv_eps, inv_theta;
     std::vector<std::uint8_t> flag;
   };
   Distribution eps_, theta_;
+  double factor_;
+  std::string where_, family_;
   bool has_theta_ = false;
   std::vector<Thresholds> tables_;
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::fracture, "strain_rotation", "1.0.0", StrainRotation,
+FRACDEM_PLUGIN(fracdem::family::fracture, "strain_rotation", "1.1.0", StrainRotation,
                "breaking rule (ε⁺/ε_max)² + max|φ|/θ_max ≥ 1, seed Eq. 10, PHYSICS.md §1.3")

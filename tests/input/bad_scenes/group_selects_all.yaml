@@ -1,5 +1,5 @@
 # A group that names no bound would select every particle.
-# expect: group_selects_all.yaml:29:12: error: loading[0].group: expected bounds (x_below, x_above, y_below, y_above) or all: true, found a group that names none
+# expect: group_selects_all.yaml:29:12: error: loading[0].group: expected a name, bounds (x_below, x_above, y_below, y_above) or all: true, found a group that names none
 # errors: 1
 fracdem: 1
 seed: 42

@@ -1,6 +1,6 @@
 # Every materials entry needs its group: reported at the entry, with what a
 # group looks like.
-# expect: material_missing_group.yaml:26:9: error: contacts[0].materials[1]: missing required parameter 'group' of a 'materials' entry: particles of this material, chosen by reference position (expected a group such as {x_below: 0.5} (keys x_below, x_above, y_below, y_above, all))
+# expect: material_missing_group.yaml:26:9: error: contacts[0].materials[1]: missing required parameter 'group' of a 'materials' entry: particles of this material, chosen by name or reference position (expected a group such as {x_below: 0.5} (keys name, x_below, x_above, y_below, y_above, all))
 # errors: 1
 fracdem: 1
 seed: 42

@@ -1,5 +1,5 @@
 # A misspelt group bound of a loading.
-# expect: unknown_group_key.yaml:29:13: error: loading[0].group.x_belw: unknown group key 'x_belw' (did you mean 'x_below'?); expected x_below, x_above, y_below, y_above, all
+# expect: unknown_group_key.yaml:29:13: error: loading[0].group.x_belw: unknown group key 'x_belw' (did you mean 'x_below'?); expected name, x_below, x_above, y_below, y_above, all
 # errors: 1
 fracdem: 1
 seed: 42
