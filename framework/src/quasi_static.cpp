@@ -7,6 +7,7 @@
 // prescribed components are held at rest meanwhile, so the kinetic energy that
 // decides relaxation is the free particles' own.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -40,6 +41,18 @@ void Simulation::setup_quasi_static() {
   if (strain_loading_ < 0 && lo_load_ < 0)
     fail_at(scene_, "", "no strain to step: the scene needs a stretch loading or two loading groups along measure.axis");
   load_time_per_step_ = q.number("strain_step") / strain_per_load_time();
+  // The until conditions name observables: check them now, before any step.
+  const auto names = observe().names;
+  const auto& until = q.list("until");
+  for (std::size_t k = 0; k < until.size(); ++k) {
+    const std::string name = until[k].string("observable");
+    if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+    std::string all;
+    for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+    fail_at(scene_, ".until[" + std::to_string(k) + "].observable",
+            "no observable '" + name + "'; the observables are: " + all +
+                (analyses_.empty() ? " (model observables come from an analyses block)" : ""));
+  }
 }
 
 // dε/dτ of the loadings, all of which move at constant rates (setup checks).
@@ -137,13 +150,7 @@ std::string Simulation::until_reached(const Observables& o) {
     const Params& u = until[k];
     const std::string name = u.string("observable");
     std::size_t col = 0;
-    while (col < o.names.size() && o.names[col] != name) ++col;
-    if (col == o.names.size()) {
-      std::string all;
-      for (const auto& n : o.names) all += (all.empty() ? "" : ", ") + n;
-      throw BuildError(Diagnostic{scene_.quasi_static_where, u.where() + ".observable",
-                                  "no observable '" + name + "'; the observables are: " + all}.format());
-    }
+    while (col < o.names.size() && o.names[col] != name) ++col;  // present: checked at set-up
     const double v = o.values[col];
     char buf[200];
     if (u.has("at_least")) {
@@ -174,7 +181,6 @@ void Simulation::run_quasi_static(const RunOptions& opts, RunResult& result, Pro
   const double step_strain = q.number("strain_step"), max_strain = q.number("max_strain");
   const bool affine = q.boolean("affine");
   const bool stop_in_two = scene_.stop.boolean("broken_in_two");
-  until_reached(observe());  // the names are known now: a typo fails before any step
   for (;;) {
     const double from = step_strain * static_cast<double>(load_step_);
     const double to = step_strain * static_cast<double>(load_step_ + 1);

@@ -66,6 +66,62 @@ inline double slope(const std::vector<double>& x, const std::vector<double>& u) 
   return (n * sxu - sx * su) / (n * sxx - sx * sx);
 }
 
+// A CSV file with a header row, as columns by name (every value a number).
+struct Table {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  const std::vector<double>& operator[](const std::string& n) const {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == n) return cols.at(k);
+    throw std::runtime_error("no column '" + n + "'");
+  }
+  std::size_t size() const { return rows.size(); }
+  std::vector<std::vector<double>> cols;
+};
+inline Table read_csv(const std::string& path) {
+  Table t;
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  auto next = [&] {
+    line.clear();
+    int c;
+    while ((c = std::fgetc(f)) != EOF && c != '\n') line += static_cast<char>(c);
+    return !(line.empty() && c == EOF);
+  };
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out(1);
+    for (char ch : l) {
+      if (ch == ',') out.emplace_back();
+      else out.back().push_back(ch);
+    }
+    return out;
+  };
+  if (next()) t.names = split(line);
+  t.cols.assign(t.names.size(), {});
+  while (next()) {
+    if (line.empty()) continue;
+    std::vector<double> row;
+    for (auto& v : split(line)) row.push_back(std::stod(v));
+    for (std::size_t k = 0; k < row.size() && k < t.cols.size(); ++k) t.cols[k].push_back(row[k]);
+    t.rows.push_back(std::move(row));
+  }
+  std::fclose(f);
+  return t;
+}
+
+// The text of a file of the source tree, e.g. "scenes/transverse_ply_small.yaml".
+inline std::string source_file(const std::string& rel) {
+  std::FILE* f = std::fopen((std::string(FRACDEM_SOURCE_DIR) + "/" + rel).c_str(), "r");
+  if (!f) throw std::runtime_error("cannot read " + rel);
+  std::string s;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+  std::fclose(f);
+  return s;
+}
+
 inline std::string fracdem_binary() { return std::string(FRACDEM_BINARY_DIR) + "/bin/fracdem"; }
 inline std::string source_dir() { return FRACDEM_SOURCE_DIR; }
 

@@ -69,9 +69,9 @@ class DisplacementLoading final : public PrescribedMotion {
 // extent unless given): stiff sub-laminates (rails) stretched with the
 // specimen, a strain-controlled test without end effects in the device.
 // The stress it reports is the reaction work-conjugate to ε over the volume,
-// σ = Σ R_p (x0_p − c) / (L A) with R = −f the force the device supplies, L the
-// group's extent along the axis and A the section: for a uniform bar under
-// stress σ it returns σ (dW = δε Σ R_p (x0_p − c) = δε σ L A).
+// σ = Σ R_p (x0_p − c) / V with R = −f the force the device supplies and V the
+// model's volume section_x × section_y (unit thickness): dW = δε Σ R_p (x0_p − c)
+// = σ V δε, so for a linear body in equilibrium σ ε V / 2 = E_pot (Clapeyron).
 class StretchLoading final : public Loading {
  public:
   explicit StretchLoading(const Params& p)
@@ -97,7 +97,6 @@ class StretchLoading final : public Loading {
     if (!(hi > lo))
       throw std::runtime_error(where_ + ".group: all its particles sit at one " + (axis_ ? "y" : "x") +
                                "; a stretch needs an extent along its axis");
-    extent_ = hi - lo;
     if (!has_center_) center_ = 0.5 * (lo + hi);
     for (auto p : members_) {
       (axis_ ? P.inv_mass_y : P.inv_mass_x)[p] = 0.0;
@@ -128,7 +127,7 @@ class StretchLoading final : public Loading {
     const auto& ref = axis_ ? P.y0 : P.x0;
     double g = 0;
     for (auto p : members_) g -= f[p] * (ref[p] - center_);
-    return g / (extent_ * (axis_ ? w.section_y : w.section_x));
+    return g / (w.section_x * w.section_y);
   }
   int strain_axis() const override { return axis_; }
   double strain_center() const override { return center_; }
@@ -138,7 +137,7 @@ class StretchLoading final : public Loading {
   int axis_;
   double rate_;
   bool hold_other_;
-  double center_ = 0, extent_ = 1;
+  double center_ = 0;
   bool has_center_ = false;
   std::string where_;
 };
