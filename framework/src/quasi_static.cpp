@@ -89,24 +89,37 @@ void Simulation::hold_prescribed() {
   }
 }
 
-// Every free particle follows the homogeneous strain increment along the axis
-// about the centre the loading stretches about (or the lower loading group).
+// Every free particle follows the homogeneous strain increment along the axis:
+// about the centre the loading stretches about, or, with two loading groups,
+// interpolating between the groups' own increments (they may move at
+// different rates). The prescribed particles are put at the new load time here
+// too (the step's boundary stage would do the same).
 void Simulation::affine_increment(double from, double to) {
   auto& P = world_.particles;
-  int axis = axis_;
-  double c = 0;
   if (strain_loading_ >= 0) {
-    axis = loadings_[strain_loading_]->strain_axis();
-    c = loadings_[strain_loading_]->strain_center();
-  } else {
-    for (auto p : loadings_[lo_load_]->members()) c += axis ? P.y[p] : P.x[p];
-    c /= loadings_[lo_load_]->members().size();
+    const int axis = loadings_[strain_loading_]->strain_axis();
+    const double c = loadings_[strain_loading_]->strain_center(), f = (1.0 + to) / (1.0 + from);
+    auto& pos = axis ? P.y : P.x;
+    const auto& im = axis ? P.inv_mass_y : P.inv_mass_x;
+    for (std::size_t p = 0; p < P.n; ++p)
+      if (im[p] != 0.0) pos[p] = c + f * (pos[p] - c);
+    return;
   }
-  const double f = (1.0 + to) / (1.0 + from);
-  auto& pos = axis ? P.y : P.x;
-  const auto& im = axis ? P.inv_mass_y : P.inv_mass_x;
+  auto& pos = axis_ ? P.y : P.x;
+  const auto& im = axis_ ? P.inv_mass_y : P.inv_mass_x;
+  auto mean = [&](const Loading& l) {
+    double m = 0;
+    for (auto p : l.members()) m += pos[p];
+    return m / l.members().size();
+  };
+  const double lo0 = mean(*loadings_[lo_load_]), hi0 = mean(*loadings_[hi_load_]);
+  for (auto& l : loadings_)
+    if (l->prescribes_motion()) l->apply(world_, load_clock());
+  hold_prescribed();
+  const double dlo = mean(*loadings_[lo_load_]) - lo0, dhi = mean(*loadings_[hi_load_]) - hi0;
+  const double slope = (dhi - dlo) / (hi0 - lo0);
   for (std::size_t p = 0; p < P.n; ++p)
-    if (im[p] != 0.0) pos[p] = c + f * (pos[p] - c);
+    if (im[p] != 0.0) pos[p] += dlo + slope * (pos[p] - lo0);
 }
 
 // Steps until the load step is relaxed; false when the run must stop (result says why).

@@ -10,3 +10,5 @@ fracdem_add_test(test_loadings SOURCES test_loadings.cpp)
 
 fracdem_add_test(test_vtk_polygons SOURCES test_vtk_polygons.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+
+fracdem_add_test(test_quasi_static SOURCES test_quasi_static.cpp)
