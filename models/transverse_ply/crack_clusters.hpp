@@ -112,7 +112,7 @@ inline Segmentation segmentation(const std::vector<CrackCluster>& clusters, doub
 struct Crack {
   std::uint64_t anchor = 0;       // element id of one of its bonds
   double x = 0;                   // mean bond midpoint x when it first spanned
-  double x_bottom = 0, x_top = 0;  // where it met the bottom and top fibre rows then
+  double x_bottom = 0, x_top = 0;  // mean x of its nodes in the bottom and top fibre rows then
 };
 
 class CrackTracker {
@@ -132,14 +132,16 @@ class CrackTracker {
       Crack cr;
       cr.anchor = broken[c.bonds.front()].element;
       cr.x = c.x;
+      // Mean x of its distinct nodes in the bottom and the top row.
+      std::vector<std::uint32_t> ends;
+      for (auto k : c.bonds)
+        for (std::uint32_t node : {broken[k].i, broken[k].j})
+          if (const int row = row_of(node); row == 0 || row == top_row) ends.push_back(node);
+      std::sort(ends.begin(), ends.end());
+      ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
       double sb = 0, st = 0;
       int nb = 0, nt = 0;
-      for (auto k : c.bonds)
-        for (std::uint32_t node : {broken[k].i, broken[k].j}) {
-          const int row = row_of(node);
-          if (row == 0) sb += x_of(node), ++nb;
-          if (row == top_row) st += x_of(node), ++nt;
-        }
+      for (auto node : ends) (row_of(node) == 0 ? (sb += x_of(node), ++nb) : (st += x_of(node), ++nt));
       cr.x_bottom = sb / nb;
       cr.x_top = st / nt;
       cracks_.push_back(cr);

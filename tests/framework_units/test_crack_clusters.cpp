@@ -119,3 +119,79 @@ TEST(CrackClusters, TheInputOrderDoesNotChangeTheCracks) {
     EXPECT_EQ(total, b.size());
   }
 }
+
+// Two pieces of crack one column apart, rows 0-1 between columns 4 and 5 and
+// rows 2-3 between columns 5 and 6: no broken bond joins them, but the intact
+// bond (1,5)-(2,5) across the load cannot bridge the opening (a hinge).
+std::vector<std::pair<std::pair<int, int>, std::pair<int, int>>> offset_pieces() {
+  auto v = vertical(4, 1);
+  v.push_back({{2, 5}, {2, 6}});
+  v.push_back({{2, 6}, {3, 5}});
+  v.push_back({{3, 5}, {3, 6}});
+  return v;
+}
+
+TEST(CrackClusters, AHingeBondJoinsCrackPiecesOneColumnApart) {
+  using fracdem::transverse_ply::Hinge;
+  const auto b = bonds(offset_pieces());
+  const auto apart = find(b);
+  ASSERT_EQ(apart.size(), 2u);
+  EXPECT_EQ(segmentation(apart, 10.0).cracks, 0);
+  const std::vector<Hinge> hinge = {{node(1, 5), node(2, 5)}};
+  const auto joined = crack_clusters(b, kNx * kRows, kRows - 1, row_of, hinge);
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_TRUE(joined[0].spanning());
+  // A hinge with an end off the crack joins nothing.
+  const std::vector<Hinge> off = {{node(1, 5), node(2, 9)}, {node(0, 0), node(1, 0)}};
+  EXPECT_EQ(crack_clusters(b, kNx * kRows, kRows - 1, row_of, off).size(), 2u);
+}
+
+TEST(CrackTracker, CracksKeepTheirIdentityWhenTheyJoin) {
+  using fracdem::transverse_ply::CrackTracker;
+  auto with_ids = [](std::vector<BrokenBond> b) {
+    for (std::size_t k = 0; k < b.size(); ++k)  // element id from the end nodes: the same bond, the same id
+      b[k].element = std::min(b[k].i, b[k].j) * 1000u + std::max(b[k].i, b[k].j);
+    return b;
+  };
+  auto x_of = [](std::uint32_t n) { return static_cast<double>(n % kNx); };
+  CrackTracker tr;
+  auto v = vertical(1, 3);
+  auto b = with_ids(bonds(v));
+  EXPECT_EQ(tr.update(b, find(b), kRows - 1, row_of, x_of), 1);
+  EXPECT_EQ(tr.update(b, find(b), kRows - 1, row_of, x_of), 0) << "the same state adds nothing";
+  EXPECT_DOUBLE_EQ(tr.cracks()[0].x_bottom, 1.5);  // nodes (0,1) and (0,2)
+  EXPECT_DOUBLE_EQ(tr.cracks()[0].x_top, 1.5);
+  const auto w = vertical(6, 3);
+  v.insert(v.end(), w.begin(), w.end());
+  b = with_ids(bonds(v));
+  EXPECT_EQ(tr.update(b, find(b), kRows - 1, row_of, x_of), 1);
+  ASSERT_EQ(tr.cracks().size(), 2u);
+  // A delamination inside the ply joins them along row 2: one cluster, still two cracks.
+  for (int col = 2; col < 6; ++col) v.push_back({{2, col}, {2, col + 1}});
+  b = with_ids(bonds(v));
+  const auto c = find(b);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(tr.update(b, c, kRows - 1, row_of, x_of), 0);
+  EXPECT_EQ(tr.cracks().size(), 2u);
+}
+
+TEST(Delamination, RunOfBrokenInterfaceBondsAroundTheCrackRoot) {
+  using fracdem::transverse_ply::delamination;
+  using fracdem::transverse_ply::InterfaceBond;
+  // Interface bonds every 0.5, broken from x = 1.5 to 3.0: the root at x = 2
+  // sees 0.75 to the left (to 1.5 − 0.25) and 1.25 to the right (to 3.0 + 0.25).
+  std::vector<InterfaceBond> row;
+  for (int k = 0; k < 20; ++k) row.push_back({0.5 * k, k >= 3 && k <= 6});
+  auto d = delamination(row, 2.0, 1.0, 0.5);
+  EXPECT_DOUBLE_EQ(d.d1, 0.75);
+  EXPECT_DOUBLE_EQ(d.d2, 1.25);
+  // A root whose neighbourhood holds: no delamination, however close the run.
+  d = delamination(row, 5.0, 1.0, 0.5);
+  EXPECT_EQ(d.d1, 0.0);
+  EXPECT_EQ(d.d2, 0.0);
+  // A gap ends the run.
+  row[5].broken = false;
+  d = delamination(row, 1.5, 0.2, 0.5);
+  EXPECT_DOUBLE_EQ(d.d1, 0.25);
+  EXPECT_DOUBLE_EQ(d.d2, 0.75);  // bonds 3 and 4: to 2.0 + 0.25
+}
