@@ -106,7 +106,7 @@ int cmd_plugins(const Args& a) {
         std::fputs(describe_plugin(*p).c_str(), stdout);
         found = true;
       }
-    if (a.describe == "stop" || a.describe == "measure") {
+    if (is_kernel_block(a.describe)) {
       std::fputs(describe_kernel_block(a.describe).c_str(), stdout);
       found = true;
     }

@@ -1,12 +1,26 @@
 #include "describe.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "param_parse.hpp"
 #include "scene.hpp"
 
 namespace fracdem {
 
+// The shortest decimal that reads back as the same double: 0.9, not 0.90000000000000002.
+static std::string shortest(double v) {
+  char b[32];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(b, sizeof b, "%.*g", prec, v);
+    if (std::strtod(b, nullptr) == v) break;
+  }
+  return b;
+}
+
 static std::string default_text(const ParamSpec& s) {
   if (s.required) return "required";
+  if (s.default_value && std::holds_alternative<double>(*s.default_value)) return shortest(std::get<double>(*s.default_value));
   if (s.default_value) return value_text(*s.default_value);
   return "optional";
 }
@@ -32,10 +46,24 @@ std::string describe_plugin(const PluginInfo& p) {
   return o + schema_text(p.schema);
 }
 
+// The kernel's own scene blocks and their schemas, in the order the docs list them.
+static const std::vector<std::pair<const char*, void (*)(Schema&)>>& kernel_blocks() {
+  static const std::vector<std::pair<const char*, void (*)(Schema&)>> b = {
+      {"stop", describe_stop},           {"measure", describe_measure}, {"quasi_static", describe_quasi_static},
+      {"neighbors", describe_neighbors}, {"gravity", describe_gravity}};
+  return b;
+}
+
+bool is_kernel_block(const std::string& name) {
+  for (auto& [n, f] : kernel_blocks())
+    if (name == n) return true;
+  return false;
+}
+
 std::string describe_kernel_block(const std::string& name) {
   Schema s;
-  if (name == "stop") describe_stop(s);
-  else describe_measure(s);
+  for (auto& [n, f] : kernel_blocks())
+    if (name == n) f(s);
   return name + " (kernel block)\nparameters:\n" + schema_text(s);
 }
 
@@ -77,10 +105,9 @@ std::string parameter_reference_markdown(const std::vector<const PluginInfo*>& p
     o += "\n### `" + p->name() + "` (" + p->descriptor->version + ")\n\n" + md_escape(p->descriptor->summary) +
          "\n\n" + (p->schema.params().empty() ? std::string("No parameters.\n") : md_table(p->schema));
   }
-  for (const char* k : {"stop", "measure"}) {
+  for (auto& [k, f] : kernel_blocks()) {
     Schema s;
-    if (std::string(k) == "stop") describe_stop(s);
-    else describe_measure(s);
+    f(s);
     o += "\n## kernel block `" + std::string(k) + "`\n\n" + md_table(s);
   }
   return o;

@@ -9,6 +9,7 @@
 
 namespace fracdem {
 std::string describe_plugin(const PluginInfo& p);
-std::string describe_kernel_block(const std::string& name);  // "stop" or "measure"
+bool is_kernel_block(const std::string& name);  // stop, measure, quasi_static, neighbors, gravity
+std::string describe_kernel_block(const std::string& name);
 std::string parameter_reference_markdown(const std::vector<const PluginInfo*>& plugins);
 }  // namespace fracdem
