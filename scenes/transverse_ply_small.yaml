@@ -25,21 +25,21 @@ contacts:                  # fibres whose bond broke touch by Hertz
 
 integrator:
   type: velocity_verlet
-  dt: 0.2
+  dt: 0.2                  # ω_max Δt ≈ 0.5 (the runner prints ω_max); Verlet's limit is 2
 
 loading:                   # the sub-laminates: both rails stretched together
   - {type: stretch, group: {name: rails}, axis: x, strain_rate: 1.0}
 
-damping:
-  type: viscous
+damping:                   # relaxes each load step: near critical for the slowest modes of
+  type: viscous            # a 10-fibre-thick ply held by its rails (ω ≈ 0.3)
   gamma: 0.3
 
-quasi_static:
-  strain_step: 5.0e-5
+quasi_static:              # docs/scene-format.md "quasi_static"
+  strain_step: 5.0e-5      # 1/30 of the first-break strain: the first steps are elastic (E0)
   max_strain: 0.03
-  kinetic_energy_ratio: 1.0e-8
+  kinetic_energy_ratio: 1.0e-8   # relaxed: E_kin <= 1e-8 E_pot and 100 steps without a break
   quiet_steps: 100
-  affine: true
+  affine: true             # every fibre follows the increment, the ends and cracks relax
   until:
     - {observable: delaminated_fraction, at_least: 0.95}    # fully delaminated
     - {observable: segmentation_cracks, unchanged_for: 100}  # saturated

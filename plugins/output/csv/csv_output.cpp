@@ -26,7 +26,7 @@ class CsvOutput final : public fracdem::Output {
     obs_ = open_file(ctx.out_dir + "/observables.csv");
     if (breaks_) {
       brk_ = open_file(ctx.out_dir + "/breaks.csv");
-      std::fputs("step,time,element,bond_law,bond,x,y,cause\n", brk_);
+      std::fputs("step,time,element,bond_law,family,bond,x,y,cause\n", brk_);
       std::fflush(brk_);
     }
   }
@@ -60,9 +60,10 @@ class CsvOutput final : public fracdem::Output {
     const auto& br = ctx.world.breaks;
     for (; written_ < br.size(); ++written_) {
       const auto& e = br[written_];
-      std::fprintf(brk_, "%lld,%.12g,%llu,%s,%u,%.12g,%.12g,%s\n", static_cast<long long>(e.step), e.time,
-                   static_cast<unsigned long long>(e.element), ctx.bond_law_names[e.table].c_str(), e.bond, e.x, e.y,
-                   fracdem::to_string(e.cause));
+      const std::string& fam = ctx.world.bonds[e.table].family;
+      std::fprintf(brk_, "%lld,%.12g,%llu,%s,%s,%u,%.12g,%.12g,%s\n", static_cast<long long>(e.step), e.time,
+                   static_cast<unsigned long long>(e.element), ctx.bond_law_names[e.table].c_str(),
+                   fam.empty() ? "-" : fam.c_str(), e.bond, e.x, e.y, fracdem::to_string(e.cause));
     }
     std::fflush(brk_);
   }
@@ -81,4 +82,4 @@ class CsvOutput final : public fracdem::Output {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::output, "csv", "1.0.0", CsvOutput, "observables.csv and breaks.csv")
+FRACDEM_PLUGIN(fracdem::family::output, "csv", "1.1.0", CsvOutput, "observables.csv and breaks.csv")
