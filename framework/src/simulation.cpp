@@ -630,7 +630,8 @@ std::string Simulation::describe_pipeline() const {
   os << "model: " << scene_.model.type << " (" << scene_.model.plugin->library << "): " << P.n << " particles, "
      << bonds << " bonds\n";
   for (std::size_t l = 0; l < world_.bonds.size(); ++l)
-    os << "  bond table " << l << ": " << bond_names_[l] << ", " << world_.bonds[l].size() << " bonds\n";
+    os << "  bond table " << l << ": " << bond_names_[l] << ", " << world_.bonds[l].size() << " bonds"
+       << (world_.bonds[l].family.empty() ? "" : " (family " + world_.bonds[l].family + ")") << "\n";
   if (dropped_bonds_ > 0)
     os << "  " << dropped_bonds_ << " generated bonds not used: the scene has no bond law (loose particles)\n";
   if (contact_)
@@ -642,10 +643,21 @@ std::string Simulation::describe_pipeline() const {
   if (scene_.stop.boolean("broken_in_two")) os << ", connectivity (broken_in_two)";
   if (track_residual_) os << ", static equilibrium (residual_force " << scene_.stop.number("residual_force") << ")";
   os << "\n";
+  if (quasi_static_) {
+    const Params& q = *scene_.quasi_static;
+    os << "  quasi-static driver: strain steps of " << q.number("strain_step") << " to " << q.number("max_strain")
+       << " (load time " << load_time_per_step_ << " per step), relaxed when E_kin <= "
+       << q.number("kinetic_energy_ratio") << " E_pot after " << q.integer("quiet_steps") << " steps without a break"
+       << (q.boolean("affine") ? ", affine increments" : "") << "\n";
+  }
+  for (std::size_t k = 0; k < analyses_.size(); ++k)
+    os << "  analysis: " << scene_.analyses[k].type << " (" << scene_.analyses[k].plugin->library << "): "
+       << join(analysis_columns_[k]) << "\n";
   if (!outputs_.empty()) {
     os << "  VII observe:";
     for (std::size_t k = 0; k < outputs_.size(); ++k)
-      os << (k ? "," : "") << " " << scene_.output[k].type << " every " << outputs_[k]->every();
+      os << (k ? "," : "") << " " << scene_.output[k].type << " every " << outputs_[k]->every()
+         << (quasi_static_ ? " load steps" : "");
     os << "\n";
   } else {
     os << "  (no output stage: the scene asks for none)\n";
@@ -670,7 +682,10 @@ std::string Simulation::describe_pipeline() const {
     os << "; no stiff element at the initial state (no critical time step)";
   os << "\n";
   if (P.has_polygons) os << "polygon columns: vertex_offset vertex_x vertex_y (" << P.vertex_x.size() << " vertices)\n";
-  if (lo_load_ >= 0)
+  if (strain_loading_ >= 0)
+    os << "strain: imposed by " << scene_.loading[strain_loading_].path << " (" << scene_.loading[strain_loading_].type
+       << "); stress: its work-conjugate reaction over the volume " << world_.section_x * world_.section_y << "\n";
+  else if (lo_load_ >= 0)
     os << "strain: loading groups " << scene_.loading[lo_load_].path << " and " << scene_.loading[hi_load_].path
        << " along " << (axis_ ? "y" : "x") << ", gauge length " << gauge_length_ << "\n";
   else

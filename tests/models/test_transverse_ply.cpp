@@ -177,3 +177,38 @@ TEST(TransversePly, WeakInterfaceDelaminatesStrongInterfaceSegments) {
   EXPECT_GE(strong["segmentation_cracks"].back(), 1.0);
   EXPECT_LT(strong["delaminated_fraction"].back(), 0.2);
 }
+
+TEST(TransversePly, OneAndTwoThreadsGiveByteIdenticalResults) {
+  // Large enough (1500 fibres, 4600 bonds: above fracdem::kParallelGrain) that the
+  // bond and fracture loops run on the thread team, long enough for segmentation
+  // cracks to form; coarse strain steps keep it short (a run on two threads
+  // slows down badly when ctest runs another test beside it).
+  std::string out[2], cracks[2];
+  for (int t = 0; t < 2; ++t) {
+    const fs::path dir = fs::temp_directory_path() / ("fracdem_tp_threads" + std::to_string(t + 1));
+    fs::remove_all(dir);
+    int status = 0;
+    const std::string log = fracdem::test::run_command(
+        fracdem::test::fracdem_binary() + " run " + fracdem::test::source_dir() + "/" + kScene +
+            " --quiet --set model.nx=150 --set quasi_static.max_strain=0.0075 --set quasi_static.strain_step=2e-4 "
+            "--set quasi_static.quiet_steps=20 --set output[1].every=1000 --threads " +
+            std::to_string(t + 1) + " --out " + dir.string(),
+        status);
+    ASSERT_EQ(status, 0) << log;
+    auto slurp = [](const fs::path& p) {
+      std::FILE* f = std::fopen(p.c_str(), "r");
+      std::string s;
+      char buf[4096];
+      std::size_t n;
+      while (f && (n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
+      if (f) std::fclose(f);
+      return s;
+    };
+    out[t] = slurp(dir / "observables.csv");
+    cracks[t] = slurp(dir / "cracks.csv");
+    fs::remove_all(dir);
+  }
+  ASSERT_GT(cracks[0].size(), 1000u) << "the comparison needs segmentation cracks";
+  EXPECT_TRUE(out[0] == out[1]) << "observables.csv differs between --threads 1 and --threads 2";
+  EXPECT_TRUE(cracks[0] == cracks[1]) << "cracks.csv differs between --threads 1 and --threads 2";
+}
