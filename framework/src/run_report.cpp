@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <string>
 #include <cstdio>
 #include <string>
 
@@ -28,11 +29,20 @@ void ProgressLine::update(const World& w, const std::function<double()>& strain)
     const double by_time = (max_time_ - w.time) / w.dt / rate;
     left = left < 0 ? by_time : std::min(left, by_time);
   }
+  const double eps = strain();
+  if (load_step_ && max_strain_ > 0 && eps > 0) {
+    // Strain grows by one step per load step: time left in proportion (cracking
+    // load steps take longer, so this is a lower estimate while cracks form).
+    const double by_strain = elapsed * (max_strain_ - eps) / eps;
+    left = left < 0 ? by_strain : std::min(left, by_strain);
+  }
   const std::string eta = left < 0 ? "?"
                                    : std::to_string(static_cast<long>(left) / 60) + "m" +
                                          std::to_string(static_cast<long>(left) % 60) + "s";
-  std::fprintf(stderr, "%sstep %lld  t %.4g  strain %.4g  broken %zu  %.0f steps/s  ETA %s%s", tty_ ? "\r" : "",
-               static_cast<long long>(w.step), w.time, strain(), w.broken_count(), rate, eta.c_str(),
+  const std::string load =
+      load_step_ ? "load step " + std::to_string(*load_step_) + "  " : std::string();
+  std::fprintf(stderr, "%s%sstep %lld  t %.4g  strain %.4g  broken %zu  %.0f steps/s  ETA %s%s", tty_ ? "\r" : "",
+               load.c_str(), static_cast<long long>(w.step), w.time, eps, w.broken_count(), rate, eta.c_str(),
                tty_ ? "   " : "\n");
   printed_ = true;
 }

@@ -21,6 +21,12 @@ class ProgressLine {
   ProgressLine(bool quiet, std::int64_t max_steps, double max_time);
   // Cheap to call every step: looks at the clock only every 64 steps.
   void update(const World& w, const std::function<double()>& strain);
+  // A quasi-static run: the line shows the load step, and the ETA comes from the
+  // strain reached against max_strain (the nearer of it and max_steps).
+  void set_quasi_static(double max_strain, const std::int64_t* load_step) {
+    max_strain_ = max_strain;
+    load_step_ = load_step;
+  }
   void finish();  // ends an in-place line with a newline
 
  private:
@@ -28,6 +34,8 @@ class ProgressLine {
   bool quiet_, tty_, printed_ = false;
   std::int64_t max_steps_;
   double max_time_;
+  double max_strain_ = 0;
+  const std::int64_t* load_step_ = nullptr;
   Clock::time_point start_, last_;
 };
 

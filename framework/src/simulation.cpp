@@ -777,6 +777,7 @@ RunResult Simulation::run(const RunOptions& opts) {
   const std::int64_t check_every = scene_.stop.integer("check_every");
   std::int64_t next_check = 0;
   ProgressLine progress(opts.quiet, max_steps, max_time);
+  if (quasi_static_) progress.set_quasi_static(scene_.quasi_static->number("max_strain"), &load_step_);
   const std::int64_t finite_every = 16;
   Stage observe_stage{"VII observe", "", {}};
   Stage updates_stage{"VI updates", "", {}};
