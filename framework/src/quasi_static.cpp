@@ -49,8 +49,10 @@ void Simulation::setup_quasi_static() {
     if (std::find(names.begin(), names.end(), name) != names.end()) continue;
     std::string all;
     for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+    const std::string near = nearest_name(name, names);
     fail_at(scene_, ".until[" + std::to_string(k) + "].observable",
-            "no observable '" + name + "'; the observables are: " + all +
+            "no observable '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                "; the observables are: " + all +
                 (analyses_.empty() ? " (model observables come from an analyses block)" : ""));
   }
 }
