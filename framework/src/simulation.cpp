@@ -408,6 +408,20 @@ void Simulation::check_time_step() {
   warnings_.clear();
   if (!(mode_.omega_max > 0)) return;
   const double wdt = mode_.omega_max * world_.dt, limit = integrator_->stability_limit();
+  const double wmax = mode_.omega_max * integrator_->max_dt();
+  if (integrator_->max_dt() > world_.dt && wmax > limit) {
+    // An error estimate is small near equilibrium (a relaxing load step, a
+    // settled pile): the step grows to dt_max there and the run oscillates at
+    // the stability limit instead of coming to rest.
+    std::ostringstream os;
+    const Location& at = scene_.integrator.where;
+    os << at.file << ":" << at.line << ":" << at.column << ": warning: the largest step " << integrator_->max_dt()
+       << " of " << scene_.integrator.type << " gives omega_max dt = " << wmax << ", beyond its stability limit "
+       << limit << ": near equilibrium, where the error estimate is small, the step grows past it and the motion "
+       << "never comes to rest. " << describe_mode("Critical time step")
+       << ". Set integrator.dt_max below the critical step.";
+    warnings_.push_back(os.str());
+  }
   if (wdt <= std::min(1.0, 0.9 * limit)) return;
   std::ostringstream os;
   const Location& at = scene_.integrator.where;

@@ -86,6 +86,27 @@ TEST(CriticalDt, Gear5KnowsItsOwnLimit) {
       << over.sim->warnings()[0];
 }
 
+TEST(CriticalDt, AdaptiveGearWarnsWhenDtMaxPassesTheLimit) {
+  // Near equilibrium the error estimate lets the step grow to dt_max: past the
+  // limit the motion settles into oscillation instead of coming to rest (a
+  // quasi-static load step never relaxed in that case). Below it: no warning.
+  auto probe = build(fracdem::test::lattice(10, 10) + "integrator: {type: gear5, dt: 0.01}\nstop: {max_steps: 1}\n");
+  probe.sim->prepare();
+  const double w = probe.sim->highest_mode().omega_max;
+  auto adaptive = [&](double dt_max) {
+    auto b = build(fracdem::test::lattice(10, 10) + "integrator: {type: gear5, dt: " + num(0.1 / w) +
+                   ", tolerance: 1e-6, dt_min: " + num(0.01 / w) + ", dt_max: " + num(dt_max / w) +
+                   "}\nstop: {max_steps: 1}\n");
+    b.sim->prepare();
+    return b.sim->warnings();
+  };
+  const auto over = adaptive(0.5);
+  ASSERT_EQ(over.size(), 1u);
+  EXPECT_NE(over[0].find("never comes to rest"), std::string::npos) << over[0];
+  EXPECT_NE(over[0].find("dt_max below the critical step"), std::string::npos) << over[0];
+  EXPECT_TRUE(adaptive(0.3).empty());
+}
+
 TEST(CriticalDt, RunawayGuardStopsAnUnstableRunBeforeNaN) {
   auto probe = build(fracdem::test::lattice(10, 10) + "integrator: {type: velocity_verlet, dt: 0.01}\nstop: {max_steps: 1}\n");
   probe.sim->prepare();

@@ -92,6 +92,10 @@ class Integrator : public Plugin {
   // oscillator (2 for Verlet and leapfrog); the kernel compares it with the
   // scene's highest natural frequency to warn about the time step.
   virtual double stability_limit() const { return 2.0; }
+  // Largest step the scheme may take (adaptive schemes: their dt_max); the
+  // kernel warns when it passes the stability limit, since near equilibrium an
+  // error estimate lets the step grow there.
+  virtual double max_dt() const { return initial_dt(); }
   // Step rejection (adaptive schemes): when rejects_steps() is true the kernel
   // snapshots the state before each step and calls accept() right after
   // correct(). Returning false means "redo this step": the integrator has put

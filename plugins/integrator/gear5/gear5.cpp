@@ -97,6 +97,7 @@ class Gear5 final : public fracdem::Integrator {
   // for c0 = 3/16; c0 = 3/20 grows slightly at any step (|λ| − 1 = 7e-10 at
   // ω Δt = 0.1), so its practical limit is where that growth passes 1e-9.
   double stability_limit() const override { return limit_; }
+  double max_dt() const override { return adaptive_ ? dt_max_ : dt_; }
   bool rejects_steps() const override { return adaptive_ && reject_; }
   // After correct(): a step over the tolerance goes back (r2..r5 and the step
   // they are scaled with, as before predict); the kernel redoes it with
