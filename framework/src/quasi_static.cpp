@@ -200,9 +200,16 @@ void Simulation::run_quasi_static(const RunOptions& opts, RunResult& result, Pro
     const double from = step_strain * static_cast<double>(load_step_);
     const double to = step_strain * static_cast<double>(load_step_ + 1);
     if (to > max_strain * (1 + 1e-12)) { result.stop_reason = "max_strain reached"; return; }
+    const double t_from = load_time_;
     ++load_step_;
     load_time_ = load_time_per_step_ * static_cast<double>(load_step_);
-    if (affine) affine_increment(from, to);
+    if (affine && strain_loading_ >= 0) {
+      // The imposed strains themselves: negative for a compressive stretch.
+      const Loading& l = *loadings_[strain_loading_];
+      affine_increment(l.imposed_strain(t_from), l.imposed_strain(load_time_));
+    } else if (affine) {
+      affine_increment(from, to);  // interpolates the groups' own increments; from/to unused
+    }
     if (!relax(opts, result, progress)) return;
     if (!relaxed_) {
       ++unrelaxed_steps_;

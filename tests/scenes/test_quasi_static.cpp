@@ -99,6 +99,19 @@ TEST(QuasiStatic, AffineIncrementsReachTheSameEquilibrium) {
   ASSERT_EQ(qa.size(), qf.size());
   for (std::size_t k = 1; k < qa.size(); ++k) EXPECT_NEAR(qf["stress"][k], qa["stress"][k], 1e-5 * qa["stress"][k]);
   EXPECT_LT(qf["step"].back(), qa["step"].back());
+  // Compression (a negative strain rate): the increment follows the imposed strain's sign.
+  o.set.push_back("loading[0].strain_rate=-1");
+  auto ca = build(fracdem::test::source_file("scenes/transverse_ply_small.yaml"), o);
+  o.set[o.set.size() - 2] = "quasi_static.affine=false";
+  auto cp = build(fracdem::test::source_file("scenes/transverse_ply_small.yaml"), o);
+  const Table tca = run_to_csv(ca, "ply_compress_affine"), tcp = run_to_csv(cp, "ply_compress_plain");
+  ASSERT_EQ(tca.size(), tcp.size());
+  EXPECT_NEAR(tca["strain"].back(), -1e-3, 1e-15);
+  for (std::size_t k = 1; k < tca.size(); ++k) {
+    EXPECT_LT(tca["stress"][k], 0.0);
+    EXPECT_NEAR(tca["stress"][k], tcp["stress"][k], 1e-5 * std::fabs(tcp["stress"][k]));
+  }
+  EXPECT_LT(tca["step"].back(), tcp["step"].back());
 }
 
 TEST(QuasiStatic, StretchHoldsTheGroupAffineAndPrescribedAtRest) {
