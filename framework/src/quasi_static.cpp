@@ -8,6 +8,7 @@
 // decides relaxation is the free particles' own.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -145,15 +146,19 @@ bool Simulation::relax(const RunOptions& opts, RunResult& result, ProgressLine& 
       return false;
     }
     step(opts.profile);
+    const auto tu = std::chrono::steady_clock::now();
     ++relax_steps_;
     if (world_.step % 16 == 0) check_finite();
     if (world_.broken_count() != breaks) breaks = world_.broken_count(), since_break = 0;
     else ++since_break;
+    bool done = false;
     if (relax_steps_ >= quiet && since_break >= quiet && relax_steps_ % every == 0) {
       const double ke = kinetic_energy(), ep = potential_energy();
-      if (ke <= ratio * ep || ke == 0.0) { relaxed_ = true; return true; }
+      done = relaxed_ = ke <= ratio * ep || ke == 0.0;
     }
-    if (relax_steps_ >= max_relax) return true;  // recorded as not relaxed
+    done = done || relax_steps_ >= max_relax;  // then recorded as not relaxed
+    updates_stage_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
+    if (done) return true;
     progress.update(world_, [this] { return current_strain(); });
   }
 }
@@ -219,7 +224,9 @@ void Simulation::run_quasi_static(const RunOptions& opts, RunResult& result, Pro
                      scene_.file.c_str(), static_cast<long long>(load_step_),
                      static_cast<long long>(q.integer("max_relax_steps")));
     }
+    const auto t_obs = std::chrono::steady_clock::now();
     const Observables& o = record(false);
+    observe_stage_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
     if (stop_in_two && broken_in_two()) { result.stop_reason = "broken in two"; return; }
     const std::string why = until_reached(o);
     if (!why.empty()) { result.stop_reason = why; return; }

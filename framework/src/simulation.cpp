@@ -793,8 +793,8 @@ RunResult Simulation::run(const RunOptions& opts) {
   ProgressLine progress(opts.quiet, max_steps, max_time);
   if (quasi_static_) progress.set_quasi_static(scene_.quasi_static->number("max_strain"), &load_step_);
   const std::int64_t finite_every = 16;
-  Stage observe_stage{"VII observe", "", {}};
-  Stage updates_stage{"VI updates", "", {}};
+  observe_stage_ = Stage{"VII observe", "", {}};
+  updates_stage_ = Stage{"VI updates", "", {}};
 
   try {
     if (write) {
@@ -832,10 +832,10 @@ RunResult Simulation::run(const RunOptions& opts) {
         next_check = world_.step + check_every;
         split = broken_in_two();
       }
-      updates_stage.seconds += seconds_since(tu);
+      updates_stage_.seconds += seconds_since(tu);
       auto to = Clock::now();
       write_outputs(false);
-      observe_stage.seconds += seconds_since(to);
+      observe_stage_.seconds += seconds_since(to);
       if (split) { result.stop_reason = "broken in two"; break; }
       if (track_residual_ && residual_ <= residual_tol && world_.time >= steady_from) {
         char buf[160];
@@ -872,7 +872,7 @@ RunResult Simulation::run(const RunOptions& opts) {
                      : result.status == RunStatus::Interrupted ? "interrupted" : "failed";
     write_file_atomic(opts.out_dir + "/run.json", run_json(&result, result.wall_seconds, st));
   }
-  if (opts.profile) print_profile(stages_, {&updates_stage, &observe_stage}, world_.step, result.wall_seconds);
+  if (opts.profile) print_profile(stages_, {&updates_stage_, &observe_stage_}, world_.step, result.wall_seconds);
   return result;
 }
 

@@ -156,6 +156,7 @@ class Simulation {
   Vec2 g_{0, 0};
   std::vector<std::unique_ptr<Output>> outputs_;
   std::vector<Stage> stages_;
+  Stage updates_stage_, observe_stage_;  // run-loop work, timed for --profile
   int lo_load_ = -1, hi_load_ = -1;  // loading groups that measure strain and stress
   int axis_ = 0;
   double gauge_length_ = 0;
