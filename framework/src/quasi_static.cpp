@@ -83,12 +83,16 @@ double Simulation::strain_per_load_time() {
   return std::fabs(rate);
 }
 
+// Only the members of prescribing loadings can have a prescribed component.
 void Simulation::hold_prescribed() {
   auto& P = world_.particles;
-  for (std::size_t p = 0; p < P.n; ++p) {
-    if (P.inv_mass_x[p] == 0.0) P.vx[p] = 0.0;
-    if (P.inv_mass_y[p] == 0.0) P.vy[p] = 0.0;
-    if (P.has_rotations && P.inv_inertia[p] == 0.0) P.omega[p] = 0.0;
+  for (auto& l : loadings_) {
+    if (!l->prescribes_motion()) continue;
+    for (auto p : l->members()) {
+      if (P.inv_mass_x[p] == 0.0) P.vx[p] = 0.0;
+      if (P.inv_mass_y[p] == 0.0) P.vy[p] = 0.0;
+      if (P.has_rotations && P.inv_inertia[p] == 0.0) P.omega[p] = 0.0;
+    }
   }
 }
 
