@@ -1,0 +1,85 @@
+#pragma once
+// Spruce in the RT plane (PHYSICS.md §4.2, seed "Anisotropic Degradation of
+// Wood", Eqs. 13–14): the relative density across a year ring and the cell-wall
+// width that gives a hexagonal cell that density.
+//
+// Density (seed Eq. 13): ρ*(x) = ρ_min (1 + 2 a x^b e^(c x)), x ∈ [0, 1] the
+// normalised radial position in the ring; a = 1.85, b = 0.2, c = −6,
+// ρ_min = 370 kg/m³ by default. d/dx (x^b e^(cx)) = 0 at x = −b/c, so the peak
+// lies at x = 1/30 with ρ* = 937.7 kg/m³ for these constants.
+//
+// Cell (Gibson & Ashby's hexagon): vertical walls of length h, inclined walls l at
+// the angle θ, wall width t. Its solid-area fraction (PHYSICS.md §4.2, the root
+// the seed's Eq. 14 prints unreadably) is
+//   f(t) = [(h + 2l) t − t² (2 − sin θ)/(2 cos θ)] / [2 l cos θ (h + l sin θ)],
+// a downward parabola in t. f = ρ*/ρ_c (ρ_c the cell-wall density) gives
+//   A t² − B t + C = 0,  A = (2 − sin θ)/(2 cos θ), B = h + 2l, C = f · 2 l cos θ (h + l sin θ),
+// and the physical root is the smaller one, t = (B − √(B² − 4AC)) / (2A) = 2C / (B + √(B² − 4AC))
+// (the second form has no cancellation at small f): the larger root lies beyond
+// the parabola's top, where adding wall would lower the solid fraction. A density
+// with B² < 4AC, or f ≥ 1, no hexagon of this shape reaches.
+//
+// Cell shape from the ring's sizes: tangential width l_T = 2 l cos θ (constant across
+// the ring) and radial repeat l_R = h + l sin θ (a table along the ring), for a
+// chosen θ: l = l_T / (2 cos θ), h = l_R − l sin θ (must be > 0).
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace fracdem::wood {
+
+struct RingDensity {
+  double rho_min = 370.0, a = 1.85, b = 0.2, c = -6.0;  // seed Eq. 13
+  double operator()(double x) const { return rho_min * (1.0 + 2.0 * a * std::pow(x, b) * std::exp(c * x)); }
+  // Where the density peaks (x = −b/c for c < 0) and its value there.
+  double peak_x() const { return -b / c; }
+};
+
+struct Hexagon {
+  double h, l, theta;  // vertical wall, inclined wall, angle (rad)
+  double area() const { return 2.0 * l * std::cos(theta) * (h + l * std::sin(theta)); }
+  // Solid-area fraction with walls of width t (PHYSICS.md §4.2).
+  double solid_fraction(double t) const {
+    const double s = std::sin(theta), c = std::cos(theta);
+    return ((h + 2.0 * l) * t - t * t * (2.0 - s) / (2.0 * c)) / area();
+  }
+  // The largest solid fraction the parabola reaches (at t = B / (2A)).
+  double max_solid_fraction() const {
+    const double A = (2.0 - std::sin(theta)) / (2.0 * std::cos(theta)), B = h + 2.0 * l;
+    return B * B / (4.0 * A) / area();
+  }
+};
+
+// Hexagon with tangential width l_T and radial repeat l_R at the angle θ (rad).
+inline Hexagon hexagon_from_sizes(double l_T, double l_R, double theta) {
+  if (!(l_T > 0) || !(l_R > 0)) throw std::invalid_argument("cell sizes l_T and l_R must be positive");
+  if (!(std::fabs(theta) < 1.5707963267948966)) throw std::invalid_argument("cell angle must lie in (-90°, 90°)");
+  Hexagon hx;
+  hx.theta = theta;
+  hx.l = l_T / (2.0 * std::cos(theta));
+  hx.h = l_R - hx.l * std::sin(theta);
+  if (!(hx.h > 0))
+    throw std::invalid_argument("radial size l_R = " + std::to_string(l_R) + " is too small for l_T = " +
+                                std::to_string(l_T) + " at this angle: the vertical wall h = l_R − l sin θ = " +
+                                std::to_string(hx.h) + " would not be positive");
+  return hx;
+}
+
+// The wall width t with solid_fraction(t) = f, the smaller root; throws with the
+// reachable range when no hexagon of this shape has that solid fraction.
+inline double wall_width(const Hexagon& hx, double f) {
+  if (!(f > 0)) throw std::invalid_argument("relative density must be positive, found " + std::to_string(f));
+  const double A = (2.0 - std::sin(hx.theta)) / (2.0 * std::cos(hx.theta)), B = hx.h + 2.0 * hx.l;
+  const double C = f * hx.area();
+  const double disc = B * B - 4.0 * A * C;
+  const double fmax = std::min(1.0, hx.max_solid_fraction());
+  if (disc < 0 || f >= 1.0)
+    throw std::invalid_argument("relative density ρ*/ρ_c = " + std::to_string(f) +
+                                " is out of reach of this cell (h = " + std::to_string(hx.h) +
+                                ", l = " + std::to_string(hx.l) + "): its walls reach at most " +
+                                std::to_string(fmax) + "; raise the cell-wall density or enlarge the cell");
+  return 2.0 * C / (B + std::sqrt(disc));
+}
+
+}  // namespace fracdem::wood
