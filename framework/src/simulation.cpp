@@ -208,7 +208,16 @@ void Simulation::build_world() {
                                  "' but no bond law takes them: add a bond block with 'family: " +
                                  model.families[gb.family] + "'");
     const double dx = P.x[gb.j] - P.x[gb.i], dy = P.y[gb.j] - P.y[gb.i];
-    world_.bonds[l].add(gb.i, gb.j, k, std::sqrt(dx * dx + dy * dy));
+    auto& tab = world_.bonds[l];
+    // Widths: all bonds of a table or none (the law then uses its own section).
+    const bool first = tab.size() == 0;
+    if (first && gb.width > 0) tab.width.reserve(model.bonds.size());
+    if (!first && (gb.width > 0) != !tab.width.empty())
+      fail(scene_.model, "", "generator '" + scene_.model.type + "' gave a width to some bonds of family '" +
+                                 model.families[gb.family] + "' but not to others (bond " + std::to_string(k) +
+                                 "): every bond of a bond block needs one, or none");
+    if (gb.width > 0) tab.width.push_back(gb.width);
+    tab.add(gb.i, gb.j, k, std::sqrt(dx * dx + dy * dy));
   }
   std::size_t total = 0;
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {

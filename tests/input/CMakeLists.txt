@@ -10,6 +10,7 @@
 #      libfracdem_bond_misnamed.so  declares bond/other_name
 #      libfracdem_integrator_translation_only.so  an integrator without rotations
 #   b/ libfracdem_bond_twin.so      valid (version 1.0.0-b): a duplicate of a/'s
+#   c/ libfracdem_generator_width_chain.so  a chain whose bonds carry widths (test_bond_widths)
 set(FIXTURE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
 set(input_fixtures "")
 # fracdem_input_fixture(TARGET FOLDER FAMILY NAME SOURCE [LINK_KERNEL] [DEFINES ...])
@@ -36,6 +37,7 @@ fracdem_input_fixture(input_fixture_a_noentry a bond noentry fixtures/no_entry.c
 fracdem_input_fixture(input_fixture_a_badabi a bond badabi fixtures/bad_abi.cpp)
 fracdem_input_fixture(input_fixture_a_misnamed a bond misnamed fixtures/misnamed.cpp)
 fracdem_input_fixture(input_fixture_a_translation a integrator translation_only fixtures/translation_only.cpp)
+fracdem_input_fixture(input_fixture_c_width_chain c generator width_chain fixtures/width_chain.cpp LINK_KERNEL)
 
 fracdem_add_test(test_bad_scenes test_bad_scenes.cpp)
 
@@ -45,3 +47,7 @@ target_compile_definitions(test_plugin_loader PRIVATE
   FIXTURE_DIR_A="${FIXTURE_ROOT}/a"
   FIXTURE_DIR_B="${FIXTURE_ROOT}/b")
 add_dependencies(test_plugin_loader ${input_fixtures})
+
+fracdem_add_test(test_bond_widths test_bond_widths.cpp)
+target_compile_definitions(test_bond_widths PRIVATE FIXTURE_DIR_C="${FIXTURE_ROOT}/c")
+add_dependencies(test_bond_widths ${input_fixtures})

@@ -134,7 +134,7 @@ TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
   const std::string json = slurp(r.dir / "run.json");
   EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"stop_reason\": \"broken in two\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"name\": \"central_spring\", \"version\": \"1.0.0\""), std::string::npos);
+  EXPECT_NE(json.find("\"name\": \"central_spring\", \"version\": \"1.1.0\""), std::string::npos);
   EXPECT_TRUE(fs::exists(r.dir / "scene.resolved.yaml"));
   fs::remove_all(r.dir);
 }

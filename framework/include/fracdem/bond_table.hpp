@@ -19,6 +19,9 @@ struct BondTable {
   std::vector<std::uint32_t> i, j;
   std::vector<std::uint64_t> id;     // element id, unique in the scene (keys random thresholds)
   std::vector<double> rest_length;   // l0
+  // Per-bond width h from the generator (GeneratedBond::width); empty when the
+  // model gives none and the law's own section applies.
+  std::vector<double> width;
   // 0 while intact; once broken the BreakCause code (1 strain, 2 rotation, 3 both,
   // 4 other). A broken bond carries no force.
   std::vector<std::uint8_t> broken;

@@ -115,6 +115,10 @@ std::vector<std::uint32_t> select_members(const World& w, const GroupSelector& g
 struct GeneratedBond {
   std::uint32_t i, j;
   std::uint16_t family;  // index into GeneratedModel::families
+  // Cross-section width h of this bond at unit thickness, when the model knows
+  // it (a wood cell wall from the local density, a beam from the common side of
+  // two cells); 0: the bond law's own. Either every bond of a family has one or none.
+  double width = 0;
 };
 struct GeneratedModel {
   ParticleState particles;  // x, y, radius, mass filled in

@@ -2,6 +2,8 @@
 // Uses the current length, so any rigid rotation, however large, gives zero force.
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "fracdem/plugin.hpp"
 #include "fracdem/parallel.hpp"
@@ -10,24 +12,30 @@ namespace {
 
 class CentralSpring final : public fracdem::BondLaw {
  public:
-  explicit CentralSpring(const fracdem::Params& p) {
+  explicit CentralSpring(const fracdem::Params& p) : where_(p.where()) {
     if (p.has("k")) k_ = p.number("k");
-    else E_ = p.number("E"), width_ = p.number("width");
+    else E_ = p.number("E"), width_ = p.has("width") ? p.number("width") : 0.0;
   }
 
   static void describe(fracdem::Schema& s) {
     s.number("k").unit("N/m").positive().doc("spring stiffness (per unit thickness); give k, or E with width");
     s.number("E").unit("Pa").positive().doc("Young's modulus of the bond material; k = E width / l0");
-    s.number("width").unit("m").positive().doc("bond width h (cross-section A = h at unit thickness); with E");
+    s.number("width").unit("m").positive().doc(
+        "bond width h (cross-section A = h at unit thickness); with E, unless the model gives every bond its width");
     s.exactly_one_of({"k", "E"});
-    s.together("E", {"width"});
+    s.together("width", {"E"});
   }
 
   void init(fracdem::World&, fracdem::BondTable& t) override {
+    const bool own = !t.width.empty();
+    if (E_ > 0 && own && width_ > 0)
+      throw std::runtime_error(where_ + ": the model gives every bond of this block its own width; drop width here");
+    if (E_ > 0 && !own && !(width_ > 0))
+      throw std::runtime_error(where_ + ": E needs width: the model gives these bonds no width");
     k_of_.resize(t.size());
     inv_l0_.resize(t.size());
     for (std::size_t b = 0; b < t.size(); ++b) {
-      k_of_[b] = k_ > 0 ? k_ : E_ * width_ / t.rest_length[b];
+      k_of_[b] = k_ > 0 ? k_ : E_ * (own ? t.width[b] : width_) / t.rest_length[b];
       inv_l0_[b] = 1.0 / t.rest_length[b];
     }
   }
@@ -73,11 +81,12 @@ class CentralSpring final : public fracdem::BondLaw {
   }
 
  private:
-  double k_ = 0, E_ = 0, width_ = 0;
+  double k_ = 0, E_ = 0, width_ = 0;  // width_ = 0 with E: the model's per-bond widths
+  std::string where_;
   std::vector<double> k_of_, inv_l0_;
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.0.0", CentralSpring,
+FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.1.0", CentralSpring,
                "central (axial) spring, seed Eq. 1, PHYSICS.md §1.1")

@@ -13,6 +13,8 @@
 // so rigid motions of any size give zero load and angular momentum is kept.
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "fracdem/parallel.hpp"
@@ -31,13 +33,15 @@ inline double wrap(double a) {
 
 class TimoshenkoBeam final : public fracdem::BondLaw {
  public:
-  explicit TimoshenkoBeam(const fracdem::Params& p) : E_(p.number("E")) {
+  explicit TimoshenkoBeam(const fracdem::Params& p) : E_(p.number("E")), where_(p.where()) {
     G_ = p.has("G") ? p.number("G") : E_ / p.number("b_over_a");
+    if (p.has("width") && p.has("A"))
+      throw std::runtime_error(where_ + ": give width or A and I, not both");
     if (p.has("width")) {
       const double h = p.number("width");
       A_ = h;  // unit thickness
       I_ = h * h * h / 12.0;
-    } else {
+    } else if (p.has("A")) {
       A_ = p.number("A");
       I_ = p.number("I");
     }
@@ -48,10 +52,11 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
     s.number("G").unit("Pa").positive().doc("shear modulus; if absent G = E / b_over_a");
     s.number("b_over_a").unit("1").positive().fallback(2.0).doc(
         "ratio of shear to axial flexibility b/a = E/G (seed default 2: G = E/2); used without G");
-    s.number("width").unit("m").positive().doc("beam width h at unit thickness: A = h, I = h³/12; or give A and I");
+    s.number("width").unit("m").positive().doc(
+        "beam width h at unit thickness: A = h, I = h³/12; or give A and I; neither when the model gives every "
+        "bond its own width (wood walls)");
     s.number("A").unit("m^2").positive().doc("cross-section area (with I, instead of width)");
     s.number("I").unit("m^4").positive().doc("second moment of area (with A, instead of width)");
-    s.exactly_one_of({"width", "A"});
     s.together("A", {"I"});
   }
 
@@ -60,6 +65,12 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
   void init(fracdem::World& w, fracdem::BondTable& t) override {
     const auto& P = w.particles;
     const std::size_t m = t.size();
+    const bool own = !t.width.empty(), given = A_ > 0;
+    if (own && given)
+      throw std::runtime_error(where_ + ": the model gives every bond of this block its own width; drop width (or A "
+                                        "and I) here");
+    if (!own && !given)
+      throw std::runtime_error(where_ + ": needs width, or A and I: the model gives these bonds no width");
     psi0_.resize(m);
     ka_.resize(m);
     kd_.resize(m);
@@ -68,9 +79,10 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
       const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
       psi0_[b] = std::atan2(dy, dx);
       const double l0 = t.rest_length[b];
-      const double phi = 12.0 * E_ * I_ / (G_ * A_ * l0 * l0);  // Φ = 12 b/c
-      const double kb = E_ * I_ / (l0 * l0 * l0 * (1.0 + phi));
-      ka_[b] = E_ * A_ / l0;                // 1/a
+      const double A = own ? t.width[b] : A_, I = own ? t.width[b] * t.width[b] * t.width[b] / 12.0 : I_;
+      const double phi = 12.0 * E_ * I / (G_ * A * l0 * l0);  // Φ = 12 b/c
+      const double kb = E_ * I / (l0 * l0 * l0 * (1.0 + phi));
+      ka_[b] = E_ * A / l0;                 // 1/a
       kd_[b] = kb * l0 * l0 * (4.0 + phi);  // diagonal bending stiffness
       ko_[b] = kb * l0 * l0 * (2.0 - phi);  // coupling
     }
@@ -130,11 +142,12 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
   }
 
  private:
-  double E_, G_, A_ = 0, I_ = 0;
+  double E_, G_, A_ = 0, I_ = 0;  // A_ = 0: the model's per-bond widths
+  std::string where_;
   std::vector<double> psi0_, ka_, kd_, ko_;
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.0.0", TimoshenkoBeam,
+FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.1.0", TimoshenkoBeam,
                "corotational 2D Timoshenko beam, seed Eqs. 2-3, PHYSICS.md §1.2")
