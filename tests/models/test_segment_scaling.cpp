@@ -44,11 +44,7 @@ TEST(SegmentScaling, DenseExponentAgreesWithAlphaOverAlphaPlusTwo) {
     o.seed = seed;
     auto b = fracdem::test::build(fracdem::test::source_file("scenes/transverse_ply.yaml"), o);
     const fs::path dir = fs::temp_directory_path() / ("fracdem_scaling_" + std::to_string(seed));
-    fs::remove_all(dir);
-    fracdem::RunOptions ro;
-    ro.out_dir = dir.string();
-    ro.quiet = true;
-    const auto r = b.sim->run(ro);
+    const auto r = fracdem::test::run_quiet(b, dir.string());
     ASSERT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
     const auto t = fracdem::test::read_csv((dir / "observables.csv").string());
     const auto s = segment_scaling(t["strain"], t["segmentation_cracks"], t["mean_segment_length"], 10.0);

@@ -27,11 +27,7 @@ Table run_ply(const std::string& name, std::vector<std::string> set) {
   o.set = std::move(set);
   auto b = build(source_file(kScene), o);
   const fs::path dir = fs::temp_directory_path() / ("fracdem_tp_" + name);
-  fs::remove_all(dir);
-  fracdem::RunOptions ro;
-  ro.out_dir = dir.string();
-  ro.quiet = true;
-  const auto r = b.sim->run(ro);
+  const auto r = fracdem::test::run_quiet(b, dir.string());
   EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
   return read_csv((dir / "observables.csv").string());
 }

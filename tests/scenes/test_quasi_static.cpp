@@ -29,11 +29,7 @@ std::string pulled_lattice(const std::string& qs) {
 
 Table run_to_csv(fracdem::test::Built& b, const std::string& name, fracdem::RunResult* out = nullptr) {
   const fs::path dir = fs::temp_directory_path() / ("fracdem_qs_" + name);
-  fs::remove_all(dir);
-  fracdem::RunOptions ro;
-  ro.out_dir = dir.string();
-  ro.quiet = true;
-  const auto r = b.sim->run(ro);
+  const auto r = fracdem::test::run_quiet(b, dir.string());
   if (out) *out = r;
   EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
   return read_csv((dir / "observables.csv").string());
@@ -122,9 +118,7 @@ TEST(QuasiStatic, StretchHoldsTheGroupAffineAndPrescribedAtRest) {
                  "loading: [{type: stretch, group: {all: true}, strain_rate: 2.0}]\n"
                  "quasi_static: {strain_step: 1.0e-4, max_strain: 3.0e-4, quiet_steps: 1, check_every: 1}\n"
                  "stop: {}\n");
-  fracdem::RunOptions ro;
-  ro.quiet = true;
-  const auto r = b.sim->run(ro);
+  const auto r = fracdem::test::run_quiet(b);
   ASSERT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
   const auto& P = b.world().particles;
   const double c = 0.5 * (0.0 + 9.5);  // middle of the group's extent in x

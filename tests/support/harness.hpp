@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,16 @@ inline double slope(const std::vector<double>& x, const std::vector<double>& u) 
   const double n = static_cast<double>(x.size());
   for (std::size_t k = 0; k < x.size(); ++k) sx += x[k], su += u[k], sxx += x[k] * x[k], sxu += x[k] * u[k];
   return (n * sxu - sx * su) / (n * sxx - sx * sx);
+}
+
+// Runs a built scene to its end without a progress line, writing into out_dir
+// (emptied first; nothing written when empty).
+inline RunResult run_quiet(Built& b, const std::string& out_dir = "") {
+  if (!out_dir.empty()) std::filesystem::remove_all(out_dir);
+  RunOptions ro;
+  ro.out_dir = out_dir;
+  ro.quiet = true;
+  return b.sim->run(ro);
 }
 
 // A CSV file with a header row, as columns by name (every value a number).
