@@ -118,9 +118,7 @@ TEST(CriticalDt, RunawayGuardStopsAnUnstableRunBeforeNaN) {
                  "  - {type: velocity, group: {x_below: 0.5}, v: [0, 0], dofs: x}\n"
                  "  - {type: velocity, group: {x_above: 9}, v: [1e-3, 0], dofs: x}\n"
                  "stop: {max_steps: 100000}\n");
-  fracdem::RunOptions ro;
-  ro.quiet = true;
-  const auto r = b.sim->run(ro);
+  const auto r = fracdem::test::run_quiet(b);
   ASSERT_EQ(r.status, fracdem::RunStatus::Failed);
   EXPECT_NE(r.stop_reason.find("ran away"), std::string::npos) << r.stop_reason;
   EXPECT_NE(r.stop_reason.find("critical time step at the start"), std::string::npos);
@@ -159,15 +157,13 @@ TEST(CriticalDt, KineticEnergyThresholdStopsABlowUp) {
            "  - {type: velocity, group: {x_above: 9}, v: [1e-3, 0], dofs: x}\n"
            "stop: {max_steps: 400, max_kinetic_energy: 1e-3}\n";
   };
-  fracdem::RunOptions ro;
-  ro.quiet = true;
   auto bad = build(scene(2.2));
-  const auto r = bad.sim->run(ro);
+  const auto r = fracdem::test::run_quiet(bad);
   ASSERT_EQ(r.status, fracdem::RunStatus::Failed);
   EXPECT_NE(r.stop_reason.find("passed stop.max_kinetic_energy = 0.001 at step"), std::string::npos) << r.stop_reason;
   EXPECT_NE(r.stop_reason.find("most energetic particle"), std::string::npos);
   auto good = build(scene(0.5));
-  EXPECT_EQ(good.sim->run(ro).status, fracdem::RunStatus::Completed);
+  EXPECT_EQ(fracdem::test::run_quiet(good).status, fracdem::RunStatus::Completed);
 }
 
 TEST(CriticalDt, TheGuardsCheckTheFinalStateToo) {
@@ -175,9 +171,7 @@ TEST(CriticalDt, TheGuardsCheckTheFinalStateToo) {
   auto b = build(fracdem::test::lattice(10, 10) + "integrator: {type: velocity_verlet, dt: 1e6}\n"
                  "loading: [{type: force, group: {x_above: 9}, F: [1, 0]}]\n"
                  "stop: {max_steps: 15}\n");
-  fracdem::RunOptions ro;
-  ro.quiet = true;
-  const auto r = b.sim->run(ro);
+  const auto r = fracdem::test::run_quiet(b);
   EXPECT_EQ(r.status, fracdem::RunStatus::Failed) << r.stop_reason;
   EXPECT_EQ(r.steps, 15);
 }

@@ -62,9 +62,7 @@ TEST(Loadings, ForceLoadingRelaxesToTheStaticElongation) {
       "damping: {type: viscous, gamma: 2.0}\n"  // ω = √2: near critical
       "stop: {max_steps: 100000, residual_force: 1e-14}\n");
   auto& P = b.world().particles;
-  fracdem::RunOptions o;
-  o.quiet = true;
-  const auto r = b.sim->run(o);
+  const auto r = fracdem::test::run_quiet(b);
   EXPECT_EQ(r.stop_reason.rfind("static equilibrium", 0), 0u) << r.stop_reason;
   EXPECT_LE(b.sim->residual_force(), 1e-14);
   // Residual 1e-14 at stiffness 2 leaves 5e-15 in δ.
@@ -87,9 +85,7 @@ TEST(Loadings, ForceRampDelaysTheEquilibriumVerdict) {
       "  - {type: force, group: {x_above: 0.5}, F: [0.01, 0], ramp_time: 1000}\n"
       "damping: {type: viscous, gamma: 2.0}\n"
       "stop: {max_steps: 100000, residual_force: 1e-6}\n");
-  fracdem::RunOptions o;
-  o.quiet = true;
-  const auto r = b.sim->run(o);
+  const auto r = fracdem::test::run_quiet(b);
   EXPECT_GE(b.world().time, 1000.0) << r.stop_reason;
   EXPECT_EQ(r.stop_reason.rfind("static equilibrium", 0), 0u) << r.stop_reason;
   EXPECT_NEAR(b.world().particles.x[1] - 1.0, 0.005, 1e-6);
