@@ -27,6 +27,9 @@ const char* to_string(BreakCause c) {
     case BreakCause::Rotation: return "rotation";
     case BreakCause::Both: return "both";
     case BreakCause::Other: return "other";
+    case BreakCause::Peeling: return "peeling";
+    case BreakCause::WallTension: return "wall_tension";
+    case BreakCause::WallBending: return "wall_bending";
   }
   return "?";
 }

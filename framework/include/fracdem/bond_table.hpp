@@ -23,7 +23,7 @@ struct BondTable {
   // model gives none and the law's own section applies.
   std::vector<double> width;
   // 0 while intact; once broken the BreakCause code (1 strain, 2 rotation, 3 both,
-  // 4 other). A broken bond carries no force.
+  // 4 other, 5 peeling, 6 wall tension, 7 wall bending). A broken bond carries no force.
   std::vector<std::uint8_t> broken;
 
   // Results of the last force evaluation, written by the law.

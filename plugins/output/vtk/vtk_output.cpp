@@ -157,7 +157,7 @@ class VtkOutput final : public fracdem::Output {
       broken->SetName("broken");
       broken->SetNumberOfTuples(static_cast<vtkIdType>(m));
       auto strain = scalar("strain", m), axial = scalar("force", m);
-      vtkNew<vtkUnsignedCharArray> cause;  // 0 intact, 1 strain, 2 rotation, 3 both, 4 other
+      vtkNew<vtkUnsignedCharArray> cause;  // 0 intact, else the BreakCause code (world.hpp)
       cause->SetName("break_cause");
       cause->SetNumberOfTuples(static_cast<vtkIdType>(m));
       // Beam fields (zero for bonds without rotations): shear on j, end moments and rotations.
