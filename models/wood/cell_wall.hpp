@@ -66,20 +66,55 @@ inline Hexagon hexagon_from_sizes(double l_T, double l_R, double theta) {
   return hx;
 }
 
-// The wall width t with solid_fraction(t) = f, the smaller root; throws with the
-// reachable range when no hexagon of this shape has that solid fraction.
-inline double wall_width(const Hexagon& hx, double f) {
+// Any convex cell whose walls of width t are offset t/2 inwards from its centre
+// lines: the void is the inner offset polygon, of area A − P d + d² Σ cot(α_k/2) at
+// d = t/2 (α_k the interior angles, P the perimeter), so the solid fraction is
+//   f(t) = [(P/2) t − K t²] / A,  K = Σ cot(α_k/2) / 4.
+// The symmetric hexagon has P/2 = h + 2l and K = (2 − sin θ)/(2 cos θ), PHYSICS.md §4.2.
+struct CellShape {
+  double area, half_perimeter, corner;  // A, P/2, K
+  double solid_fraction(double t) const { return (half_perimeter * t - corner * t * t) / area; }
+  double max_solid_fraction() const { return half_perimeter * half_perimeter / (4.0 * corner) / area; }
+};
+
+inline CellShape shape_of(const Hexagon& hx) {
+  return {hx.area(), hx.h + 2.0 * hx.l, (2.0 - std::sin(hx.theta)) / (2.0 * std::cos(hx.theta))};
+}
+
+// A cell of a radial file (wood.cpp): tangential width l_T, its two halves along R
+// c1 and c2 wide, the radial walls (the zigzag between two files) rising or falling
+// by s over each half, the tangential walls h = l_T − s long. Vertices, with R along x:
+//   (0, s), (c1, 0), (c1 + c2, s), (c1 + c2, l_T), (c1, l_T + s), (0, l_T).
+// Interior angles 90° + θ1 (twice), 90° + θ2 (twice), 180° − θ1 − θ2 (twice), tan θ_k = s/c_k.
+struct FileCell {
+  double l_T, c1, c2, s;
+  double h() const { return l_T - s; }
+  CellShape shape() const {
+    const double t1 = std::atan2(s, c1), t2 = std::atan2(s, c2);
+    auto cot = [](double a) { return std::cos(a) / std::sin(a); };
+    const double sum = 2.0 * cot(0.25 * kHalfTurn + 0.5 * t1) + 2.0 * cot(0.25 * kHalfTurn + 0.5 * t2) +
+                       2.0 * std::tan(0.5 * (t1 + t2));
+    return {(c1 + c2) * l_T, h() + std::hypot(c1, s) + std::hypot(c2, s), sum / 4.0};
+  }
+  static constexpr double kHalfTurn = 3.14159265358979323846;
+};
+
+// The wall width t with shape.solid_fraction(t) = f, the smaller root (the larger
+// lies beyond the parabola's top, where more wall would mean less solid); throws
+// with the reachable range when no wall width gives f.
+inline double wall_width(const CellShape& c, double f) {
   if (!(f > 0)) throw std::invalid_argument("relative density must be positive, found " + std::to_string(f));
-  const double A = (2.0 - std::sin(hx.theta)) / (2.0 * std::cos(hx.theta)), B = hx.h + 2.0 * hx.l;
-  const double C = f * hx.area();
-  const double disc = B * B - 4.0 * A * C;
-  const double fmax = std::min(1.0, hx.max_solid_fraction());
+  const double B = c.half_perimeter, C = f * c.area;
+  const double disc = B * B - 4.0 * c.corner * C;
+  const double fmax = std::min(1.0, c.max_solid_fraction());
   if (disc < 0 || f >= 1.0)
     throw std::invalid_argument("relative density ρ*/ρ_c = " + std::to_string(f) +
-                                " is out of reach of this cell (h = " + std::to_string(hx.h) +
-                                ", l = " + std::to_string(hx.l) + "): its walls reach at most " +
+                                " is out of reach of this cell (area " + std::to_string(c.area) +
+                                ", half perimeter " + std::to_string(B) + "): its walls reach at most " +
                                 std::to_string(fmax) + "; raise the cell-wall density or enlarge the cell");
   return 2.0 * C / (B + std::sqrt(disc));
 }
+
+inline double wall_width(const Hexagon& hx, double f) { return wall_width(shape_of(hx), f); }
 
 }  // namespace fracdem::wood

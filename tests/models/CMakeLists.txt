@@ -2,3 +2,5 @@
 fracdem_add_test(test_transverse_ply SOURCES test_transverse_ply.cpp)
 fracdem_add_test(test_segment_scaling SOURCES test_segment_scaling.cpp)
 target_include_directories(test_segment_scaling PRIVATE ${PROJECT_SOURCE_DIR}/models)
+fracdem_add_test(test_wood SOURCES test_wood.cpp)
+target_include_directories(test_wood PRIVATE ${PROJECT_SOURCE_DIR}/models)
