@@ -15,3 +15,5 @@ fracdem_add_test(test_disk_gas SOURCES test_disk_gas.cpp)
 fracdem_add_test(test_critical_dt SOURCES test_critical_dt.cpp)
 fracdem_add_test(test_adaptive_gear SOURCES test_adaptive_gear.cpp)
 fracdem_add_test(test_step_rejection SOURCES test_step_rejection.cpp)
+fracdem_add_test(test_wood_fracture SOURCES test_wood_fracture.cpp)
+add_dependencies(test_wood_fracture input_fixture_c_width_chain)  # width_chain, for the per-bond widths
