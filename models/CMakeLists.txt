@@ -7,3 +7,4 @@ fracdem_add_plugin(random_polygons generator SOURCES random_polygons/random_poly
 fracdem_add_plugin(transverse_ply generator SOURCES transverse_ply/transverse_ply.cpp)
 fracdem_add_plugin(transverse_ply analysis SOURCES transverse_ply/ply_analysis.cpp)
 fracdem_add_plugin(wood generator SOURCES wood/wood.cpp)
+fracdem_add_plugin(pin loading SOURCES pin/pin.cpp)
