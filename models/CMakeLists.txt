@@ -7,4 +7,9 @@ fracdem_add_plugin(random_polygons generator SOURCES random_polygons/random_poly
 fracdem_add_plugin(transverse_ply generator SOURCES transverse_ply/transverse_ply.cpp)
 fracdem_add_plugin(transverse_ply analysis SOURCES transverse_ply/ply_analysis.cpp)
 fracdem_add_plugin(wood generator SOURCES wood/wood.cpp)
+fracdem_add_plugin(wood analysis SOURCES wood/wood_analysis.cpp)
 fracdem_add_plugin(pin loading SOURCES pin/pin.cpp)
+
+# The ring profile behind the plots of docs/models/wood.md (scripts/study-wood).
+add_executable(wood_ring_profile wood/ring_profile.cpp)
+set_target_properties(wood_ring_profile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -118,7 +118,7 @@ class Wood final : public fracdem::Generator {
        e.number("size").unit("m").positive().required().doc("radial cell size l_R there");
      }).required().doc("table of the radial cell size along the ring, interpolated linearly (seed Fig. 12)");
     s.integer("cells_per_ring").min(1).max(100000).required().doc("cells of one radial file across a year ring");
-    s.number("cell_angle").unit("deg").min(0, true).max(63, false).fallback(20.0).doc(
+    s.number("cell_angle").unit("deg").min(0, true).max(63, false).fallback(8.0).doc(
         "angle θ of the radial walls to R in a cell with l_R = l_T (zigzag amplitude s = (l_T/2) tan θ)");
     s.number("ring_offset").unit("1").fallback(0.0).doc("shifts the rings along R by this many ring widths");
     s.number("rho_min").unit("kg/m^3").positive().fallback(370.0).doc("ρ_min of seed Eq. 13");

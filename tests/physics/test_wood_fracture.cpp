@@ -205,7 +205,11 @@ TEST(WoodPeeling, NodePushedAndPulledTheSameWayOrSqueezedDoesNotPeel) {
   ASSERT_LT(left, 0);
   const double threshold = 0.5 * std::fmin(std::fabs(right), std::fabs(left));
   EXPECT_LT(std::fabs(right - left), 0.02 * threshold);
-  EXPECT_EQ(cell(threshold / 0.1, 0.01, 0).broke, 0u);
+  // Node 1 does not peel (that would break both its walls). The corner node 0 does:
+  // the stretched left wall pulls it along the wall's direction while its vertical
+  // wall, on the other side of T̂, is unloaded, so Δ is the whole pull and that one
+  // wall peels off.
+  EXPECT_EQ(cell(threshold / 0.1, 0.01, 0).broke, 1u);
   // The same threshold peels the node when it is pulled apart (the set-up can fail).
   EXPECT_EQ(cell(threshold / 0.1, 0, -0.1).broke, 2u);
   // Squeezed from both sides (node pushed up into the V): Δ < 0, never peels.

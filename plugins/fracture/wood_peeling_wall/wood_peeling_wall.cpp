@@ -23,15 +23,18 @@
 // directions in a node exceeds a threshold, calculated from the critical stress p1
 // and the affected area A. This mechanism only effects the beams oriented in
 // tangential direction and p1 does not depend on the position inside the year ring").
-// Only the bonds of the table of family `peel_family` (the wood generator's
-// "tangential" zigzag walls) take part. Set-up from the reference positions (x0, y0),
-// per particle with at least two such bonds:
-//   T̂ = unit chord from the far end of one tangential bond to the far end of the other
-//       (adjacency order, i.e. increasing bond index); with more than two, the pair
-//       whose reference directions from the node are most opposite (smallest cosine,
+// The bonds of the table of family `peel_family` (the wood generator's "tangential"
+// walls) are the ones that peel; the pulls on the node come from every bond at it.
+// Set-up from the reference positions (x0, y0), per particle with a peel-family bond:
+//   T̂ = with one such bond, its direction from the node (the wood cell's tangential
+//       wall, meeting the radial double wall at the node); with two, the unit chord
+//       from the far end of one to the far end of the other (adjacency order); with
+//       more, the pair whose reference directions are most opposite (smallest cosine,
 //       the first such pair on a tie);
-//   bond k is on the + side if (far end − node)·T̂ > 0, else on the − side;
-//   A  = mean width of the node's tangential bonds (unit thickness: the section
+//   every bond k at the node, of any table, is on the + side if (far end − node)·T̂ > 0
+//       and on the − side if < 0; a bond perpendicular to T̂ (|cos| < 1e-9) pulls on
+//       neither side (the radial wall of a honeycomb V-node);
+//   A  = mean width of the node's peel-family bonds (unit thickness: the section
 //       through which the opposing pulls act; it follows the local wall width);
 //   threshold p1 · A, p1 drawn per node keyed on the particle index (its own stream).
 // Nodes without a bond on each side (a free end, a one-sided corner) never peel.
@@ -39,11 +42,12 @@
 // their opposite at end j; zero for a broken bond):
 //   Δ = Σ_{+ side, intact} F_k·T̂ − Σ_{− side, intact} F_k·T̂,
 // the difference of the forces pulling the node in opposite tangential directions:
-// two sides pulling apart add their magnitudes; a node pushed one way by one side and
-// pulled the same way by the other (its tangential walls carrying a load through it)
-// gives nearly nothing. Δ does not depend on the orientation chosen for T̂. The node
-// peels when it still has an intact tangential bond on each side and Δ ≥ p1 · A:
-// all its intact tangential bonds break with cause peeling.
+// two sides pulling apart add their magnitudes (a tangential wall pulled off the
+// radial walls it meets: Δ = 2 F_T); a node pushed one way by one side and pulled the
+// same way by the other (its walls carrying a load through it) gives nearly nothing.
+// Δ does not depend on the orientation chosen for T̂. The node peels when it still
+// has an intact bond on each side and Δ ≥ p1 · A: all its intact peel-family bonds
+// break with cause peeling.
 //
 // check(): walls and nodes are decided in parallel into per-bond and per-node flags,
 // both from the forces of the current evaluation; then recorded serially, the wall
@@ -103,7 +107,7 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
 
   static void describe(fracdem::Schema& s) {
     s.distribution("p1").unit("Pa").positive().doc(
-        "peeling strength: a node breaks its peel_family bonds when the opposing tangential pulls differ by p1 × "
+        "peeling strength: a node breaks its peel_family bonds when the opposing tangential pulls of all its bonds differ by p1 × "
         "mean width of those bonds (seed Fig. 13); per node, constant or Weibull; omit for no peeling (give p1, p2 "
         "or both)");
     s.distribution("p2").unit("Pa").positive().doc(
@@ -167,10 +171,12 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
     long peel_count = 0;
     const long nn = static_cast<long>(node_.size());
     if (nn > 0) {
-      const auto& tab = w.bonds[peel_table_];
-      const double* fx = tab.fxi.data();
-      const double* fy = tab.fyi.data();
-      const std::uint8_t* broken = tab.broken.data();
+      for (std::size_t t = 0; t < w.bonds.size(); ++t)  // the tables' columns, no allocation
+        fx_[t] = w.bonds[t].fxi.data(), fy_[t] = w.bonds[t].fyi.data(), broken_[t] = w.bonds[t].broken.data();
+      const double* const* fx = fx_.data();
+      const double* const* fy = fy_.data();
+      const std::uint8_t* const* broken = broken_.data();
+      const std::uint32_t* et = entry_table_.data();
       const std::uint32_t* off = node_offset_.data();
       const std::uint32_t* eb = entry_bond_.data();
       const double* ec = entry_coef_.data();
@@ -183,10 +189,10 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
         double delta = 0;
         bool plus = false, minus = false;
         for (std::uint32_t e = off[n]; e < off[n + 1]; ++e) {
-          const std::uint32_t b = eb[e];
-          if (broken[b]) continue;
+          const std::uint32_t b = eb[e], t = et[e];
+          if (broken[t][b]) continue;
           // ec = side (±1) × end sign (+1 at end i, −1 at end j): side × F_k·T̂.
-          delta += ec[e] * (fx[b] * tx[n] + fy[b] * ty[n]);
+          delta += ec[e] * (fx[t][b] * tx[n] + fy[t][b] * ty[n]);
           plus |= es[e] > 0;
           minus |= es[e] < 0;
         }
@@ -208,8 +214,8 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
     if (peel_count > 0)
       for (std::size_t n = 0; n < node_.size(); ++n) {
         if (!node_flag_[n]) continue;
-        for (std::uint32_t e = node_offset_[n]; e < node_offset_[n + 1]; ++e)
-          w.break_bond(peel_table_, entry_bond_[e], BreakCause::Peeling);  // skips bonds already broken
+        for (std::uint32_t e = peel_offset_[n]; e < peel_offset_[n + 1]; ++e)
+          w.break_bond(peel_table_, peel_bond_[e], BreakCause::Peeling);  // skips bonds already broken
       }
     return w.breaks.size() - before;
   }
@@ -257,44 +263,68 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
                                "this block");
     const auto& P = w.particles;
     node_offset_.assign(1, 0);
+    peel_offset_.assign(1, 0);
+    fx_.assign(w.bonds.size(), nullptr);
+    fy_.assign(w.bonds.size(), nullptr);
+    broken_.assign(w.bonds.size(), nullptr);
     std::vector<std::uint32_t> bonds;
     std::vector<double> dx, dy;
+    auto far_end = [](const fracdem::BondTable& T, std::uint32_t a) {
+      const std::uint32_t b = T.adj[a] >> 1;
+      return (T.adj[a] & 1u) ? T.i[b] : T.j[b];
+    };
     for (std::uint32_t p = 0; p < P.n; ++p) {
       const std::uint32_t a0 = tab.adj_offset[p], a1 = tab.adj_offset[p + 1];
-      if (a1 - a0 < 2) continue;
+      if (a1 == a0) continue;
       bonds.clear(), dx.clear(), dy.clear();
       double wsum = 0;
       for (std::uint32_t a = a0; a < a1; ++a) {
-        const std::uint32_t b = tab.adj[a] >> 1;
-        const std::uint32_t far = (tab.adj[a] & 1u) ? tab.i[b] : tab.j[b];
+        const std::uint32_t b = tab.adj[a] >> 1, far = far_end(tab, a);
         bonds.push_back(b);
         dx.push_back(P.x0[far] - P.x0[p]);
         dy.push_back(P.y0[far] - P.y0[p]);
         wsum += own ? tab.width[b] : width_;
       }
-      // The pair of bonds whose reference directions are most opposite.
-      std::size_t ka = 0, kb = 1;
-      double best = 2;
-      for (std::size_t u = 0; u < bonds.size(); ++u)
-        for (std::size_t v = u + 1; v < bonds.size(); ++v) {
-          const double c = (dx[u] * dx[v] + dy[u] * dy[v]) / (std::hypot(dx[u], dy[u]) * std::hypot(dx[v], dy[v]));
-          if (c < best) best = c, ka = u, kb = v;
-        }
-      double tx = dx[kb] - dx[ka], ty = dy[kb] - dy[ka];  // far end a → far end b
+      double tx = dx[0], ty = dy[0];  // one peel-family bond: its own direction
+      if (bonds.size() >= 2) {
+        // The pair of bonds whose reference directions are most opposite.
+        std::size_t ka = 0, kb = 1;
+        double best = 2;
+        for (std::size_t u = 0; u < bonds.size(); ++u)
+          for (std::size_t v = u + 1; v < bonds.size(); ++v) {
+            const double c = (dx[u] * dx[v] + dy[u] * dy[v]) / (std::hypot(dx[u], dy[u]) * std::hypot(dx[v], dy[v]));
+            if (c < best) best = c, ka = u, kb = v;
+          }
+        tx = dx[kb] - dx[ka], ty = dy[kb] - dy[ka];  // far end a → far end b
+      }
       const double len = std::hypot(tx, ty);
       if (!(len > 0)) continue;  // coinciding far ends: no tangential direction
       tx /= len, ty /= len;
+      // Every bond at the node, of every table, on its side of T̂.
+      const std::size_t first = entry_bond_.size();
       bool plus = false, minus = false;
-      for (std::size_t k = 0; k < bonds.size(); ++k) (dx[k] * tx + dy[k] * ty > 0 ? plus : minus) = true;
-      if (!plus || !minus) continue;
-      for (std::size_t k = 0; k < bonds.size(); ++k) {
-        const std::int8_t side = dx[k] * tx + dy[k] * ty > 0 ? 1 : -1;
-        const double end = (tab.adj[a0 + k] & 1u) ? -1.0 : 1.0;  // the force on j is −(fxi, fyi)
-        entry_bond_.push_back(bonds[k]);
-        entry_side_.push_back(side);
-        entry_coef_.push_back(side * end);
+      for (std::size_t t = 0; t < w.bonds.size(); ++t) {
+        const auto& T = w.bonds[t];
+        for (std::uint32_t a = T.adj_offset[p]; a < T.adj_offset[p + 1]; ++a) {
+          const std::uint32_t far = far_end(T, a);
+          const double ex = P.x0[far] - P.x0[p], ey = P.y0[far] - P.y0[p];
+          const double c = (ex * tx + ey * ty) / std::hypot(ex, ey);
+          if (std::fabs(c) < 1e-9) continue;
+          const std::int8_t side = c > 0 ? 1 : -1;
+          (side > 0 ? plus : minus) = true;
+          entry_table_.push_back(static_cast<std::uint32_t>(t));
+          entry_bond_.push_back(T.adj[a] >> 1);
+          entry_side_.push_back(side);
+          entry_coef_.push_back(side * ((T.adj[a] & 1u) ? -1.0 : 1.0));  // the force on j is −(fxi, fyi)
+        }
+      }
+      if (!plus || !minus) {
+        entry_table_.resize(first), entry_bond_.resize(first), entry_side_.resize(first), entry_coef_.resize(first);
+        continue;
       }
       node_offset_.push_back(static_cast<std::uint32_t>(entry_bond_.size()));
+      for (auto b : bonds) peel_bond_.push_back(b);
+      peel_offset_.push_back(static_cast<std::uint32_t>(peel_bond_.size()));
       node_.push_back(p);
       tx_.push_back(tx);
       ty_.push_back(ty);
@@ -317,10 +347,13 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
   double width_ = 0;  // 0: not given
   std::vector<WallTable> walls_;
 
-  // Peeling nodes, flat: node n is particle node_[n], its tangential bonds are entries
-  // node_offset_[n] .. node_offset_[n + 1] of entry_*.
+  // Peeling nodes, flat: node n is particle node_[n]; the bonds pulling on it (every
+  // table) are entries node_offset_[n] .. node_offset_[n + 1] of entry_*, the ones that
+  // peel off peel_bond_[peel_offset_[n] .. peel_offset_[n + 1]) of peel_table_.
   std::uint32_t peel_table_ = 0;
-  std::vector<std::uint32_t> node_, node_offset_, entry_bond_;
+  std::vector<std::uint32_t> node_, node_offset_, entry_table_, entry_bond_, peel_offset_, peel_bond_;
+  std::vector<const double*> fx_, fy_;
+  std::vector<const std::uint8_t*> broken_;
   std::vector<std::int8_t> entry_side_;  // +1 / −1
   std::vector<double> entry_coef_;       // side × end sign
   std::vector<double> tx_, ty_, threshold_;  // T̂ and p1 · A per node
