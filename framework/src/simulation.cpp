@@ -763,19 +763,30 @@ RunResult Simulation::run(const RunOptions& opts) {
   };
   // Outputs are due every `every` steps, or every `every` load steps in a
   // quasi-static run (whose rows are its relaxed load steps).
-  std::int64_t last_written = -1;
+  // Each output remembers the step it last wrote, so the forced write at the end
+  // completes every output (a VTK frame not due on the last load step) without
+  // writing a row twice; the analyses record once per written step.
+  std::vector<std::int64_t> written(outputs_.size(), -1);
+  std::int64_t recorded = -1;
   auto counter = [&] { return quasi_static_ ? load_step_ : world_.step; };
+  auto due = [&](std::size_t k, bool force) {
+    return written[k] != world_.step && (force || counter() % outputs_[k]->every() == 0);
+  };
+  auto any_due = [&](bool force) {
+    bool any = false;
+    for (std::size_t k = 0; k < outputs_.size(); ++k) any |= due(k, force);
+    return any;
+  };
   auto emit = [&](bool force) {
-    for (auto& o : outputs_)
-      if (force || counter() % o->every() == 0) o->write(octx);
-    for (auto& a : analyses_) a->record(world_, obs);
-    last_written = world_.step;
+    for (std::size_t k = 0; k < outputs_.size(); ++k)
+      if (due(k, force)) outputs_[k]->write(octx), written[k] = world_.step;
+    if (recorded != world_.step) {
+      for (auto& a : analyses_) a->record(world_, obs);
+      recorded = world_.step;
+    }
   };
   auto write_outputs = [&](bool force) {
-    if (outputs_.empty() || !write) return;
-    bool any = false;
-    for (auto& o : outputs_) any |= force || counter() % o->every() == 0;
-    if (!any || last_written == world_.step) return;
+    if (outputs_.empty() || !write || !any_due(force)) return;
     obs = observe();
     emit(force);
   };
@@ -783,11 +794,7 @@ RunResult Simulation::run(const RunOptions& opts) {
   // analyses); the outputs that are due write it.
   auto record_load_step = [&](bool force) -> const Observables& {
     obs = observe();
-    if (!outputs_.empty() && write && last_written != world_.step) {
-      bool any = false;
-      for (auto& o : outputs_) any |= force || counter() % o->every() == 0;
-      if (any) emit(force);
-    }
+    if (!outputs_.empty() && write && any_due(force)) emit(force);
     return obs;
   };
 

@@ -3,6 +3,7 @@
 // thresholds; and the errors for scenes it cannot run.
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "harness.hpp"
@@ -213,4 +214,28 @@ TEST(FractureFamilies, StrengthFactorScalesTheThresholdOfItsFamilyOnly) {
   EXPECT_NE(e.find("fracture[0].family: no bond block takes family 'bulk'; the bond tables' families are: axis"),
             std::string::npos)
       << e;
+}
+
+TEST(QuasiStatic, LastLoadStepIsWrittenByEveryOutput) {
+  // CSV every load step, VTK every 4: the run ends on load step 5, which the CSV
+  // writes as due; the final forced write must still give the VTK its last frame
+  // (a crack figure from the last frame would otherwise miss the last breaks),
+  // and the CSV must not get the row twice.
+  std::string text = pulled_lattice("{strain_step: 2.0e-4, max_strain: 1.0e-3}");
+  text.replace(text.find("output: [{type: csv, every: 1}]"), 31,
+               "output: [{type: csv, every: 1}, {type: vtk, every: 4}]");
+  auto b = build(text);
+  const fs::path dir = fs::temp_directory_path() / "fracdem_qs_last_frame";
+  const auto r = fracdem::test::run_quiet(b, dir.string());
+  ASSERT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
+  const Table t = read_csv((dir / "observables.csv").string());
+  ASSERT_EQ(t.size(), 6u);  // load steps 0..5, once each
+  EXPECT_EQ(t["load_step"].back(), 5.0);
+  char name[64];
+  std::snprintf(name, sizeof name, "bonds_%06lld.vtp", static_cast<long long>(t["step"].back()));
+  EXPECT_TRUE(fs::exists(dir / name)) << name;
+  std::snprintf(name, sizeof name, "bonds_%06lld.vtp", static_cast<long long>(t["step"][4]));
+  EXPECT_TRUE(fs::exists(dir / name)) << name;  // load step 4, due
+  std::snprintf(name, sizeof name, "bonds_%06lld.vtp", static_cast<long long>(t["step"][3]));
+  EXPECT_FALSE(fs::exists(dir / name)) << name;  // load step 3, not due
 }
