@@ -27,10 +27,11 @@
 // notch_width wide, notch_depth deep from the top edge at mid-width).
 //
 // Walls: families "radial" (the zigzag walls along R) and "tangential" (the walls
-// along T, the ones that peel off). Each kept cell owns t/2 of each of its six walls;
-// a wall's width is the sum of its owners' shares (a double wall of two cells of
-// different density gets (t_a + t_b)/2, a wall on the boundary t/2), so every cell
-// keeps exactly the solid fraction its density asks for. Masses: each cell's solid
+// along T, the ones that peel off). Each cell owns t/2 of each of its six walls; a
+// wall's width is the sum of its two cells' shares (a double wall of two cells of
+// different density gets (t_a + t_b)/2), so every cell keeps exactly the solid
+// fraction its density asks for. A wall on the outline keeps the share of the cell
+// outside too: cutting a specimen opens the outer cells' lumens, not the double walls. Masses: each cell's solid
 // ρ_c f A (= ρ* A, unit thickness) in equal sixths to its corners. Inertia m L²/48 per
 // node, L the larger cell size (a lumped-mass network has no exact nodal inertia;
 // statics do not see it, and it keeps the rotational modes no faster than the axial).
@@ -190,6 +191,22 @@ class Wood final : public fracdem::Generator {
         radial[site(q.k + 1, z)] += half;
         for (long d = 0; d < 3; ++d) mass[site(q.k + d, z)] += corner;
       }
+    }
+    // A wall on the outline is a whole double wall: the cut runs through the lumens of
+    // the cells outside, so the outer cell's share stays (its mass is not counted:
+    // it belongs to a cell outside the specimen, about 3 % of the mass, on the edges).
+    std::vector<std::uint8_t> kept(sites, 0);
+    for (const Cell& q : cells) kept[site(q.k, q.j)] = 1;
+    auto is_kept = [&](long k, long j) { return k >= k0 && k <= k1 && j >= j0 && j <= j1 && kept[site(k, j)]; };
+    auto outer = [&](long k, long j) { return 0.5 * types_[mod(k, H)].wall; };
+    for (const Cell& q : cells) {
+      const long k = q.k, j = q.j;
+      if (!is_kept(k - 2, j)) tangential[site(k, j)] += outer(k - 2, j);
+      if (!is_kept(k + 2, j)) tangential[site(k + 2, j)] += outer(k + 2, j);
+      if (!is_kept(k - 1, j - 1)) radial[site(k, j)] += outer(k - 1, j - 1);      // below, left half
+      if (!is_kept(k + 1, j - 1)) radial[site(k + 1, j)] += outer(k + 1, j - 1);  // below, right half
+      if (!is_kept(k - 1, j + 1)) radial[site(k, j + 1)] += outer(k - 1, j + 1);  // above, left half
+      if (!is_kept(k + 1, j + 1)) radial[site(k + 1, j + 1)] += outer(k + 1, j + 1);
     }
 
     std::vector<std::uint32_t> id(sites, 0);

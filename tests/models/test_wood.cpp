@@ -166,8 +166,9 @@ TEST(WoodGenerator, WallsMassesAndGroupsFollowTheCells) {
     ASSERT_NEAR(tang.rest_length[k], lt - s, 1e-15);
   }
   for (std::size_t k = 0; k < radial.size(); ++k) ASSERT_NEAR(std::fabs(P.y[radial.j[k]] - P.y[radial.i[k]]), s, 1e-15);
-  // Widths: the sum of the shares t/2 of the one or two cells a wall bounds, so between
-  // half the thinnest double wall of the ring (a boundary wall) and the thickest.
+  // Widths: the sum of the shares t/2 of the two cells a wall bounds (on the outline the
+  // cell outside keeps its share), so between the thinnest double wall of the ring and
+  // the thickest.
   const auto ring = wood::make_ring(default_table(), 40);
   double tmin = 1, tmax = 0;
   for (std::size_t q = 0; q < ring.halves(); ++q) {
@@ -179,7 +180,7 @@ TEST(WoodGenerator, WallsMassesAndGroupsFollowTheCells) {
   for (const auto* T : {&radial, &tang}) {
     ASSERT_EQ(T->width.size(), T->size());
     const auto [lo, hi] = std::minmax_element(T->width.begin(), T->width.end());
-    EXPECT_GE(*lo, 0.5 * tmin * (1 - 1e-12));
+    EXPECT_GE(*lo, tmin * (1 - 1e-12));
     EXPECT_LE(*hi, tmax * (1 + 1e-12));
     EXPECT_GT(*hi, 0.9 * tmax);  // two latewood cells' shares
   }
