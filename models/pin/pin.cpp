@@ -11,16 +11,19 @@
 // freely about it by the angle φ:
 //   x_k = P(t) + R(φ) (x0_k − P0),   v_k = v + ω_φ ẑ × (x_k − P(t)),
 // and, when the scene has rotational degrees of freedom, θ_k = θ0_k + φ,
-// ω_k = ω_φ (welded links). Every component of the members (x, y and θ) is
-// prescribed: inverse masses and inverse inertia 0. x_k is evaluated as
+// ω_k = ω_φ (welded links, `joints: welded`, the default: a glued grip). With
+// `joints: hinged` the links are pin-jointed at the nodes: θ_k stays free (its
+// own dof, moved by the walls' moments and damped like any other), τ_k and I_k
+// leave M and I below, and the grip clamps no wall end. Every prescribed component
+// of the members (x, y, and θ when welded) has inverse mass or inertia 0. x_k is evaluated as
 // x0_k + v t + (R(φ) − 1)(x0_k − P0) with cos φ − 1 = −2 sin²(φ/2), so at φ = 0
 // the members sit exactly at x0_k + v t (a clamp), and the distances between
 // members and to the pin are those of the reference to rounding.
 //
 // Dynamics of φ. The moment about the pin of what acts on the members,
-//   M = Σ_k [(x_k − P_x) f_y,k − (y_k − P_y) f_x,k + τ_k]   (τ only with rotations),
+//   M = Σ_k [(x_k − P_x) f_y,k − (y_k − P_y) f_x,k + τ_k]   (τ only with welded rotations),
 // turns the body with the moment of inertia
-//   I = Σ_k m_k |x0_k − P0|² (+ Σ_k I_k with rotations) + inertia.
+//   I = Σ_k m_k |x0_k − P0|² (+ Σ_k I_k with welded rotations) + inertia.
 // Once per step, in the boundary stage II.4, (φ, ω_φ) advance by symplectic
 // Euler with the step's world.dt:
 //   ω ← ω + dt (M/I − c ω),   φ ← φ + dt ω      (c: `damping`),
@@ -114,6 +117,7 @@ class PinLoading final : public fracdem::Loading {
         rotates_(p.boolean("rotation")),
         damping_(p.number("damping")),
         extra_inertia_(p.number("inertia")),
+        hinged_(p.string("joints") == "hinged"),
         where_(p.where()) {}
 
   static void describe(fracdem::Schema& s) {
@@ -121,6 +125,9 @@ class PinLoading final : public fracdem::Loading {
         "particles joined by rigid links to the pin (e.g. a specimen's boundary nodes), by name or reference position");
     s.vec2("pin").unit("m").required().doc("reference position [x, y] of the loading pin P0");
     s.vec2("v").unit("m/s").required().doc("prescribed velocity of the pin: P(t) = P0 + v t");
+    s.string("joints").fallback(std::string("welded")).choices({"welded", "hinged"}).doc(
+        "how the links hold the members: welded fixes their rotations to the body's (a glued grip); hinged "
+        "leaves them free (links pin-jointed at the nodes), so the grip clamps no wall end");
     s.boolean("rotation").fallback(true).doc(
         "true: the group turns freely about the pin as one rigid body; false: φ = 0, a rigid clamp through the pin");
     s.number("damping").unit("1/s").non_negative().fallback(0.0).doc(
@@ -137,7 +144,7 @@ class PinLoading final : public fracdem::Loading {
   void init(fracdem::World& w) override {
     select(w, group_, where_);
     auto& P = w.particles;
-    rot_dofs_ = P.has_rotations;
+    rot_dofs_ = P.has_rotations && !hinged_;  // the members' rotations belong to the body
     dx_.resize(members_.size());
     dy_.resize(members_.size());
     I_ = extra_inertia_;
@@ -234,7 +241,8 @@ class PinLoading final : public fracdem::Loading {
   bool rotates_;
   double damping_, extra_inertia_;
   std::string where_;
-  bool rot_dofs_ = false;
+  bool hinged_;
+  bool rot_dofs_ = false;  // rotational dofs exist and the joints weld them to the body
   std::vector<double> dx_, dy_;  // x0_k − P0 of every member
   double I_ = 0;
   double phi_ = 0, omega_ = 0;                  // after the last advance

@@ -412,6 +412,37 @@ TEST(Pin, BeamSpecimenBalancesTheMomentsOfItsMembersToo) {
   EXPECT_GT(std::fabs(l.phi), 1e-6);
 }
 
+TEST(Pin, HingedJointsLeaveTheMembersRotationsFree) {
+  // joints: hinged: the members turn on their own (their θ is not the body's φ) and,
+  // at rest, carry no moment (τ_k = 0 where their rotation is free), so the forces
+  // alone balance about the pin.
+  const std::string qs = "{strain_step: 1.0e-4, max_strain: 2.0e-4, kinetic_energy_ratio: 1.0e-16, "
+                         "max_relax_steps: 400000}";
+  std::string text = pinned_specimen(5.0, true, qs, "", "", kBeams);
+  for (std::size_t at = text.find("rotation: true"); at != std::string::npos; at = text.find("rotation: true", at + 1))
+    text.replace(at, 14, "rotation: true, joints: hinged");
+  auto b = build(text);
+  const auto r = fracdem::test::run_quiet(b);
+  ASSERT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
+  EXPECT_EQ(b.sim->observe().get("relaxed"), 1.0);
+  const auto& P = b.world().particles;
+  const PinReading l = read_pin(b, 0.0, -3, 5, -0.5);
+  const double Fe = std::fabs(l.force.x) * 2;
+  double tau = 0, spread = 0;
+  for (std::size_t p = 0; p < P.n; ++p)
+    if (P.x0[p] < 0.5) {
+      tau = std::max(tau, std::fabs(P.torque[p]));
+      spread = std::max(spread, std::fabs(P.theta[p] - P.theta0[p] - l.phi));
+      ASSERT_NE(P.inv_inertia[p], 0.0);  // free
+    }
+  std::printf("hinged: M/(F e) = %.3e, max |tau| %.3e of F e, max |theta - phi| = %.3e, phi = %.3e\n", l.moment / Fe,
+              tau / Fe, spread, l.phi);
+  EXPECT_LT(std::fabs(l.moment), 1e-6 * Fe);  // read_pin adds τ: ~0 here
+  EXPECT_LT(tau, 1e-6 * Fe);
+  EXPECT_GT(spread, 1e-3 * std::fabs(l.phi));  // not welded to the body
+  EXPECT_GT(std::fabs(l.phi), 1e-6);
+}
+
 TEST(Pin, PinsOnTheAxisOfASymmetricSpecimenDoNotTurnIt) {
   // The same specimen with the pins on its axis (y = 3): by symmetry no moment,
   // no rotation. |φ| stays at rounding, far below the eccentric case's ~1e-4,
