@@ -1,9 +1,9 @@
 # Spruce wood in the RT plane, fracture of a notched specimen (PHYSICS.md §4.2, seed
 # "Anisotropic Degradation of Wood", Figs. 13-14). RT: load along R, the crack runs along T across the radial files: cell-wall fracture,
 # stepped crack surfaces (seed Fig. 14).
-# One year ring square (1.05 mm), a slot from the top edge to 0.3 of the height. Pins a
+# One year ring square (1.05 mm), a slot from the top edge to just below mid-height. Pins a
 # quarter of the width beyond each vertical boundary, joined to it by rigid links, are
-# moved apart; the ends turn about them as the crack opens. Cell and wall values as in
+# moved apart; the ends turn about them as the crack opens (links hinged at the nodes). Cell and wall values as in
 # scenes/wood_constitutive.yaml; docs/models/wood.md.
 # In ParaView colour the bonds by break_cause (5 peeling, 6 wall tension, 7 wall bending).
 fracdem: 1
@@ -24,7 +24,7 @@ model:
     - {x: 0.3,  size: 28.0e-6}
     - {x: 0.5,  size: 35.0e-6}
     - {x: 1.0,  size: 38.0e-6}
-  notch_depth: 0.315e-3
+  notch_depth: 0.5e-3           # to just below mid-height
   notch_width: 60.0e-6
 
 bonds:
@@ -41,8 +41,8 @@ integrator:
   dt: 6.0e-10
 
 loading:                      # pins on the specimen's axis, 0.26 mm beyond its edges
-  - {type: pin, group: {name: left}, pin: [-0.262e-3, 0.52464e-3], v: [-1.0, 0], damping: 5.0e6}
-  - {type: pin, group: {name: right}, pin: [1.3117e-3, 0.52464e-3], v: [1.0, 0], damping: 5.0e6}
+  - {type: pin, group: {name: left}, pin: [-0.262e-3, 0.52464e-3], v: [-1.0, 0], damping: 5.0e6, joints: hinged}
+  - {type: pin, group: {name: right}, pin: [1.3117e-3, 0.52464e-3], v: [1.0, 0], damping: 5.0e6, joints: hinged}
 
 damping: {type: viscous, gamma: 5.0e6}
 
