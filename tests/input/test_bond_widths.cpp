@@ -9,6 +9,8 @@
 
 #include "harness.hpp"
 
+using fracdem::test::build_error;
+
 namespace {
 
 std::string chain(const std::string& model_extra, const std::string& bond) {
@@ -18,15 +20,6 @@ std::string chain(const std::string& model_extra, const std::string& bond) {
          "bonds: [" + bond + "]\n"
          "integrator: {type: velocity_verlet, dt: 0.01}\n"
          "stop: {max_steps: 1}\n";
-}
-
-std::string build_error(const std::string& text) {
-  try {
-    fracdem::test::build(text);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Axial force of bond b for a stretch of δ of particle 2 (and 1 for bond 0).

@@ -21,18 +21,11 @@ using fracdem::test::build;
 using fracdem::test::Built;
 using fracdem::test::num;
 
+using fracdem::test::build_error;
+
 namespace {
 
 constexpr double kUp = 1 + 1e-9, kDown = 1 - 1e-9;
-
-std::string build_error(const std::string& text) {
-  try {
-    build(text);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // The breaks are exactly `bonds` of `table`, recorded in this order with `cause`,
 // and every other bond of the scene is intact.

@@ -13,6 +13,8 @@ using fracdem::test::build;
 using fracdem::test::read_csv;
 using fracdem::test::Table;
 
+using fracdem::test::build_error;
+
 namespace {
 
 // A lattice pulled apart at both ends by velocity loadings, run quasi-statically.
@@ -34,15 +36,6 @@ Table run_to_csv(fracdem::test::Built& b, const std::string& name, fracdem::RunR
   if (out) *out = r;
   EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
   return read_csv((dir / "observables.csv").string());
-}
-
-std::string build_error(const std::string& text) {
-  try {
-    build(text);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace

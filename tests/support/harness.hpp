@@ -32,6 +32,16 @@ inline Built build(const std::string& text, const SceneOptions& opts = {}) {
   return b;
 }
 
+// The message of the error that building the scene raises; "" if it builds.
+inline std::string build_error(const std::string& text) {
+  try {
+    build(text);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // A triangular lattice scene with central springs; the caller adds the rest.
 inline std::string lattice(int nx, int ny, double k = 1.0, double density = 1.9245) {
   return "fracdem: 1\nseed: 7\n"
