@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "fracdem/schema.hpp"
+
 namespace fracdem {
 
 inline std::uint64_t mix64(std::uint64_t z) {
@@ -25,6 +27,13 @@ inline double uniform01(std::uint64_t seed, std::uint64_t id, std::uint64_t stre
 // Weibull P(x) = 1 - exp(-(x/scale)^shape) by inverse transform (seed Eq. 7).
 inline double weibull_sample(double u, double scale, double shape) {
   return scale * std::pow(-std::log1p(-u), 1.0 / shape);
+}
+
+// A threshold per element from a scene distribution: the constant, or a Weibull
+// draw keyed on (seed, element id, stream), so it does not depend on thread count.
+inline double draw(const Distribution& d, std::uint64_t seed, std::uint64_t id, std::uint64_t stream) {
+  if (d.kind == Distribution::Constant) return d.value;
+  return weibull_sample(uniform01(seed, id, stream), d.scale, d.shape);
 }
 
 }  // namespace fracdem

@@ -16,15 +16,11 @@
 namespace {
 
 using fracdem::Distribution;
+using fracdem::draw;
 
 // Random streams, so ε_max and θ_max of one element are independent.
 constexpr std::uint64_t kStreamStrain = 0x5354524149ULL;    // "STRAI"
 constexpr std::uint64_t kStreamRotation = 0x524f5441ULL;    // "ROTA"
-
-double draw(const Distribution& d, std::uint64_t seed, std::uint64_t id, std::uint64_t stream) {
-  if (d.kind == Distribution::Constant) return d.value;
-  return fracdem::weibull_sample(fracdem::uniform01(seed, id, stream), d.scale, d.shape);
-}
 
 class StrainRotation final : public fracdem::FractureLaw {
  public:

@@ -69,15 +69,11 @@ namespace {
 
 using fracdem::BreakCause;
 using fracdem::Distribution;
+using fracdem::draw;
 
 // Random streams, so p1 of node n and p2 of bond n are independent.
 constexpr std::uint64_t kStreamWall = 0x57414c4cULL;  // "WALL"
 constexpr std::uint64_t kStreamPeel = 0x5045454cULL;  // "PEEL"
-
-double draw(const Distribution& d, std::uint64_t seed, std::uint64_t id, std::uint64_t stream) {
-  if (d.kind == Distribution::Constant) return d.value;
-  return fracdem::weibull_sample(fracdem::uniform01(seed, id, stream), d.scale, d.shape);
-}
 
 // "bonds[t] (family 'x')" or, for a block without family:, what it takes.
 std::string table_name(const fracdem::BondTable& tab, std::size_t t) {
