@@ -30,6 +30,8 @@ const char* to_string(BreakCause c) {
     case BreakCause::Peeling: return "peeling";
     case BreakCause::WallTension: return "wall_tension";
     case BreakCause::WallBending: return "wall_bending";
+    case BreakCause::PullOut: return "pullout";
+    case BreakCause::FiberRupture: return "fiber_rupture";
   }
   return "?";
 }

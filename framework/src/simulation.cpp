@@ -217,10 +217,14 @@ void Simulation::build_world() {
                                  model.families[gb.family] + "' but not to others (bond " + std::to_string(k) +
                                  "): every bond of a bond block needs one, or none");
     if (gb.width > 0) tab.width.push_back(gb.width);
+    if (gb.inclination != 0 && tab.inclination.empty()) tab.inclination.assign(tab.size(), 0.0);
+    if (!tab.inclination.empty()) tab.inclination.push_back(gb.inclination);
     tab.add(gb.i, gb.j, k, std::sqrt(dx * dx + dy * dy));
   }
   std::size_t total = 0;
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
+    auto& inc = world_.bonds[l].inclination;
+    if (!inc.empty()) inc.resize(world_.bonds[l].size(), 0.0);  // bonds after the last inclined one
     world_.bonds[l].finalize(P.n, rotations);
     located(scene_.bonds[l], [&] { bond_laws_[l]->init(world_, world_.bonds[l]); });
     total += world_.bonds[l].size();
@@ -302,6 +306,10 @@ void Simulation::build_pipeline() {
   stages_.push_back({"III forces", forces.empty() ? "none" : forces, [this] { compute_forces(); }});
   corrector_stage_ = stages_.size();
   stages_.push_back({"IV corrector", lib(scene_.integrator), [this] { integrator_->correct(world_); }});
+  std::string history;
+  for (std::size_t l = 0; l < bond_laws_.size(); ++l)
+    if (bond_laws_[l]->has_history()) history += (history.empty() ? "" : ", ") + lib(scene_.bonds[l]);
+  if (!history.empty()) stages_.push_back({"V bond history", history, [this] { commit_bond_history(); }});
   if (!fracture_.empty()) {
     std::string d;
     for (auto& b : scene_.fracture) d += (d.empty() ? "" : ", ") + lib(b);
@@ -339,6 +347,13 @@ void Simulation::compute_forces() {
   // The out-of-balance load of the free components, before damping adds its share.
   if (track_residual_) residual_ = free_force_max();
   if (damping_) damping_->add_forces(world_);
+}
+
+std::size_t Simulation::commit_bond_history() {
+  std::size_t n = 0;
+  for (std::size_t l = 0; l < bond_laws_.size(); ++l)
+    if (bond_laws_[l]->has_history()) n += bond_laws_[l]->commit(world_, static_cast<std::uint32_t>(l));
+  return n;
 }
 
 std::size_t Simulation::check_fracture() {

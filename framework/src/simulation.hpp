@@ -68,6 +68,9 @@ class Simulation {
   void step();  // one pass through the pipeline
   void compute_forces();
   std::size_t check_fracture();  // stage V alone; returns the number of new breaks
+  // The bond laws' history update of an accepted step (stage "V bond history"
+  // alone); returns the bonds it ended (a fibre pulled out).
+  std::size_t commit_bond_history();
   // Stage VI.2: refreshes the contact candidates if the skin or a break asks for it.
   void update_neighbors(bool force = false);
   const BroadPhase* broad_phase() const { return broad_phase_.get(); }

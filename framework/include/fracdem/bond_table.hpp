@@ -22,8 +22,13 @@ struct BondTable {
   // Per-bond width h from the generator (GeneratedBond::width); empty when the
   // model gives none and the law's own section applies.
   std::vector<double> width;
+  // Per-bond inclination Θ (radians) of the element to the model plane, from the
+  // generator (GeneratedBond::inclination): a fibre thrown in 3D (PHYSICS.md §1.5).
+  // Empty when the model gives none (in-plane elements).
+  std::vector<double> inclination;
   // 0 while intact; once broken the BreakCause code (1 strain, 2 rotation, 3 both,
-  // 4 other, 5 peeling, 6 wall tension, 7 wall bending). A broken bond carries no force.
+  // 4 other, 5 peeling, 6 wall tension, 7 wall bending, 8 pull-out, 9 fibre
+  // rupture). A broken bond carries no force.
   std::vector<std::uint8_t> broken;
 
   // Results of the last force evaluation, written by the law.

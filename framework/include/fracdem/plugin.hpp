@@ -37,6 +37,15 @@ class BondLaw : public Plugin {
   virtual void compute(const ParticleState& p, BondTable& table) = 0;
   // Elastic energy stored in the intact bonds (called on observation steps only).
   virtual double energy(const ParticleState& p, const BondTable& table) const = 0;
+  // History (irreversible slip, plasticity): a law with has_history() true gets
+  // commit() once after every accepted step, the forces of that step just
+  // evaluated, before the fracture laws. It updates its history there and never
+  // in compute(), which must stay a pure function of the state and the
+  // committed history: compute() also runs for rejected steps and probes.
+  // commit() may end bonds (World::break_bond with `table`, this law's index
+  // in World::bonds) and returns how many it ended.
+  virtual bool has_history() const { return false; }
+  virtual std::size_t commit(World& world, std::uint32_t table) { (void)world; (void)table; return 0; }
 };
 
 // Contact (seed Eqs. 4–6): a law between touching particles that no intact bond
@@ -119,6 +128,11 @@ struct GeneratedBond {
   // it (a wood cell wall from the local density, a beam from the common side of
   // two cells); 0: the bond law's own. Either every bond of a family has one or none.
   double width = 0;
+  // Inclination Θ (radians, [0, π/2)) of the element to the model plane, when
+  // the model throws it in 3D (a fibre, PHYSICS.md §1.5); the bond law acts
+  // along the element's own axis. Either every bond of a family has one or none
+  // (a family whose inclinations are all 0 gets none).
+  double inclination = 0;
 };
 struct GeneratedModel {
   ParticleState particles;  // x, y, radius, mass filled in

@@ -16,9 +16,12 @@ namespace fracdem {
 // Why a bond broke; the code is BondTable::broken and the VTK field break_cause.
 // 1–3: the strain/rotation rule (seed Eq. 10); 5–7: the wood mechanisms (seed
 // Fig. 13, PHYSICS.md §4.2): peeling at a node, cell-wall fracture in tension
-// and in bending.
+// and in bending; 8–9: the end of a fibre (PHYSICS.md §1.5): pulled out of the
+// matrix (slip reached the embedded length, or the sudden pull-out cut-off) or
+// ruptured.
 enum class BreakCause : std::uint8_t {
-  Strain = 1, Rotation = 2, Both = 3, Other = 4, Peeling = 5, WallTension = 6, WallBending = 7
+  Strain = 1, Rotation = 2, Both = 3, Other = 4, Peeling = 5, WallTension = 6, WallBending = 7, PullOut = 8,
+  FiberRupture = 9
 };
 const char* to_string(BreakCause c);
 
