@@ -554,6 +554,8 @@ Observables Simulation::observe() const {
   for (std::size_t k = 0; k < walls_.size(); ++k) {
     o.names.push_back("wall" + std::to_string(k) + "_fx");
     o.names.push_back("wall" + std::to_string(k) + "_fy");
+    o.names.push_back("wall" + std::to_string(k) + "_ux");
+    o.names.push_back("wall" + std::to_string(k) + "_uy");
   }
   std::vector<double> common = {world_.time,
               static_cast<double>(world_.step),
@@ -571,6 +573,9 @@ Observables Simulation::observe() const {
   for (auto& wl : walls_) {
     common.push_back(wl->force().x);
     common.push_back(wl->force().y);
+    const Vec2 u = wl->displacement(load_clock());
+    common.push_back(u.x);
+    common.push_back(u.y);
   }
   o.values = std::move(common);
   // Analyses see the kernel's columns and append their own.

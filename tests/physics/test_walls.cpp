@@ -3,6 +3,7 @@
 // returns the speed; a segment is touched at its ends along the end normal.
 // Polygons: the overlap-area force E A / (2 r_eq) of a half-plane and of a thick
 // segment, the moment of an off-centre push, and the refusal of a thin segment.
+// Moving walls report their displacement for load–deflection curves.
 
 #include <cmath>
 
@@ -47,6 +48,25 @@ TEST(Walls, DiskRestsOnAHalfPlaneWithTheHertzOverlapAndTheWallCarriesItsWeight) 
   EXPECT_NEAR(f.x, 0.0, 1e-12);
   const auto obs = b.sim->observe();
   EXPECT_DOUBLE_EQ(obs.get("wall0_fy"), f.y);
+}
+
+// The load–deflection columns: a wall moving at v reports v t as its displacement
+// (exact: the wall's position is p0 + v t), a resting one 0.
+TEST(Walls, ObservablesReportEachWallsDisplacement) {
+  auto b = build(disk("walls: [{type: half_plane, point: [0, -0.5], normal: [0, 1], E: " + num(kE) +
+                      ", nu: " + num(kNu) + "},\n"
+                      "        {type: segment, a: [-5, 2], b: [5, 2], E: " + num(kE) + ", nu: " + num(kNu) +
+                      ", velocity: [0.25, -0.5]}]\n"
+                      "integrator: {type: velocity_verlet, dt: 1e-3}\n"));
+  b.sim->prepare();
+  for (int s = 0; s < 40; ++s) b.sim->step();
+  const auto obs = b.sim->observe();
+  const double t = b.world().time;
+  ASSERT_GT(t, 0.0);
+  EXPECT_EQ(obs.get("wall0_ux"), 0.0);
+  EXPECT_EQ(obs.get("wall0_uy"), 0.0);
+  EXPECT_DOUBLE_EQ(obs.get("wall1_ux"), 0.25 * t);
+  EXPECT_DOUBLE_EQ(obs.get("wall1_uy"), -0.5 * t);
 }
 
 TEST(Walls, UndampedBounceReturnsTheImpactSpeed) {

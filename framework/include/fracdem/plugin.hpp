@@ -73,6 +73,9 @@ class Wall : public Plugin {
   virtual Vec2 force() const = 0;
   // True if the wall has a prescribed velocity (a quasi-static run cannot hold it yet).
   virtual bool moving() const { return false; }
+  // How far the wall has moved from its scene position at time t (the
+  // deflection of a loading pin in a load–deflection curve).
+  virtual Vec2 displacement(double t) const { (void)t; return Vec2{0, 0}; }
   // Elastic energy stored in the wall's contacts (observation steps only).
   virtual double energy(const World& world, double t) const = 0;
 };

@@ -66,6 +66,7 @@ class RigidWall : public Wall {
   }
   Vec2 force() const override { return total_; }
   bool moving() const override { return v_.x != 0.0 || v_.y != 0.0; }
+  Vec2 displacement(double t) const override { return Vec2{v_.x * t, v_.y * t}; }
 
   void add_forces(World& w, double t) override {
     auto& P = w.particles;
