@@ -4,6 +4,7 @@ fracdem_add_plugin(square_lattice generator SOURCES square_lattice/square_lattic
 fracdem_add_plugin(honeycomb_lattice generator SOURCES honeycomb_lattice/honeycomb_lattice.cpp)
 fracdem_add_plugin(random_disks generator SOURCES random_disks/random_disks.cpp)
 fracdem_add_plugin(random_polygons generator SOURCES random_polygons/random_polygons.cpp)
+fracdem_add_plugin(random_lattice generator SOURCES random_lattice/random_lattice_plugin.cpp random_lattice/random_lattice.cpp LIBRARIES CGAL::CGAL)
 fracdem_add_plugin(transverse_ply generator SOURCES transverse_ply/transverse_ply.cpp)
 fracdem_add_plugin(transverse_ply analysis SOURCES transverse_ply/ply_analysis.cpp)
 fracdem_add_plugin(wood generator SOURCES wood/wood.cpp)
