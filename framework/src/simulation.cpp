@@ -217,8 +217,12 @@ void Simulation::build_world() {
                                  model.families[gb.family] + "' but not to others (bond " + std::to_string(k) +
                                  "): every bond of a bond block needs one, or none");
     if (gb.width > 0) tab.width.push_back(gb.width);
-    if (gb.inclination != 0 && tab.inclination.empty()) tab.inclination.assign(tab.size(), 0.0);
-    if (!tab.inclination.empty()) tab.inclination.push_back(gb.inclination);
+    // Inclinations: a column from the first inclined bond on, zeros before it (the
+    // first bond itself may be the inclined one: the column is then still empty).
+    if (gb.inclination != 0 || !tab.inclination.empty()) {
+      tab.inclination.resize(tab.size(), 0.0);
+      tab.inclination.push_back(gb.inclination);
+    }
     tab.add(gb.i, gb.j, k, std::sqrt(dx * dx + dy * dy));
   }
   std::size_t total = 0;
