@@ -13,3 +13,4 @@ fracdem_add_plugin(vtk output SOURCES output/vtk/vtk_output.cpp
 fracdem_add_plugin(timoshenko_beam bond SOURCES bond/timoshenko_beam/timoshenko_beam.cpp)
 fracdem_add_plugin(hertz_disk contact SOURCES contact/hertz_disk/hertz_disk.cpp)
 fracdem_add_plugin(polygon_overlap contact SOURCES contact/polygon_overlap/polygon_overlap.cpp)
+fracdem_add_plugin(fiber_pullout bond SOURCES bond/fiber_pullout/fiber_pullout.cpp)

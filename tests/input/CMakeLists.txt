@@ -11,6 +11,7 @@
 #      libfracdem_integrator_translation_only.so  an integrator without rotations
 #   b/ libfracdem_bond_twin.so      valid (version 1.0.0-b): a duplicate of a/'s
 #   c/ libfracdem_generator_width_chain.so  a chain whose bonds carry widths (test_bond_widths)
+#      libfracdem_generator_fiber_pairs.so  separate fibres inclined to the plane (test_fiber_pullout)
 set(FIXTURE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
 set(input_fixtures "")
 # fracdem_input_fixture(TARGET FOLDER FAMILY NAME SOURCE [LINK_KERNEL] [DEFINES ...])
@@ -38,6 +39,7 @@ fracdem_input_fixture(input_fixture_a_badabi a bond badabi fixtures/bad_abi.cpp)
 fracdem_input_fixture(input_fixture_a_misnamed a bond misnamed fixtures/misnamed.cpp)
 fracdem_input_fixture(input_fixture_a_translation a integrator translation_only fixtures/translation_only.cpp)
 fracdem_input_fixture(input_fixture_c_width_chain c generator width_chain fixtures/width_chain.cpp LINK_KERNEL)
+fracdem_input_fixture(input_fixture_c_fiber_pairs c generator fiber_pairs fixtures/fiber_pairs.cpp LINK_KERNEL)
 
 fracdem_add_test(test_bad_scenes test_bad_scenes.cpp)
 

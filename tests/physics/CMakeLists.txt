@@ -17,3 +17,5 @@ fracdem_add_test(test_adaptive_gear SOURCES test_adaptive_gear.cpp)
 fracdem_add_test(test_step_rejection SOURCES test_step_rejection.cpp)
 fracdem_add_test(test_wood_fracture SOURCES test_wood_fracture.cpp)
 add_dependencies(test_wood_fracture input_fixture_c_width_chain)  # width_chain, for the per-bond widths
+fracdem_add_test(test_fiber_pullout SOURCES test_fiber_pullout.cpp)
+add_dependencies(test_fiber_pullout input_fixture_c_fiber_pairs)  # fiber_pairs, for inclined fibres
