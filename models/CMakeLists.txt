@@ -10,6 +10,11 @@ fracdem_add_plugin(transverse_ply analysis SOURCES transverse_ply/ply_analysis.c
 fracdem_add_plugin(wood generator SOURCES wood/wood.cpp)
 fracdem_add_plugin(wood analysis SOURCES wood/wood_analysis.cpp)
 fracdem_add_plugin(pin loading SOURCES pin/pin.cpp)
+# HPFRCC (seed "Fracture in HPFRCC"): the random lattice with fibres thrown on it.
+fracdem_add_plugin(hpfrcc generator SOURCES hpfrcc/hpfrcc.cpp hpfrcc/fiber_placement.cpp
+  random_lattice/random_lattice.cpp LIBRARIES CGAL::CGAL)
+target_include_directories(fracdem_generator_hpfrcc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+fracdem_add_plugin(hpfrcc analysis SOURCES hpfrcc/hpfrcc_analysis.cpp)
 
 # The ring profile behind the plots of docs/models/wood.md (scripts/study-wood).
 add_executable(wood_ring_profile wood/ring_profile.cpp)

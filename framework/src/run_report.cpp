@@ -51,14 +51,20 @@ void ProgressLine::finish() {
   if (printed_ && tty_) std::fprintf(stderr, "\n");
 }
 
-void print_profile(const std::vector<Stage>& stages, const std::vector<const Stage*>& extra, std::int64_t steps,
-                   double wall) {
+void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& force_parts,
+                   const std::vector<const Stage*>& extra, std::int64_t steps, double wall) {
   std::fprintf(stderr, "profile (%lld steps, %.3f s wall):\n", static_cast<long long>(steps), wall);
   auto line = [&](const Stage& s) {
     std::fprintf(stderr, "  %-28s %9.3f s  %5.1f %%  %s\n", s.name.c_str(), s.seconds,
                  100.0 * s.seconds / std::max(wall, 1e-12), s.detail.c_str());
   };
-  for (auto& s : stages) line(s);
+  for (auto& s : stages) {
+    line(s);
+    if (s.name != "III forces" || force_parts.size() < 2) continue;
+    for (auto& part : force_parts)
+      std::fprintf(stderr, "    %-26s %9.3f s  %5.1f %%  %s\n", part.name.c_str(), part.seconds,
+                   100.0 * part.seconds / std::max(wall, 1e-12), part.detail.c_str());
+  }
   for (auto* s : extra) line(*s);
 }
 

@@ -308,6 +308,12 @@ void Simulation::build_pipeline() {
     if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading[k].type + " (loading)";
   if (scene_.damping) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping);
   stages_.push_back({"III forces", forces.empty() ? "none" : forces, [this] { compute_forces(); }});
+  // --profile splits stage III by contributor: which law dominates a scene.
+  force_parts_.clear();
+  for (std::size_t l = 0; l < scene_.bonds.size(); ++l)
+    force_parts_.push_back({"bonds " + bond_names_[l], "family " + world_.bonds[l].family + ", with its gather", {}});
+  if (contact_) force_parts_.push_back({"contacts " + scene_.contacts[0].type, "with its gather", {}});
+  force_parts_.push_back({"walls, gravity, loadings, damping", "", {}});
   corrector_stage_ = stages_.size();
   stages_.push_back({"IV corrector", lib(scene_.integrator), [this] { integrator_->correct(world_); }});
   std::string history;
@@ -323,6 +329,15 @@ void Simulation::build_pipeline() {
 }
 
 void Simulation::compute_forces() {
+  // Per-contributor timing, only while --profile times a step (two clock reads per law).
+  const bool timed = time_force_parts_ && force_parts_.size() == bond_laws_.size() + (contact_ ? 2 : 1);
+  auto tick = timed ? Clock::now() : Clock::time_point{};
+  auto lap = [&](std::size_t part) {
+    if (!timed) return;
+    const auto now = Clock::now();
+    force_parts_[part].seconds += std::chrono::duration<double>(now - tick).count();
+    tick = now;
+  };
   auto& P = world_.particles;
   std::fill(P.fx.begin(), P.fx.end(), 0.0);
   std::fill(P.fy.begin(), P.fy.end(), 0.0);
@@ -330,11 +345,13 @@ void Simulation::compute_forces() {
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
     bond_laws_[l]->compute(P, world_.bonds[l]);
     gather_bond_forces(world_.bonds[l], P);
+    lap(l);
   }
   world_.contacts.dt = stepping_ ? world_.dt : 0.0;  // history grows with simulated time only (walls too)
   if (contact_) {
     contact_->compute(P, world_.contacts);
     gather_slot_forces(world_.contacts, P);
+    lap(bond_laws_.size());
   }
   for (auto& wl : walls_) wl->add_forces(world_, load_clock());
   if (gravity_) {
@@ -351,6 +368,7 @@ void Simulation::compute_forces() {
   // The out-of-balance load of the free components, before damping adds its share.
   if (track_residual_) residual_ = free_force_max();
   if (damping_) damping_->add_forces(world_);
+  lap(force_parts_.size() - 1);
 }
 
 std::size_t Simulation::commit_bond_history() {
@@ -475,6 +493,7 @@ void Simulation::step(bool timed) {
   const bool may_reject = integrator_->rejects_steps();
   if (may_reject) save_step_start();
   stepping_ = true;
+  time_force_parts_ = timed;
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     const auto ts = timed ? Clock::now() : Clock::time_point{};
     stages_[s].run();
@@ -491,6 +510,7 @@ void Simulation::step(bool timed) {
     }
   }
   stepping_ = false;
+  time_force_parts_ = false;
   world_.dt = integrator_->next_dt(world_);
 }
 
@@ -912,7 +932,7 @@ RunResult Simulation::run(const RunOptions& opts) {
                      : result.status == RunStatus::Interrupted ? "interrupted" : "failed";
     write_file_atomic(opts.out_dir + "/run.json", run_json(&result, result.wall_seconds, st));
   }
-  if (opts.profile) print_profile(stages_, {&updates_stage_, &observe_stage_}, world_.step, result.wall_seconds);
+  if (opts.profile) print_profile(stages_, force_parts_, {&updates_stage_, &observe_stage_}, world_.step, result.wall_seconds);
   return result;
 }
 

@@ -160,6 +160,8 @@ class Simulation {
   std::vector<std::unique_ptr<Output>> outputs_;
   std::vector<Stage> stages_;
   Stage updates_stage_, observe_stage_;  // run-loop work, timed for --profile
+  std::vector<Stage> force_parts_;        // stage III by contributor (--profile)
+  bool time_force_parts_ = false;
   int lo_load_ = -1, hi_load_ = -1;  // loading groups that measure strain and stress
   int axis_ = 0;
   double gauge_length_ = 0;

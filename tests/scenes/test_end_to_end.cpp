@@ -265,3 +265,20 @@ TEST(EndToEnd, DryRunShowsOnlyTheStagesTheSceneNeeds) {
   EXPECT_EQ(nofrac.find("V fracture criterion:"), std::string::npos) << nofrac;
   EXPECT_NE(nofrac.find("fracture criterion (no fracture law)"), std::string::npos) << nofrac;
 }
+
+// --profile splits stage III by contributor (issue 8: which law dominates a
+// scene) and shows the bond-history stage of a law with history. The fibre
+// pull-out scene has both bond laws, a fracture law and the history stage.
+TEST(EndToEnd, ProfileSplitsTheForcesByLaw) {
+  const fs::path dir = fresh_dir("profile");
+  int status;
+  const std::string out = run_command(fracdem_binary() + " run " + source_dir() +
+                                          "/scenes/fiber_pullout.yaml --profile --quiet --set stop.max_time=0.002 --out " +
+                                          dir.string(),
+                                      status);
+  EXPECT_EQ(status, 0) << out;
+  for (const char* line : {"III forces", "    bonds timoshenko_beam", "    bonds fiber_pullout",
+                           "    walls, gravity, loadings, damping", "V bond history", "V fracture criterion"})
+    EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
+  fs::remove_all(dir);
+}
