@@ -5,6 +5,6 @@ target_include_directories(test_segment_scaling PRIVATE ${PROJECT_SOURCE_DIR}/mo
 fracdem_add_test(test_wood SOURCES test_wood.cpp)
 target_include_directories(test_wood PRIVATE ${PROJECT_SOURCE_DIR}/models)
 fracdem_add_test(test_hpfrcc SOURCES test_hpfrcc.cpp ${PROJECT_SOURCE_DIR}/models/hpfrcc/fiber_placement.cpp
-  ${PROJECT_SOURCE_DIR}/models/random_lattice/random_lattice.cpp LIBRARIES CGAL::CGAL)
+  LIBRARIES fracdem_random_lattice)
 target_include_directories(test_hpfrcc PRIVATE ${PROJECT_SOURCE_DIR}/models)
 fracdem_add_test(test_hpfrcc_bending SOURCES test_hpfrcc_bending.cpp)
