@@ -352,6 +352,9 @@ void describe(Schema& s) {
       "centred on its site; 0 gives the regular lattice");
   s.number("density").unit("kg/m^3").positive().required().doc(
       "mass density (unit thickness): mass = density · area, moment of inertia = density · polar moment");
+  s.number("min_piece_area").unit("L_c^2").min(0).max(0.5).fallback(0.1).doc(
+      "pieces a notch cuts to less than this area are left out (slivers beside a slot would set the time "
+      "step); 0 keeps every piece");
   s.list("notches", [](Schema& e) {
      e.string("edge").choices({"bottom", "top", "left", "right"}).required().doc(
          "outline edge the slot is cut into");
@@ -370,6 +373,7 @@ Spec spec_from(const Params& p) {
   s.ny = p.integer("ny");
   s.spacing = p.number("spacing");
   s.disorder = p.number("disorder");
+  s.min_piece_area = p.number("min_piece_area");
   s.density = p.number("density");
   // Particle indices are 32-bit; a notch adds at most two pieces per cell it splits.
   if (static_cast<double>(s.nx) * static_cast<double>(s.ny) > 1.0e9)
@@ -591,8 +595,42 @@ Layout layout(const Spec& spec, std::uint64_t seed) {
   return out;
 }
 
+// Leaves out the notch-cut pieces below spec.min_piece_area (Spec's comment says
+// why) and the bonds that end on them; the others keep their order.
+void drop_slivers(const Spec& spec, Layout& lay) {
+  const double min_area = spec.min_piece_area * spec.spacing * spec.spacing;
+  if (!(min_area > 0)) return;
+  std::vector<std::size_t> index(lay.pieces.size());
+  std::vector<Piece> kept;
+  kept.reserve(lay.pieces.size());
+  for (std::size_t k = 0; k < lay.pieces.size(); ++k) {
+    Piece& p = lay.pieces[k];
+    const bool notched = std::any_of(p.label.begin(), p.label.end(), [](std::int64_t l) { return l <= notch_label(0, 0); });
+    const double a = area(Poly{p.v, p.label});
+    if (notched && a < min_area) {
+      index[k] = std::numeric_limits<std::size_t>::max();
+      ++lay.stats.dropped_pieces;
+      lay.stats.dropped_area += a;
+      continue;
+    }
+    index[k] = kept.size();
+    kept.push_back(std::move(p));
+  }
+  lay.pieces.swap(kept);
+  if (lay.stats.dropped_pieces == 0) return;
+  std::vector<Bond> bonds;
+  bonds.reserve(lay.bonds.size());
+  for (const Bond& b : lay.bonds) {
+    if (index[b.a] == std::numeric_limits<std::size_t>::max() || index[b.b] == std::numeric_limits<std::size_t>::max())
+      continue;
+    bonds.push_back(Bond{index[b.a], index[b.b], b.width});
+  }
+  lay.bonds.swap(bonds);
+}
+
 Stats generate(const Spec& spec, std::uint64_t seed, GeneratedModel& m, const std::string& family) {
   Layout lay = layout(spec, seed);
+  drop_slivers(spec, lay);
   const std::size_t n = lay.pieces.size();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw std::runtime_error("random_lattice: " + std::to_string(n) + " particles exceed 32-bit indices");

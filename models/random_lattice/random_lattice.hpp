@@ -30,6 +30,12 @@ struct Spec {
   double disorder = 0.8;    // a / L_c in [0, 1]
   double density = 1;       // kg/m^3 (unit thickness)
   std::vector<Notch> notches;
+  // Pieces that a notch cut to less than this area (in L_c²) are left out of the
+  // model (generate(), not layout()): slivers beside a slot and the thin ends that
+  // a slot's tip corner splits off have a tiny moment of inertia on a wide beam,
+  // and their rotation would set the time step (ω Δt up to 25 at Δt = 1e-6 s in the
+  // bending scene). 0 keeps every piece.
+  double min_piece_area = 0.1;
   double width() const;     // square: nx L_c; hexagonal: (nx + 1/2) L_c
   double height() const;    // square: ny L_c; hexagonal: ny L_c √3/2
   // Inside the closed outline and outside the open slot of every notch.
@@ -48,6 +54,8 @@ struct Stats {
   std::size_t pairs_without_common_side = 0;  // Voronoi cells share no side > 1e-9 L_c (another cell cuts between)
   std::size_t split_cells = 0;                // cells a notch split into several convex pieces
   std::size_t cut_by_notches = 0;             // pairs whose common side a notch removed entirely
+  std::size_t dropped_pieces = 0;             // notch-cut pieces below Spec::min_piece_area (generate())
+  double dropped_area = 0;                    // their total area
 };
 
 // Edge labels of the cell polygons: a label >= 0 is the site whose bisector made
@@ -83,7 +91,8 @@ struct Layout {
 // The geometry alone (what generate() stores); the same seed gives the same layout.
 Layout layout(const Spec& spec, std::uint64_t seed);
 
-// Fills m.particles (replaced: particle k is layout().pieces[k]; polygons via
+// Fills m.particles (replaced: particle k is the k-th piece of layout() that is kept,
+// see Spec::min_piece_area; polygons via
 // set_polygon, has_rotations = true, has_polygons = true, groups), m.families
 // (appends `family` if absent) and m.bonds (appended, in layout().bonds order;
 // family index of `family`, width = common side), m.section_x = height,

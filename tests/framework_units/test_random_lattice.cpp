@@ -555,6 +555,7 @@ TEST(RandomLattice, SameSeedSameLatticeOtherSeedOther) {
 TEST(RandomLattice, GenerateFillsTheModel) {
   rl::Spec s = make(false, 8, 6, 0.8);
   s.notches = {rl::Notch{4.1, 2.5, 0.4, 0}};
+  s.min_piece_area = 0;  // every piece of the layout becomes a particle (slivers: the next test)
   fracdem::GeneratedModel m;
   m.families = {"other"};
   const rl::Stats st = rl::generate(s, 11, m, "lattice");
@@ -613,7 +614,7 @@ TEST(RandomLattice, SceneBuildsThroughTheHarness) {
   const std::string scene =
       "fracdem: 1\nseed: 3\n"
       "model: {type: random_lattice, lattice: hexagonal, nx: 10, ny: 8, spacing: 1.0, disorder: 0.8, density: 5000,\n"
-      "        notches: [{edge: bottom, at: 5.2, depth: 2.5, width: 0.3}]}\n"
+      "        notches: [{edge: bottom, at: 5.2, depth: 2.5, width: 0.3}], min_piece_area: 0}\n"
       "bonds: [{type: timoshenko_beam, family: lattice, E: 4.0e7}]\n"
       "integrator: {type: velocity_verlet, dt: 1.0e-6}\n"
       "stop: {max_steps: 1}\n";
@@ -652,4 +653,43 @@ TEST(RandomLattice, BadNotchesAreRefusedNamingTheKey) {
   e = err("{edge: bottom, at: 5, depth: 1, width: 1}", ", disorder: 1.5");
   EXPECT_NE(e.find("disorder"), std::string::npos) << e;
   EXPECT_EQ(err("{edge: bottom, at: 5, depth: 1, width: 1}"), "");
+}
+
+// generate() leaves out the pieces a notch cut below min_piece_area (L_c²) and the
+// bonds on them; the rest is the layout in its order. Areas: kept + dropped =
+// material (1e-9 relative, as the tiling); no kept notch-cut piece is below the bound.
+TEST(RandomLattice, GenerateLeavesOutNotchSlivers) {
+  std::size_t dropped = 0;
+  for (std::uint64_t seed : {1, 2, 3, 4, 5, 6}) {
+    rl::Spec s = make(false, 30, 12, 0.8);
+    s.notches = {rl::Notch{15.0, 5.0, 1.0, 0}, rl::Notch{6.0, 3.0, 0.3, 1}};
+    s.min_piece_area = 0.1;
+    fracdem::GeneratedModel m;
+    const rl::Stats st = rl::generate(s, seed, m, "lattice");
+    const rl::Layout lay = rl::layout(s, seed);
+    ASSERT_EQ(m.particles.n + st.dropped_pieces, lay.pieces.size());
+    dropped += st.dropped_pieces;
+    double total = st.dropped_area;
+    for (std::size_t k = 0; k < m.particles.n; ++k) {
+      std::vector<Vec2> v;
+      for (std::size_t q = m.particles.vertex_offset[k]; q < m.particles.vertex_offset[k + 1]; ++q)
+        v.push_back({m.particles.x[k] + m.particles.vertex_x[q], m.particles.y[k] + m.particles.vertex_y[q]});
+      total += area(v);
+    }
+    EXPECT_NEAR(total, material_area(s), 1e-9 * material_area(s)) << "seed " << seed;
+    std::size_t k = 0;
+    for (const auto& p : lay.pieces) {
+      const double a = area(p.v);
+      const bool notched = std::any_of(p.label.begin(), p.label.end(), [](std::int64_t l) { return l <= rl::notch_label(0, 0); });
+      if (notched && a < 0.1) continue;  // left out
+      EXPECT_NEAR(m.particles.mass[k], 2.0 * a, 1e-12) << "seed " << seed << " piece " << k;
+      ++k;
+    }
+    EXPECT_EQ(k, m.particles.n);
+    for (const auto& b : m.bonds) {
+      EXPECT_LT(b.i, m.particles.n);
+      EXPECT_LT(b.j, m.particles.n);
+    }
+  }
+  EXPECT_GT(dropped, 0u) << "these notches must cut some sliver";
 }

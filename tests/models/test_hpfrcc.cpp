@@ -236,3 +236,25 @@ TEST(HpfrccGenerator, RegularSquareLatticeHasTheBeamModulus) {
   const double expected = 4.0e7 * 29.0 / 30.0;
   EXPECT_NEAR(obs.get("stress") / eps, expected, 1e-9 * expected);
 }
+
+// The notch's slivers (pieces a slot cuts to less than min_piece_area = 0.1 L_c²)
+// are left out: with them, the rotation of a sliver on a wide beam sets the time
+// step, and 3 of the first 12 seeds of the bending scene are unstable at the
+// seed's Δt = 1e-6 s (ω Δt = 2.8, 9.8, 25 for seeds 6, 11, 12). Without them every
+// seed stays below ω Δt = 0.6 (measured 0.28–0.58 over seeds 1–30); the bound 1
+// leaves room for the estimate's 40 power iterations.
+TEST(HpfrccGenerator, NotchSliversAreLeftOutSoTheBendingTimeStepHolds) {
+  const std::string scene = fracdem::test::source_file("scenes/hpfrcc_bending.yaml");
+  auto wdt = [&](std::uint64_t seed, const std::string& min_area) {
+    fracdem::SceneOptions o;
+    o.seed = seed;
+    o.set = {"model.min_piece_area=" + min_area};
+    auto b = build(scene, o);
+    b.sim->prepare();
+    return b.sim->highest_mode().omega_max * b.world().dt;
+  };
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) EXPECT_LT(wdt(seed, "0.1"), 1.0) << "seed " << seed;
+  double worst = 0;
+  for (std::uint64_t seed : {6, 11, 12}) worst = std::max(worst, wdt(seed, "0"));
+  EXPECT_GT(worst, 2.0) << "with every piece kept some seed must need a smaller step";
+}
