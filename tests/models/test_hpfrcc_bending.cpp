@@ -6,9 +6,9 @@
 // and the peak load, averaged over the realisations, must both increase with v_f.
 // Averages over two seeds, as the issue asks: one realisation's peak depends on
 // where the disorder lets the notch-tip cells break first. Measured (seeds 1, 2):
-// stiffness 1.77, 2.78, 3.51 MN/m², peak 1.47, 2.53, 3.34 kN/m, so each step up in
+// stiffness 1.77, 2.78, 3.52 MN/m², peak 1.44, 2.53, 3.35 kN/m, so each step up in
 // v_f raises the means by 25 % or more: far above the seed-to-seed spread
-// (≤ 0.5 kN/m in the peak). The runs print their numbers.
+// (≤ 0.45 kN/m in the peak). The runs print their numbers.
 
 #include <gtest/gtest.h>
 
