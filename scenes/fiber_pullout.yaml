@@ -43,4 +43,5 @@ output:
   - {type: csv, every: 100}
   - {type: vtk, every: 5000}
 
-stop: {max_time: 0.05}        # 5 mm: past the full pull-out of the 4 mm embedded half
+stop: {max_time: 0.05}        # 5 mm: past the full pull-out of the 4 mm embedded half (theta = 0; an inclined
+                              # fibre needs an opening of L_e / cos(theta) = 4 mm / cos^2(theta): raise max_time)

@@ -35,16 +35,17 @@ fracture:
 contacts:
   - {type: polygon_overlap, E: 1.0e7, gamma_n: 1.0e5}
 
-# Two supports (2 mm bearing plates, friction holds the beam in place) and the
+# Two supports (4 mm bearing plates, friction holds the beam in place; 2 mm
+# plates crushed the cells under them at v_f = 0.81) and the
 # pin, each 10 um off the beam at the start: a rigid corner resting exactly on a
 # cell edge is a zero-area contact whose linearisation the kernel's time-step
 # check reads as a spurious stiff mode (omega dt = 7.4 at dt = 1e-6, against 0.37
 # without it; the loaded contact runs stably). The deflection wall2_uy therefore
 # includes the 20 um the pin travels before the beam is seated.
 walls:
-  - {type: segment, a: [5.0e-3, -5.01e-3], b: [5.0e-3, -0.01e-3], thickness: 2.0e-3, E: 1.0e7, nu: 0, gamma_n: 1.0e5, mu: 0.5, kt_ratio: 0.5}
-  - {type: segment, a: [75.0e-3, -5.01e-3], b: [75.0e-3, -0.01e-3], thickness: 2.0e-3, E: 1.0e7, nu: 0, gamma_n: 1.0e5, mu: 0.5, kt_ratio: 0.5}
-  - {type: segment, a: [40.0e-3, 25.01e-3], b: [40.0e-3, 20.01e-3], thickness: 2.0e-3, E: 1.0e7, nu: 0, gamma_n: 1.0e5, velocity: [0, -0.02]}
+  - {type: segment, a: [5.0e-3, -5.01e-3], b: [5.0e-3, -0.01e-3], thickness: 4.0e-3, E: 1.0e7, nu: 0, gamma_n: 1.0e5, mu: 0.5, kt_ratio: 0.5}
+  - {type: segment, a: [75.0e-3, -5.01e-3], b: [75.0e-3, -0.01e-3], thickness: 4.0e-3, E: 1.0e7, nu: 0, gamma_n: 1.0e5, mu: 0.5, kt_ratio: 0.5}
+  - {type: segment, a: [40.0e-3, 25.01e-3], b: [40.0e-3, 20.01e-3], thickness: 4.0e-3, E: 1.0e7, nu: 0, gamma_n: 1.0e5, velocity: [0, -0.02]}
 
 damping: {type: viscous, gamma: 200}
 
@@ -59,4 +60,4 @@ output:
   - {type: csv, every: 200}
   - {type: vtk, every: 5000}
 
-stop: {max_time: 0.175}       # 3.5 mm of pin travel: past the peak (about 1.3 mm) into the fibre-bridged tail
+stop: {max_time: 0.3}         # 6 mm of pin travel: past the peak (1.1 mm at v_f = 0.001, 2.7 mm at 0.81) into the fibre-bridged tail

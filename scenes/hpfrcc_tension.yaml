@@ -42,9 +42,13 @@ fracture:
 contacts:
   - {type: polygon_overlap, E: 1.0e7, gamma_n: 1.0e5}   # E_p, gamma_N; gamma_T = 0: no friction
 
-loading:                      # grips: the cells on the two short edges
-  - {type: velocity, group: {name: left}, v: [-0.01, 0]}
-  - {type: velocity, group: {name: right}, v: [0.01, 0]}
+# Grips: the first and last 4 mm (L_f/2) of the bar move as rigid blocks. Fibres
+# must lie inside the specimen, so within L_f/2 of an end fewer of them cross a
+# section; with one-cell grips the bar broke there at v_f = 0.4 and 0.81
+# (scripts/study-hpfrcc, first run). The grips hold that depleted zone.
+loading:
+  - {type: velocity, group: {x_below: 4.0e-3}, v: [-0.01, 0]}
+  - {type: velocity, group: {x_above: 56.0e-3}, v: [0.01, 0]}
 
 damping: {type: viscous, gamma: 2000}   # relaxes each load step (about 0.2 of the bar's lowest frequency)
 
@@ -52,9 +56,9 @@ integrator:
   type: velocity_verlet
   dt: 1.0e-6                  # the seed's dt
 
-quasi_static:
-  strain_step: 2.5e-4
-  max_strain: 0.04
+quasi_static:                 # to 8 %: a crack opening of 4 mm pulls the crossing fibres out
+  strain_step: 5.0e-4         # 25 load steps to the peak near 1.3 %
+  max_strain: 0.08
   kinetic_energy_ratio: 1.0e-6
   max_relax_steps: 20000
   affine: true
