@@ -35,6 +35,16 @@ include(cmake/FracdemPlugin.cmake)
 add_subdirectory(plugins)
 add_subdirectory(models)
 
+# The CMake package: find_package(fracdem) gives fracdem::kernel and
+# fracdem_add_plugin() for plugins built against an installed fracdem.
+include(CMakePackageConfigHelpers)
+install(EXPORT fracdemTargets NAMESPACE fracdem:: DESTINATION lib/cmake/fracdem)
+configure_package_config_file(cmake/fracdemConfig.cmake.in ${PROJECT_BINARY_DIR}/fracdemConfig.cmake
+  INSTALL_DESTINATION lib/cmake/fracdem)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/fracdemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/fracdemConfig.cmake ${PROJECT_BINARY_DIR}/fracdemConfigVersion.cmake
+  DESTINATION lib/cmake/fracdem)
+
 if(FRACDEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

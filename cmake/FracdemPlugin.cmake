@@ -14,4 +14,5 @@ function(fracdem_add_plugin NAME FAMILY)
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
   set_property(GLOBAL APPEND PROPERTY FRACDEM_PLUGINS ${target})
+  install(TARGETS ${target} LIBRARY DESTINATION lib/fracdem/plugins)
 endfunction()

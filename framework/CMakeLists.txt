@@ -19,9 +19,9 @@ add_library(fracdem_kernel SHARED
   src/builtin/viscous_damping.cpp
   src/builtin/walls.cpp)
 add_library(fracdem::kernel ALIAS fracdem_kernel)
-set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem)
+set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem EXPORT_NAME kernel)
 target_include_directories(fracdem_kernel
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # CGAL (header-only; its exact predicates fall back to GMP) decides the sides in
 # the polygon overlap geometry; it stays private: no public header names it.
@@ -36,3 +36,11 @@ target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 add_executable(fracdem runner/main.cpp)
 target_link_libraries(fracdem PRIVATE fracdem_kernel_private)
 set_target_properties(fracdem PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")
+
+# Installed: the kernel, the public headers (fracdem/*.hpp: the whole plugin API,
+# nothing of src/), the runner, and the CMake package (cmake/fracdemConfig.cmake.in)
+# for plugins built out of tree with find_package(fracdem).
+include(GNUInstallDirs)
+install(TARGETS fracdem_kernel EXPORT fracdemTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/fracdem DESTINATION include)
+install(TARGETS fracdem RUNTIME DESTINATION bin)
