@@ -8,6 +8,7 @@ add_library(fracdem_kernel SHARED
   src/groups.cpp
   src/json.cpp
   src/param_parse.cpp
+  src/parallel.cpp
   src/quasi_static.cpp
   src/plugin_catalog.cpp
   src/run_report.cpp

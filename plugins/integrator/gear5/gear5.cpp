@@ -38,7 +38,7 @@ namespace {
 // exact, so the result is the same for any thread count and split.
 double largest(const double* e, long m) {
   double r = 0;
-  if (m > fracdem::kParallelGrain) {
+  if (m > fracdem::parallel_grain()) {
 #pragma omp parallel for schedule(static) reduction(max : r)
     for (long k = 0; k < m; ++k) r = std::max(r, std::isfinite(e[k]) ? e[k] : HUGE_VAL);
   } else {
