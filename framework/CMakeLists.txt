@@ -10,6 +10,7 @@ add_library(fracdem_kernel SHARED
   src/param_parse.cpp
   src/parallel.cpp
   src/quasi_static.cpp
+  src/reference_pages.cpp
   src/plugin_catalog.cpp
   src/run_report.cpp
   src/scene.cpp

@@ -8,11 +8,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "describe.hpp"
+#include "reference_pages.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
@@ -38,14 +40,14 @@ const char* kUsage =
     "  fracdem run SCENE [--out DIR] [--set key.path=value]... [--threads N] [--seed S]\n"
     "                    [--dry-run] [--profile] [--quiet]\n"
     "  fracdem check SCENE [--set key.path=value]...\n"
-    "  fracdem plugins [--describe NAME] [--markdown]\n"
+    "  fracdem plugins [--describe NAME] [--markdown] [--reference DIR]\n"
     "  fracdem --version\n";
 
 struct Args {
-  std::string command, scene, out, describe;
+  std::string command, scene, out, describe, reference;
   SceneOptions scene_opts;
   int threads = 1;
-  bool dry_run = false, profile = false, quiet = false, markdown = false;
+  bool dry_run = false, profile = false, quiet = false, markdown = false, help = false;
 };
 
 bool parse(int argc, char** argv, Args& a, std::string& err) {
@@ -79,6 +81,8 @@ bool parse(int argc, char** argv, Args& a, std::string& err) {
       else if (s == "--profile") a.profile = true;
       else if (s == "--quiet") a.quiet = true;
       else if (s == "--markdown") a.markdown = true;
+      else if (s == "--reference" || s.rfind("--reference=", 0) == 0) a.reference = value("--reference");
+      else if (s == "--help" || s == "-h") a.help = true;
       else if (!s.empty() && s[0] == '-') { err = "unknown option '" + s + "'"; return false; }
       else if (a.scene.empty()) a.scene = s;
       else { err = "unexpected argument '" + s + "'"; return false; }
@@ -97,6 +101,21 @@ int cmd_plugins(const Args& a) {
   for (auto& e : errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
   if (a.markdown) {
     std::fputs(parameter_reference_markdown(all).c_str(), stdout);
+    return errors.empty() ? kExitOk : kExitBadScene;
+  }
+  if (!a.reference.empty()) {
+    // One page per plugin into a folder (docs/reference/ through scripts/gen-docs).
+    namespace fs = std::filesystem;
+    for (const auto& [path, text] : reference_pages(all)) {
+      const fs::path file = fs::path(a.reference) / path;
+      fs::create_directories(file.parent_path());
+      std::ofstream out(file, std::ios::binary);
+      out << text;
+      if (!out) {
+        std::fprintf(stderr, "fracdem: error: cannot write %s\n", file.string().c_str());
+        return kExitRunFailed;
+      }
+    }
     return errors.empty() ? kExitOk : kExitBadScene;
   }
   if (!a.describe.empty()) {
@@ -204,6 +223,10 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, a, err)) {
     std::fprintf(stderr, "fracdem: error: %s\n%s", err.c_str(), kUsage);
     return kExitUsage;
+  }
+  if (a.help) {  // fracdem run --help and the like
+    std::fputs(kUsage, stdout);
+    return kExitOk;
   }
   try {
     if (a.command == "run") return cmd_run(a, false);

@@ -18,7 +18,7 @@ static std::string shortest(double v) {
   return b;
 }
 
-static std::string default_text(const ParamSpec& s) {
+std::string default_text(const ParamSpec& s) {
   if (s.required) return "required";
   if (s.default_value && std::holds_alternative<double>(*s.default_value)) return shortest(std::get<double>(*s.default_value));
   if (s.default_value) return value_text(*s.default_value);
@@ -47,7 +47,7 @@ std::string describe_plugin(const PluginInfo& p) {
 }
 
 // The kernel's own scene blocks and their schemas, in the order the docs list them.
-static const std::vector<std::pair<const char*, void (*)(Schema&)>>& kernel_blocks() {
+const std::vector<std::pair<const char*, void (*)(Schema&)>>& kernel_blocks() {
   static const std::vector<std::pair<const char*, void (*)(Schema&)>> b = {
       {"stop", describe_stop},           {"measure", describe_measure}, {"quasi_static", describe_quasi_static},
       {"neighbors", describe_neighbors}, {"gravity", describe_gravity}};
@@ -67,14 +67,14 @@ std::string describe_kernel_block(const std::string& name) {
   return name + " (kernel block)\nparameters:\n" + schema_text(s);
 }
 
-static std::string md_escape(std::string s) {
+std::string md_escape(std::string s) {
   std::string o;
   for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
   return o;
 }
 
 // `prefix` names the keys of a list's entries by their list ("materials[].E").
-static std::string md_table(const Schema& schema, const std::string& prefix = "") {
+std::string md_table(const Schema& schema, const std::string& prefix) {
   std::string o = "| key | type | unit | default | description |\n|---|---|---|---|---|\n";
   std::string lists;
   for (auto& s : schema.params()) {

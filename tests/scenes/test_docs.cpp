@@ -3,7 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <unistd.h>
 
 #include "harness.hpp"
 
@@ -45,4 +47,35 @@ TEST(Docs, DescribeListsEveryParameterWithUnitAndDefault) {
   EXPECT_NE(out.find("(give exactly one of: k, E)"), std::string::npos) << out;
   const std::string unknown = run_command(fracdem_binary() + " plugins --describe nosuch", status);
   EXPECT_EQ(status, 1) << unknown;
+}
+
+// docs/reference/ holds exactly the pages `fracdem plugins --reference` writes:
+// no page missing, none stale, none left over from a removed plugin.
+TEST(Docs, PluginReferencePagesMatchThePluginSchemas) {
+  const fs::path tmp = fs::temp_directory_path() / ("fracdem_reference_pages_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  int status;
+  const std::string out = run_command(fracdem_binary() + " plugins --reference " + tmp.string(), status);
+  ASSERT_EQ(status, 0) << out;
+  auto files = [](const fs::path& root) {
+    std::map<std::string, std::string> m;
+    for (auto& e : fs::recursive_directory_iterator(root)) {
+      if (!e.is_regular_file()) continue;
+      std::ifstream in(e.path(), std::ios::binary);
+      std::ostringstream s;
+      s << in.rdbuf();
+      m[fs::relative(e.path(), root).string()] = s.str();
+    }
+    return m;
+  };
+  const auto generated = files(tmp), committed = files(fs::path(source_dir()) / "docs" / "reference");
+  fs::remove_all(tmp);
+  EXPECT_GT(generated.size(), 30u);  // every plugin and kernel block has a page
+  for (const auto& [path, text] : generated) {
+    const auto c = committed.find(path);
+    if (c == committed.end()) ADD_FAILURE() << "docs/reference/" << path << " is missing: run scripts/gen-docs";
+    else EXPECT_TRUE(c->second == text) << "docs/reference/" << path << " is out of date: run scripts/gen-docs";
+  }
+  for (const auto& [path, text] : committed)
+    if (!generated.count(path)) ADD_FAILURE() << "docs/reference/" << path << " belongs to no plugin: run scripts/gen-docs";
 }
