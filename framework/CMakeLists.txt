@@ -2,6 +2,8 @@
 add_library(fracdem_kernel SHARED
   src/atomic_file.cpp
   src/broad_phase.cpp
+  src/checkpoint.cpp
+  src/checkpoint_file.cpp
   src/convex_overlap.cpp
   src/describe.cpp
   src/diagnostics.cpp

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint_file.hpp"
 #include "describe.hpp"
 #include "reference_pages.hpp"
 #include "scene.hpp"
@@ -24,11 +26,16 @@ using namespace fracdem;
 namespace {
 
 // Exit statuses, documented in docs/user-guide.md.
-constexpr int kExitOk = 0, kExitUsage = 1, kExitBadScene = 2, kExitRunFailed = 3, kExitInterrupted = 130;
+// An interrupted run exits with 128 + the signal: 130 (SIGINT), 143 (SIGTERM).
+constexpr int kExitOk = 0, kExitUsage = 1, kExitBadScene = 2, kExitRunFailed = 3;
 
 std::atomic<bool> g_interrupt{false};
+std::atomic<int> g_signal{0};
 
+// The first SIGINT/SIGTERM asks the run to stop after the current step (it then
+// writes a checkpoint and its final output); a second one ends the process at once.
 extern "C" void on_signal(int sig) {
+  g_signal.store(sig);
   if (g_interrupt.exchange(true)) {
     std::signal(sig, SIG_DFL);  // a second signal ends the process at once
     std::raise(sig);
@@ -38,16 +45,17 @@ extern "C" void on_signal(int sig) {
 const char* kUsage =
     "usage:\n"
     "  fracdem run SCENE [--out DIR] [--set key.path=value]... [--threads N] [--seed S]\n"
-    "                    [--dry-run] [--profile] [--quiet]\n"
+    "                    [--dry-run] [--profile] [--quiet] [--restart CHECKPOINT [--allow-changes]]\n"
+    "  fracdem run --restart CHECKPOINT [options]   (the scene stored in the checkpoint)\n"
     "  fracdem check SCENE [--set key.path=value]...\n"
     "  fracdem plugins [--describe NAME] [--markdown] [--reference DIR]\n"
     "  fracdem --version\n";
 
 struct Args {
-  std::string command, scene, out, describe, reference;
+  std::string command, scene, out, describe, reference, restart;
   SceneOptions scene_opts;
   int threads = 1;
-  bool dry_run = false, profile = false, quiet = false, markdown = false, help = false;
+  bool dry_run = false, profile = false, quiet = false, markdown = false, help = false, allow_changes = false;
 };
 
 bool parse(int argc, char** argv, Args& a, std::string& err) {
@@ -83,6 +91,8 @@ bool parse(int argc, char** argv, Args& a, std::string& err) {
       else if (s == "--markdown") a.markdown = true;
       else if (s == "--reference" || s.rfind("--reference=", 0) == 0) a.reference = value("--reference");
       else if (s == "--help" || s == "-h") a.help = true;
+      else if (s == "--restart" || s.rfind("--restart=", 0) == 0) a.restart = value("--restart");
+      else if (s == "--allow-changes") a.allow_changes = true;
       else if (!s.empty() && s[0] == '-') { err = "unknown option '" + s + "'"; return false; }
       else if (a.scene.empty()) a.scene = s;
       else { err = "unexpected argument '" + s + "'"; return false; }
@@ -146,18 +156,74 @@ int cmd_plugins(const Args& a) {
   return errors.empty() ? kExitOk : kExitBadScene;
 }
 
+// The checkpoint to restart from: FILE, or the newest readable step_*.fdc of a
+// folder (an unreadable newer one, say cut short by a crash, is reported and skipped).
+struct Restart {
+  std::string path, scene_text, scene_file, out_dir;
+  std::vector<CheckpointSection> sections;
+};
+
+bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  if (fs::is_directory(where, ec)) {
+    for (fs::directory_iterator it(where, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".fdc") candidates.push_back(it->path());
+    std::sort(candidates.rbegin(), candidates.rend());
+    if (candidates.empty()) {
+      err = "--restart " + where + ": the folder holds no checkpoint (*.fdc)";
+      return false;
+    }
+  } else {
+    candidates.push_back(where);
+  }
+  std::string skipped;
+  for (const auto& c : candidates) {
+    try {
+      r.sections = read_checkpoint_file(c.string());
+      CheckpointReader in(r.sections, c.string());
+      r.path = c.string();
+      r.scene_text = in.text("meta/scene");
+      r.scene_file = in.text("meta/scene_file");
+      const fs::path folder = fs::absolute(c).parent_path();
+      if (folder.filename() == "checkpoints") r.out_dir = folder.parent_path().string();
+      if (!skipped.empty()) std::fprintf(stderr, "%s", skipped.c_str());
+      return true;
+    } catch (const std::exception& e) {
+      if (candidates.size() == 1) {
+        err = e.what();
+        return false;
+      }
+      skipped += std::string("fracdem: warning: skipping ") + e.what() + "\n";
+    }
+  }
+  err = "--restart " + where + ": no readable checkpoint:\n" + skipped;
+  return false;
+}
+
 int cmd_run(const Args& a, bool check_only) {
-  if (a.scene.empty()) {
+  if (a.scene.empty() && a.restart.empty()) {
     std::fprintf(stderr, "fracdem: error: missing SCENE\n%s", kUsage);
     return kExitUsage;
   }
+  // A restart reads its checkpoint first: it may have to supply the scene.
+  Restart restart;
+  if (!a.restart.empty()) {
+    std::string err;
+    if (!find_checkpoint(a.restart, restart, err)) {
+      std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", err.c_str());
+      return kExitBadScene;
+    }
+  }
   PluginCatalog catalog;
   Diagnostics diag;
-  Scene scene = load_scene(a.scene, a.scene_opts, catalog, diag);
+  const std::string scene_name = a.scene.empty() ? restart.scene_file : a.scene;
+  Scene scene = a.scene.empty() ? load_scene_text(restart.scene_text, scene_name, a.scene_opts, catalog, diag)
+                                : load_scene(a.scene, a.scene_opts, catalog, diag);
   if (!diag.empty()) {
     std::fputs(diag.format().c_str(), stderr);
     std::fprintf(stderr, "fracdem: %zu error%s in %s; nothing was run\n", diag.size(), diag.size() == 1 ? "" : "s",
-                 a.scene.c_str());
+                 scene_name.c_str());
     return kExitBadScene;
   }
   omp_set_num_threads(a.threads);
@@ -168,8 +234,19 @@ int cmd_run(const Args& a, bool check_only) {
     std::fprintf(stderr, "%s\nfracdem: nothing was run\n", e.what());
     return kExitBadScene;
   }
+  if (!restart.path.empty()) {
+    try {
+      sim->restore(restart.sections, restart.path, a.allow_changes);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", e.what());
+      return kExitBadScene;
+    }
+    if (!a.quiet)
+      std::fprintf(stderr, "fracdem: restarting from %s (step %lld, t = %.6g)\n", restart.path.c_str(),
+                   static_cast<long long>(sim->world().step), sim->world().time);
+  }
   if (check_only) {
-    std::printf("%s: ok (%zu particles)\n", a.scene.c_str(), sim->world().particles.n);
+    std::printf("%s: ok (%zu particles)\n", scene_name.c_str(), sim->world().particles.n);
     return kExitOk;
   }
   // The first neighbour build, the initial forces and the time-step check,
@@ -177,7 +254,7 @@ int cmd_run(const Args& a, bool check_only) {
   try {
     sim->prepare();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", a.scene.c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", scene_name.c_str(), e.what());
     return kExitRunFailed;
   }
   for (const auto& w : sim->warnings()) std::fprintf(stderr, "%s\n", w.c_str());
@@ -186,7 +263,9 @@ int cmd_run(const Args& a, bool check_only) {
     return kExitOk;
   }
   RunOptions ro;
-  ro.out_dir = a.out.empty() ? (fs::path("runs") / fs::path(a.scene).stem()).string() : a.out;
+  ro.out_dir = !a.out.empty()            ? a.out
+               : !restart.out_dir.empty() ? restart.out_dir
+                                          : (fs::path("runs") / fs::path(scene_name).stem()).string();
   ro.threads = a.threads;
   ro.quiet = a.quiet;
   ro.profile = a.profile;
@@ -196,7 +275,7 @@ int cmd_run(const Args& a, bool check_only) {
   RunResult r = sim->run(ro);
   const auto& w = sim->world();
   if (r.status == RunStatus::Failed) {
-    std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", a.scene.c_str(),
+    std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", scene_name.c_str(),
                  r.stop_reason.c_str(), static_cast<long long>(w.step), ro.out_dir.c_str());
     return kExitRunFailed;
   }
@@ -204,7 +283,13 @@ int cmd_run(const Args& a, bool check_only) {
     std::fprintf(stderr, "fracdem: %s after %lld steps (t = %.6g), %zu broken bonds, %.2f s wall, %.0f steps/s; output in %s\n",
                  r.stop_reason.c_str(), static_cast<long long>(w.step), w.time, w.broken_count(), r.wall_seconds,
                  r.wall_seconds > 0 ? w.step / r.wall_seconds : 0.0, ro.out_dir.c_str());
-  return r.status == RunStatus::Interrupted ? kExitInterrupted : kExitOk;
+  if (r.status == RunStatus::Interrupted) {
+    if (!a.quiet)
+      std::fprintf(stderr, "fracdem: restart with: fracdem run %s --restart %s/checkpoints\n", scene_name.c_str(),
+                   ro.out_dir.c_str());
+    return 128 + (g_signal.load() ? g_signal.load() : SIGINT);  // 130 SIGINT, 143 SIGTERM
+  }
+  return kExitOk;
 }
 
 }  // namespace

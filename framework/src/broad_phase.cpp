@@ -112,3 +112,23 @@ void BroadPhase::build(const World& w, ContactTable& table, bool rotations) {
 }
 
 }  // namespace fracdem
+
+namespace fracdem {
+
+void BroadPhase::save(CheckpointWriter& out) const {
+  out.put("builds", static_cast<std::uint64_t>(builds_));
+  out.put("breaks_at_build", static_cast<std::uint64_t>(breaks_at_build_));
+  out.put("x_at_build", x_at_build_);
+  out.put("y_at_build", y_at_build_);
+}
+
+// The exclusions and the cell grid are rebuilt with the next list.
+void BroadPhase::restore(const CheckpointReader& in, const World& w) {
+  builds_ = in.scalar<std::uint64_t>("builds");
+  breaks_at_build_ = in.scalar<std::uint64_t>("breaks_at_build");
+  const long long n = builds_ ? static_cast<long long>(w.particles.n) : -1;
+  in.get("x_at_build", x_at_build_, n);
+  in.get("y_at_build", y_at_build_, n);
+}
+
+}  // namespace fracdem

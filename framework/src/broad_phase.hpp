@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fracdem/checkpoint.hpp"
 #include "fracdem/world.hpp"
 
 namespace fracdem {
@@ -25,6 +26,10 @@ class BroadPhase {
 
   double skin() const { return skin_; }
   std::size_t builds() const { return builds_; }
+  // Checkpoint: when the list was last built decides when it is built next,
+  // and so the order of the force sums after a restart.
+  void save(CheckpointWriter& out) const;
+  void restore(const CheckpointReader& in, const World& w);
 
  private:
   void build_exclusions(const World& w);

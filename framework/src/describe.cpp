@@ -50,7 +50,7 @@ std::string describe_plugin(const PluginInfo& p) {
 const std::vector<std::pair<const char*, void (*)(Schema&)>>& kernel_blocks() {
   static const std::vector<std::pair<const char*, void (*)(Schema&)>> b = {
       {"stop", describe_stop},           {"measure", describe_measure}, {"quasi_static", describe_quasi_static},
-      {"neighbors", describe_neighbors}, {"gravity", describe_gravity}};
+      {"neighbors", describe_neighbors}, {"gravity", describe_gravity}, {"checkpoint", describe_checkpoint}};
   return b;
 }
 

@@ -137,14 +137,21 @@ bool Simulation::relax(const RunOptions& opts, RunResult& result, ProgressLine& 
                      every = q.integer("check_every");
   const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
   const double max_time = scene_.stop.has("max_time") ? scene_.stop.number("max_time") : -1;
-  std::size_t breaks = world_.broken_count();
-  std::int64_t since_break = 0;
-  relax_steps_ = 0;
-  relaxed_ = false;
+  // A relaxation resumed from a checkpoint goes on with its counters.
+  if (!in_relax_) {
+    relax_breaks_ = world_.broken_count();
+    relax_since_break_ = 0;
+    relax_steps_ = 0;
+    relaxed_ = false;
+    in_relax_ = true;
+  }
+  std::size_t& breaks = relax_breaks_;
+  std::int64_t& since_break = relax_since_break_;
   for (;;) {
     if (max_steps >= 0 && world_.step >= max_steps) { result.stop_reason = "max_steps reached"; return false; }
     if (max_time > 0 && world_.time >= max_time - 0.5 * world_.dt) { result.stop_reason = "max_time reached"; return false; }
     if (opts.interrupt && opts.interrupt->load()) {
+      write_checkpoint();  // mid-relaxation: the restart resumes it
       result.status = RunStatus::Interrupted;
       result.stop_reason = "interrupted by a signal";
       return false;
@@ -162,7 +169,10 @@ bool Simulation::relax(const RunOptions& opts, RunResult& result, ProgressLine& 
     }
     done = done || relax_steps_ >= max_relax;  // then recorded as not relaxed
     updates_stage_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
-    if (done) return true;
+    if (done) {
+      in_relax_ = false;
+      return true;
+    }
     progress.update(world_, [this] { return current_strain(); });
   }
 }
@@ -206,18 +216,21 @@ void Simulation::run_quasi_static(const RunOptions& opts, RunResult& result, Pro
   const bool affine = q.boolean("affine");
   const bool stop_in_two = scene_.stop.boolean("broken_in_two");
   for (;;) {
-    const double from = step_strain * static_cast<double>(load_step_);
-    const double to = step_strain * static_cast<double>(load_step_ + 1);
-    if (to > max_strain * (1 + 1e-12)) { result.stop_reason = "max_strain reached"; return; }
-    const double t_from = load_time_;
-    ++load_step_;
-    load_time_ = load_time_per_step_ * static_cast<double>(load_step_);
-    if (affine && strain_loading_ >= 0) {
-      // The imposed strains themselves: negative for a compressive stretch.
-      const Loading& l = *loadings_[strain_loading_];
-      affine_increment(l.imposed_strain(t_from), l.imposed_strain(load_time_));
-    } else if (affine) {
-      affine_increment(from, to);  // interpolates the groups' own increments; from/to unused
+    // A run restarted in the middle of a load step resumes its relaxation.
+    if (!in_relax_) {
+      const double from = step_strain * static_cast<double>(load_step_);
+      const double to = step_strain * static_cast<double>(load_step_ + 1);
+      if (to > max_strain * (1 + 1e-12)) { result.stop_reason = "max_strain reached"; return; }
+      const double t_from = load_time_;
+      ++load_step_;
+      load_time_ = load_time_per_step_ * static_cast<double>(load_step_);
+      if (affine && strain_loading_ >= 0) {
+        // The imposed strains themselves: negative for a compressive stretch.
+        const Loading& l = *loadings_[strain_loading_];
+        affine_increment(l.imposed_strain(t_from), l.imposed_strain(load_time_));
+      } else if (affine) {
+        affine_increment(from, to);  // interpolates the groups' own increments; from/to unused
+      }
     }
     if (!relax(opts, result, progress)) return;
     if (!relaxed_) {
@@ -234,6 +247,7 @@ void Simulation::run_quasi_static(const RunOptions& opts, RunResult& result, Pro
     if (stop_in_two && broken_in_two()) { result.stop_reason = "broken in two"; return; }
     const std::string why = until_reached(o);
     if (!why.empty()) { result.stop_reason = why; return; }
+    if (checkpoint_every_ > 0 && load_step_ % checkpoint_every_ == 0) write_checkpoint();
   }
 }
 

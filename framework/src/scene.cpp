@@ -39,6 +39,13 @@ void describe_gravity(Schema& s) {
   s.vec2("g").unit("m/s^2").required().doc("gravitational acceleration [gx, gy]: body force m g on every free particle");
 }
 
+void describe_checkpoint(Schema& s) {
+  s.integer("every").min(1).required().doc(
+      "steps between checkpoints (load steps in a quasi-static run), written to OUT/checkpoints/; "
+      "restart with fracdem run SCENE --restart OUT/checkpoints");
+  s.integer("keep").min(1).fallback(std::int64_t{2}).doc("newest checkpoints kept; older ones are removed");
+}
+
 void describe_measure(Schema& s) {
   s.string("axis").fallback(std::string("x")).choices({"x", "y"}).doc(
       "load axis: strain is the relative displacement of the two outermost loading groups along it, "
@@ -73,7 +80,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "model", "bonds", "fracture",
                                            "contacts", "walls", "integrator", "loading", "damping", "gravity", "output",
-                                           "analyses", "quasi_static", "neighbors", "stop", "measure"};
+                                           "analyses", "quasi_static", "neighbors", "stop", "measure", "checkpoint"};
 
 // "a bond", "an integrator": for messages.
 std::string article(const std::string& word) {
@@ -423,19 +430,24 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     else scene.quasi_static = L.params(v, qs, "quasi_static", "the quasi_static block", {});
     scene.quasi_static_where = L.loc(v, "quasi_static");
   }
-  for (const char* key : {"neighbors", "gravity"}) {
-    YAML::Node v = get(key);
+  struct Optional {
+    const char* key;
+    void (*describe)(Schema&);
+    const char* example;
+    std::optional<Params>* into;
+  };
+  for (const Optional& o : {Optional{"neighbors", describe_neighbors, "{skin: 0.05}", &scene.neighbors},
+                            Optional{"gravity", describe_gravity, "{g: [0, -9.81]}", &scene.gravity},
+                            Optional{"checkpoint", describe_checkpoint, "{every: 10000, keep: 2}", &scene.checkpoint}}) {
+    YAML::Node v = get(o.key);
     if (!v.IsDefined()) continue;
     Schema schema;
-    (std::string(key) == "neighbors" ? describe_neighbors : describe_gravity)(schema);
+    o.describe(schema);
     if (!v.IsMap()) {
-      L.error(v, key, std::string("expected a map such as ") +
-                          (std::string(key) == "neighbors" ? "{skin: 0.05}" : "{g: [0, -9.81]}") + ", found " +
-                          describe_node(v));
+      L.error(v, o.key, std::string("expected a map such as ") + o.example + ", found " + describe_node(v));
       continue;
     }
-    auto p = L.params(v, schema, key, std::string("the ") + key + " block", {});
-    (std::string(key) == "neighbors" ? scene.neighbors : scene.gravity) = p;
+    *o.into = L.params(v, schema, o.key, std::string("the ") + o.key + " block", {});
   }
   if (YAML::Node v = get("measure"); v.IsDefined()) {
     if (!v.IsMap()) L.error(v, "measure", "expected a map such as {axis: x}, found " + describe_node(v));
@@ -475,6 +487,11 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     Schema g;
     describe_gravity(g);
     r["gravity"] = params_yaml(*scene.gravity, g);
+  }
+  if (scene.checkpoint) {
+    Schema c;
+    describe_checkpoint(c);
+    r["checkpoint"] = params_yaml(*scene.checkpoint, c);
   }
   if (scene.neighbors) {
     Schema nb;

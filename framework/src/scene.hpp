@@ -37,6 +37,7 @@ struct Scene {
   Params stop, measure;
   std::optional<Params> neighbors;  // broad-phase settings (scenes with a contact law)
   std::optional<Params> gravity;    // body force m g
+  std::optional<Params> checkpoint;  // every, keep (checkpoint.cpp)
   std::optional<Params> quasi_static;  // load-step driver (quasi_static.cpp)
   Location quasi_static_where;         // of that block, for build errors
   YAML::Node resolved;  // the scene with every default filled in
@@ -64,6 +65,7 @@ void describe_stop(Schema& s);
 void describe_measure(Schema& s);
 void describe_neighbors(Schema& s);
 void describe_gravity(Schema& s);
+void describe_checkpoint(Schema& s);
 void describe_quasi_static(Schema& s);
 
 std::string emit_yaml(const YAML::Node& n);

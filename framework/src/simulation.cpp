@@ -794,7 +794,14 @@ RunResult Simulation::run(const RunOptions& opts) {
   const bool write = !opts.out_dir.empty();
   if (write) {
     fs::create_directories(opts.out_dir);
-    remove_previous_output(opts.out_dir);
+    // A restarted run continues the files of the run it restarts (the outputs
+    // cut them back to the checkpoint in their restore()).
+    if (!restarted_) remove_previous_output(opts.out_dir);
+    checkpoint_dir_ = opts.out_dir + "/checkpoints";
+    if (scene_.checkpoint) {
+      checkpoint_every_ = scene_.checkpoint->integer("every");
+      checkpoint_keep_ = scene_.checkpoint->integer("keep");
+    }
     write_file_atomic(opts.out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
     write_file_atomic(opts.out_dir + "/run.json", run_json(nullptr, 0, "running"));
   }
@@ -810,11 +817,10 @@ RunResult Simulation::run(const RunOptions& opts) {
   // Each output remembers the step it last wrote, so the forced write at the end
   // completes every output (a VTK frame not due on the last load step) without
   // writing a row twice; the analyses record once per written step.
-  std::vector<std::int64_t> written(outputs_.size(), -1);
-  std::int64_t recorded = -1;
+  if (!restarted_) written_.assign(outputs_.size(), -1), recorded_ = -1;
   auto counter = [&] { return quasi_static_ ? load_step_ : world_.step; };
   auto due = [&](std::size_t k, bool force) {
-    return written[k] != world_.step && (force || counter() % outputs_[k]->every() == 0);
+    return written_[k] != world_.step && (force || counter() % outputs_[k]->every() == 0);
   };
   auto any_due = [&](bool force) {
     bool any = false;
@@ -823,10 +829,10 @@ RunResult Simulation::run(const RunOptions& opts) {
   };
   auto emit = [&](bool force) {
     for (std::size_t k = 0; k < outputs_.size(); ++k)
-      if (due(k, force)) outputs_[k]->write(octx), written[k] = world_.step;
-    if (recorded != world_.step) {
+      if (due(k, force)) outputs_[k]->write(octx), written_[k] = world_.step;
+    if (recorded_ != world_.step) {
       for (auto& a : analyses_) a->record(world_, obs);
-      recorded = world_.step;
+      recorded_ = world_.step;
     }
   };
   auto write_outputs = [&](bool force) {
@@ -849,7 +855,6 @@ RunResult Simulation::run(const RunOptions& opts) {
   double steady_from = 0;
   for (auto& l : loadings_) steady_from = std::max(steady_from, l->steady_from());
   const std::int64_t check_every = scene_.stop.integer("check_every");
-  std::int64_t next_check = 0;
   ProgressLine progress(opts.quiet, max_steps, max_time);
   if (quasi_static_) progress.set_quasi_static(scene_.quasi_static->number("max_strain"), &load_step_);
   const std::int64_t finite_every = 16;
@@ -869,16 +874,20 @@ RunResult Simulation::run(const RunOptions& opts) {
     }
     prepare();
     check_finite();
+    // The first state is recorded once: a restarted run has it already.
     if (quasi_static_) {
-      record_load_step(true);
+      if (!restarted_) record_load_step(true);
       run_quasi_static(opts, result, progress, record_load_step);
     }
-    if (!quasi_static_) write_outputs(true);
+    if (!quasi_static_ && !restarted_) write_outputs(true);
     for (; !quasi_static_;) {
       if (max_steps >= 0 && world_.step >= max_steps) { result.stop_reason = "max_steps reached"; break; }
       // Half a step of slack: the clock is a sum of steps and carries their rounding.
       if (max_time > 0 && world_.time >= max_time - 0.5 * world_.dt) { result.stop_reason = "max_time reached"; break; }
       if (opts.interrupt && opts.interrupt->load()) {
+        // Between two steps, the outputs of the last one written: a checkpoint
+        // here restarts exactly; the final outputs below come after it.
+        write_checkpoint();
         result.status = RunStatus::Interrupted;
         result.stop_reason = "interrupted by a signal";
         break;
@@ -887,15 +896,16 @@ RunResult Simulation::run(const RunOptions& opts) {
       auto tu = Clock::now();
       if (world_.step % finite_every == 0) check_finite();
       bool split = false;
-      if (stop_in_two && world_.broken_count() != breaks_seen_ && world_.step >= next_check) {
+      if (stop_in_two && world_.broken_count() != breaks_seen_ && world_.step >= next_check_) {
         breaks_seen_ = world_.broken_count();
-        next_check = world_.step + check_every;
+        next_check_ = world_.step + check_every;
         split = broken_in_two();
       }
       updates_stage_.seconds += seconds_since(tu);
       auto to = Clock::now();
       write_outputs(false);
       observe_stage_.seconds += seconds_since(to);
+      if (checkpoint_every_ > 0 && world_.step % checkpoint_every_ == 0) write_checkpoint();
       if (split) { result.stop_reason = "broken in two"; break; }
       if (track_residual_ && residual_ <= residual_tol && world_.time >= steady_from) {
         char buf[160];

@@ -87,6 +87,17 @@ class Simulation {
 
   RunResult run(const RunOptions& opts);
 
+  // Checkpoint and restart (checkpoint.cpp, docs/reliability.md). checkpoint()
+  // is the whole state between two steps; restore() puts it back into this
+  // freshly built simulation of the same scene, after which run() continues
+  // from that step, bit-identical to the run that wrote it. It refuses
+  // (CheckpointError) a checkpoint of another kernel ABI, and one of other
+  // plugin versions or of another scene (it lists what differs) unless
+  // allow_changes; `stop` and `checkpoint` may always change.
+  std::vector<CheckpointSection> checkpoint() const;
+  void restore(const std::vector<CheckpointSection>& sections, const std::string& file, bool allow_changes);
+  bool restarted() const { return restarted_; }
+
   // Highest natural frequency at the prepared initial state (power iteration,
   // stability.hpp) and the critical step limit / ω_max of the integrator.
   const ModeEstimate& highest_mode() const { return mode_; }
@@ -119,6 +130,10 @@ class Simulation {
   double strain_per_load_time();
   void affine_increment(double from_strain, double to_strain);
   bool relax(const RunOptions& opts, RunResult& result, ProgressLine& progress);
+  // Writes a checkpoint into checkpoint_dir_ and removes the oldest beyond keep.
+  void write_checkpoint();
+  // The plugins in scene order with the prefix of their checkpoint sections.
+  std::vector<std::pair<std::string, Plugin*>> checkpointed_plugins() const;
   std::string until_reached(const Observables& o);
   void run_quasi_static(const RunOptions& opts, RunResult& result, ProgressLine& progress,
                         const std::function<const Observables&(bool)>& record);
@@ -183,6 +198,17 @@ class Simulation {
   std::size_t corrector_stage_ = 0;
   bool force_neighbors_ = false;
   std::int64_t rejected_steps_ = 0;
+  // Run-loop bookkeeping, members so that a checkpoint carries it: the step
+  // each output last wrote, the step the analyses last recorded, the next
+  // broken-in-two check, and the relaxation under way in a quasi-static run.
+  std::vector<std::int64_t> written_;
+  std::int64_t recorded_ = -1, next_check_ = 0;
+  bool in_relax_ = false;
+  std::size_t relax_breaks_ = 0;
+  std::int64_t relax_since_break_ = 0;
+  bool restarted_ = false;
+  std::string checkpoint_dir_;  // empty: no checkpoints (no output folder)
+  std::int64_t checkpoint_every_ = 0, checkpoint_keep_ = 2, last_checkpoint_ = -1;
   mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()
   mutable std::vector<std::uint8_t> uf_mark_;
 };

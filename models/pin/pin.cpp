@@ -247,6 +247,22 @@ class PinLoading final : public fracdem::Loading {
   double I_ = 0;
   double phi_ = 0, omega_ = 0;                  // after the last advance
   double phi_before_ = 0, omega_before_ = 0;    // before it (a redone step restarts here)
+  // The pin's own degree of freedom (the rotation of the rigid group) and the
+  // state of its leapfrog advance.
+ public:
+  void save(fracdem::CheckpointWriter& out) const override {
+    out.put("phi", phi_), out.put("omega", omega_), out.put("phi_before", phi_before_);
+    out.put("omega_before", omega_before_), out.put("moment", moment_), out.put("kick", kick_);
+    out.put("advanced_step", advanced_step_), out.put("advanced_time", advanced_time_);
+  }
+  void restore(const fracdem::CheckpointReader& in) override {
+    phi_ = in.scalar<double>("phi"), omega_ = in.scalar<double>("omega");
+    phi_before_ = in.scalar<double>("phi_before"), omega_before_ = in.scalar<double>("omega_before");
+    moment_ = in.scalar<double>("moment"), kick_ = in.scalar<double>("kick");
+    advanced_step_ = in.scalar<std::int64_t>("advanced_step"), advanced_time_ = in.scalar<double>("advanced_time");
+  }
+
+ private:
   double moment_ = 0;                           // the moment that advance used
   double kick_ = 0.5;                           // its kick in steps: 1/2 for the first
   std::int64_t advanced_step_ = 0;              // world.step of the last advance (none before step 1)

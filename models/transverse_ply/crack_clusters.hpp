@@ -151,6 +151,13 @@ class CrackTracker {
     return added;
   }
   const std::vector<Crack>& cracks() const { return cracks_; }
+  // The cracks found so far, as a checkpoint keeps them (anchors follow).
+  void assign(std::vector<Crack> cracks) {
+    cracks_ = std::move(cracks);
+    anchors_.clear();
+    for (const auto& c : cracks_) anchors_.push_back(c.anchor);
+    std::sort(anchors_.begin(), anchors_.end());
+  }
 
  private:
   std::vector<Crack> cracks_;           // in the order found

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "crack_clusters.hpp"
 #include "fracdem/plugin.hpp"
 #include "transverse_ply_groups.hpp"
@@ -152,10 +154,45 @@ class PlyAnalysis final : public fracdem::Analysis {
 
   void open(const std::string& out_dir) override {
     const std::string path = out_dir + "/cracks.csv";
-    file_ = std::fopen(path.c_str(), "w");
+    // A restart cuts the file back to its length at the checkpoint and appends.
+    if (resume_bytes_ > 0 && ::truncate(path.c_str(), resume_bytes_) != 0)
+      throw std::runtime_error("cannot cut " + path + " back to its checkpoint");
+    file_ = std::fopen(path.c_str(), resume_bytes_ > 0 ? "a" : "w");
     if (!file_) throw std::runtime_error("cannot write " + path);
-    std::fputs("step,load_step,strain,crack,x,x_bottom,x_top,d1_bottom,d2_bottom,d1_top,d2_top\n", file_);
+    if (resume_bytes_ <= 0)
+      std::fputs("step,load_step,strain,crack,x,x_bottom,x_top,d1_bottom,d2_bottom,d1_top,d2_top\n", file_);
     std::fflush(file_);
+  }
+
+  // What evaluate() accumulates: the cracks in the order they spanned (their
+  // numbers in cracks.csv) and the undamaged modulus; and cracks.csv's length.
+  void save(fracdem::CheckpointWriter& out) const override {
+    std::vector<std::uint64_t> anchor;
+    std::vector<double> x, xb, xt;
+    for (const auto& c : tracker_.cracks()) anchor.push_back(c.anchor), x.push_back(c.x), xb.push_back(c.x_bottom),
+                                            xt.push_back(c.x_top);
+    out.put("crack_anchor", anchor);
+    out.put("crack_x", x);
+    out.put("crack_x_bottom", xb);
+    out.put("crack_x_top", xt);
+    out.put("e0", e0_);
+    long long bytes = 0;
+    if (file_) std::fflush(file_), ::fsync(fileno(file_)), bytes = std::ftell(file_);
+    out.put("cracks_csv_bytes", static_cast<std::int64_t>(bytes));
+  }
+  void restore(const fracdem::CheckpointReader& in) override {
+    std::vector<std::uint64_t> anchor;
+    std::vector<double> x, xb, xt;
+    in.get("crack_anchor", anchor);
+    const long long n = static_cast<long long>(anchor.size());
+    in.get("crack_x", x, n);
+    in.get("crack_x_bottom", xb, n);
+    in.get("crack_x_top", xt, n);
+    std::vector<tp::Crack> cracks;
+    for (long long k = 0; k < n; ++k) cracks.push_back({anchor[k], x[k], xb[k], xt[k]});
+    tracker_.assign(std::move(cracks));
+    e0_ = in.scalar<double>("e0");
+    resume_bytes_ = in.scalar<std::int64_t>("cracks_csv_bytes");
   }
 
   void record(const fracdem::World& w, const fracdem::Observables& all) override {
@@ -198,6 +235,7 @@ class PlyAnalysis final : public fracdem::Analysis {
   std::vector<Roots> roots_;
   tp::CrackTracker tracker_;
   double spacing_ = 1, length_ = 1, thickness_ = 1, volume_ = 1, pitch_ = 0.5, e0_ = 0;
+  long long resume_bytes_ = 0;  // from restore()
   std::FILE* file_ = nullptr;
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fracdem/bond_table.hpp"
+#include "fracdem/checkpoint.hpp"
 #include "fracdem/contact_table.hpp"
 #include "fracdem/schema.hpp"
 #include "fracdem/version.hpp"
@@ -25,6 +26,14 @@ class Plugin {
  public:
   virtual ~Plugin() = default;
   virtual Needs needs() const { return {}; }
+  // Checkpoint and restart (fracdem/checkpoint.hpp, docs/reliability.md). A
+  // plugin whose members change during a run saves them here; restore() gets
+  // them back on a freshly built scene, after init() and after the kernel has
+  // put back the particles and tables, before the first step of the restarted
+  // run (an output's open() comes after it, so it knows it resumes). What
+  // init() derives from the scene and the seed alone need not be saved.
+  virtual void save(CheckpointWriter& out) const { (void)out; }
+  virtual void restore(const CheckpointReader& in) { (void)in; }
 };
 
 // Bond (seed Eqs. 1–3): a cohesive element between two particles.

@@ -294,6 +294,12 @@ class FiberPullout final : public fracdem::BondLaw {
     return e;
   }
 
+  // The committed slip history: the largest opening of every fibre.
+  void save(fracdem::CheckpointWriter& out) const override { out.put("w_max", wmax_); }
+  void restore(const fracdem::CheckpointReader& in) override {
+    in.get("w_max", wmax_, static_cast<long long>(wmax_.size()));
+  }
+
  private:
   // F'(w) with the trial slip of max(w_max, w); zero once pulled out.
   static double fibre_force(const Fibre& f, double w, double wmax_committed) {

@@ -296,6 +296,24 @@ class Gear5 final : public fracdem::Integrator {
     return lo;
   }
 
+ public:
+  // The Nordsieck values r2..r5 and the step they are scaled with carry the
+  // motion's history: a restart without them would start a new predictor.
+  void save(fracdem::CheckpointWriter& out) const override {
+    out.put("h", h_);
+    out.put("ncoord", static_cast<std::int64_t>(ncoord_));
+    for (int k = 0; k < 4; ++k) out.put("r" + std::to_string(k + 2), r_[k]);
+    out.put("err", err_);
+  }
+  void restore(const fracdem::CheckpointReader& in) override {
+    h_ = in.scalar<double>("h");
+    if (in.scalar<std::int64_t>("ncoord") != ncoord_)
+      throw fracdem::CheckpointError(in.file() + ": gear5 integrated another number of coordinates per particle");
+    for (int k = 0; k < 4; ++k) in.get("r" + std::to_string(k + 2), r_[k], static_cast<long long>(r_[k].size()));
+    in.get("err", err_, static_cast<long long>(err_.size()));
+  }
+
+ private:
   double dt_, c0_;
   double limit_ = find_limit(c0_);
   bool adaptive_;

@@ -57,6 +57,10 @@ class Leapfrog final : public fracdem::Integrator {
   // The kick of the forces at t + Δt belongs to the next step's predict.
   void correct(fracdem::World& w) override { (void)w; }
 
+  // Whether the first (half) kick is still to come.
+  void save(fracdem::CheckpointWriter& out) const override { out.put("first", first_); }
+  void restore(const fracdem::CheckpointReader& in) override { first_ = in.scalar<bool>("first"); }
+
  private:
   double dt_;
   bool first_ = true;

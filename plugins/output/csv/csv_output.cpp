@@ -1,8 +1,16 @@
 // CSV output: observables.csv (one row per observation, header first) and
-// breaks.csv (one row per broken bond). Rows are flushed as written, so the
-// files are complete up to the last observation after any exit.
+// breaks.csv (one row per broken bond). Every write goes to the file in one
+// write(2) of whole rows, so the files are complete up to the last
+// observation after any exit, a SIGKILL included: never a row cut in half.
+// A checkpoint records how long each file was; a restart cuts the files back
+// to that length and appends, so the rows continue without gap or duplicate.
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -10,11 +18,52 @@
 
 namespace {
 
+// A file appended to in whole rows.
+class RowFile {
+ public:
+  ~RowFile() { close(); }
+  // Truncates to `keep` bytes (0: a new file) and appends from there.
+  void open(const std::string& path, long long keep) {
+    path_ = path;
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (keep > 0 ? 0 : O_TRUNC), 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    if (keep > 0 && ::ftruncate(fd_, keep) != 0)
+      throw std::runtime_error("cannot cut " + path + " back to its checkpoint: " + std::strerror(errno));
+    size_ = keep > 0 ? keep : 0;
+    ::lseek(fd_, size_, SEEK_SET);
+  }
+  void append(const std::string& rows) {
+    std::size_t done = 0;
+    while (done < rows.size()) {
+      const ssize_t w = ::write(fd_, rows.data() + done, rows.size() - done);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+      }
+      done += static_cast<std::size_t>(w);
+    }
+    size_ += static_cast<long long>(rows.size());
+  }
+  // On disk before a checkpoint names this length.
+  void sync() const {
+    if (fd_ >= 0) ::fsync(fd_);
+  }
+  void close() {
+    if (fd_ >= 0) ::close(fd_), fd_ = -1;
+  }
+  bool is_open() const { return fd_ >= 0; }
+  long long size() const { return size_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  long long size_ = 0;
+};
+
 class CsvOutput final : public fracdem::Output {
  public:
   explicit CsvOutput(const fracdem::Params& p)
       : every_(p.integer("every")), breaks_(p.boolean("breaks")) {}
-  ~CsvOutput() override { close_files(); }
 
   static void describe(fracdem::Schema& s) {
     s.integer("every").min(1).fallback(std::int64_t{100}).doc("steps between rows of observables.csv");
@@ -23,63 +72,82 @@ class CsvOutput final : public fracdem::Output {
   std::int64_t every() const override { return every_; }
 
   void open(const fracdem::OutputContext& ctx) override {
-    obs_ = open_file(ctx.out_dir + "/observables.csv");
+    obs_.open(ctx.out_dir + "/observables.csv", resume_obs_);
     if (breaks_) {
-      brk_ = open_file(ctx.out_dir + "/breaks.csv");
-      std::fputs("step,time,element,bond_law,family,bond,x,y,cause\n", brk_);
-      std::fflush(brk_);
+      brk_.open(ctx.out_dir + "/breaks.csv", resume_brk_);
+      if (resume_brk_ <= 0) brk_.append("step,time,element,bond_law,family,bond,x,y,cause\n");
     }
   }
 
   void write(const fracdem::OutputContext& ctx) override {
     const auto& o = ctx.observables;
+    row_.clear();
     if (!header_) {
-      for (std::size_t k = 0; k < o.names.size(); ++k) std::fprintf(obs_, "%s%s", k ? "," : "", o.names[k].c_str());
-      std::fputc('\n', obs_);
+      for (std::size_t k = 0; k < o.names.size(); ++k) (row_ += k ? "," : "") += o.names[k];
+      row_ += '\n';
       header_ = true;
     }
-    for (std::size_t k = 0; k < o.values.size(); ++k) std::fprintf(obs_, "%s%.12g", k ? "," : "", o.values[k]);
-    std::fputc('\n', obs_);
-    std::fflush(obs_);
+    char buf[40];
+    for (std::size_t k = 0; k < o.values.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%s%.12g", k ? "," : "", o.values[k]);
+      row_ += buf;
+    }
+    row_ += '\n';
+    obs_.append(row_);
     write_breaks(ctx);
   }
 
   void close(const fracdem::OutputContext& ctx) noexcept override {
-    if (brk_) write_breaks(ctx);
-    close_files();
+    try {
+      if (brk_.is_open()) write_breaks(ctx);
+    } catch (...) {
+    }
+    obs_.close();
+    brk_.close();
+  }
+
+  void save(fracdem::CheckpointWriter& out) const override {
+    obs_.sync();
+    brk_.sync();
+    out.put("observables_bytes", static_cast<std::int64_t>(obs_.size()));
+    out.put("breaks_bytes", static_cast<std::int64_t>(brk_.size()));
+    out.put("header", header_);
+    out.put("breaks_written", static_cast<std::uint64_t>(written_));
+  }
+  void restore(const fracdem::CheckpointReader& in) override {
+    resume_obs_ = in.scalar<std::int64_t>("observables_bytes");
+    resume_brk_ = in.scalar<std::int64_t>("breaks_bytes");
+    header_ = in.scalar<bool>("header");
+    written_ = in.scalar<std::uint64_t>("breaks_written");
   }
 
  private:
-  static std::FILE* open_file(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + path);
-    return f;
-  }
   void write_breaks(const fracdem::OutputContext& ctx) {
-    if (!brk_) return;
+    if (!brk_.is_open()) return;
     const auto& br = ctx.world.breaks;
+    if (written_ >= br.size()) return;
+    row_.clear();
+    char buf[512];
     for (; written_ < br.size(); ++written_) {
       const auto& e = br[written_];
       const std::string& fam = ctx.world.bonds[e.table].family;
-      std::fprintf(brk_, "%lld,%.12g,%llu,%s,%s,%u,%.12g,%.12g,%s\n", static_cast<long long>(e.step), e.time,
-                   static_cast<unsigned long long>(e.element), ctx.bond_law_names[e.table].c_str(),
-                   fam.empty() ? "-" : fam.c_str(), e.bond, e.x, e.y, fracdem::to_string(e.cause));
+      std::snprintf(buf, sizeof buf, "%lld,%.12g,%llu,%s,%s,%u,%.12g,%.12g,%s\n", static_cast<long long>(e.step), e.time,
+                    static_cast<unsigned long long>(e.element), ctx.bond_law_names[e.table].c_str(),
+                    fam.empty() ? "-" : fam.c_str(), e.bond, e.x, e.y, fracdem::to_string(e.cause));
+      row_ += buf;
     }
-    std::fflush(brk_);
-  }
-  void close_files() {
-    if (obs_) std::fclose(obs_), obs_ = nullptr;
-    if (brk_) std::fclose(brk_), brk_ = nullptr;
+    brk_.append(row_);
   }
 
   std::int64_t every_;
   bool breaks_;
   bool header_ = false;
-  std::FILE* obs_ = nullptr;
-  std::FILE* brk_ = nullptr;
+  RowFile obs_, brk_;
   std::size_t written_ = 0;
+  long long resume_obs_ = 0, resume_brk_ = 0;  // from restore(): lengths to cut back to
+  std::string row_;                             // reused: no allocation per row once grown
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::output, "csv", "1.1.0", CsvOutput, "observables.csv and breaks.csv")
+FRACDEM_PLUGIN(fracdem::family::output, "csv", "1.2.0", CsvOutput, "observables.csv and breaks.csv")

@@ -30,6 +30,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -110,7 +113,40 @@ class VtkOutput final : public fracdem::Output {
 
   void open(const fracdem::OutputContext& ctx) override {
     pvd_ = ctx.out_dir + "/scene.pvd";
+    if (resume_) remove_unlisted_frames(ctx.out_dir);
     write_index();
+  }
+
+  // The frames listed so far; a restart lists exactly these again and removes
+  // any frame written after the checkpoint (by the run that was cut short).
+  void save(fracdem::CheckpointWriter& out) const override {
+    std::vector<double> times;
+    std::string files;
+    for (const auto& f : frames_) {
+      times.push_back(f.time);
+      files += f.particles + "\n" + f.bonds + "\n" + f.polygons + "\n";
+    }
+    out.put("times", times);
+    out.put_text("files", files);
+  }
+  void restore(const fracdem::CheckpointReader& in) override {
+    std::vector<double> times;
+    in.get("times", times);
+    const std::string files = in.text("files");
+    frames_.clear();
+    std::size_t at = 0;
+    auto next = [&] {
+      const std::size_t e = files.find('\n', at);
+      if (e == std::string::npos) throw fracdem::CheckpointError(in.file() + ": vtk: the frame list is cut short");
+      std::string f = files.substr(at, e - at);
+      at = e + 1;
+      return f;
+    };
+    for (double t : times) {
+      Frame f{t, next(), next(), next()};
+      frames_.push_back(std::move(f));
+    }
+    resume_ = true;
   }
 
   void write(const fracdem::OutputContext& ctx) override {
@@ -279,7 +315,19 @@ class VtkOutput final : public fracdem::Output {
     fracdem::write_file_atomic(pvd_, s);
   }
 
+  void remove_unlisted_frames(const std::string& dir) const {
+    std::set<std::string> listed;
+    for (const auto& f : frames_) listed.insert({f.particles, f.bonds, f.polygons});
+    static const std::regex ours(R"((particles|bonds|polygons)_[0-9]+\.vtp)");
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (std::regex_match(name, ours) && !listed.count(name)) std::filesystem::remove(it->path(), ec);
+    }
+  }
+
   std::int64_t every_;
+  bool resume_ = false;
   bool bonds_, polygons_;
   std::string compression_;
   std::string pvd_;
@@ -288,5 +336,5 @@ class VtkOutput final : public fracdem::Output {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::output, "vtk", "1.1.0", VtkOutput,
+FRACDEM_PLUGIN(fracdem::family::output, "vtk", "1.2.0", VtkOutput,
                "VTK XML frames (particles, bonds, polygons) and a scene.pvd time series for ParaView")
