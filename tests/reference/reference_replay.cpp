@@ -16,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "checkpoint_file.hpp"
 #include "fracdem/parallel.hpp"
 #include "harness.hpp"
 
@@ -215,6 +216,24 @@ std::vector<Frame> replay_dynamics(const Case& c, int threads) {
   for (int s = 0; s < c.steps; ++s) b.sim->step();
   frames.push_back(record_state("after", b, true));
   return frames;
+}
+
+std::vector<Frame> replay_dynamics_restarted(const Case& c) {
+  ThreadScope scope(1);
+  const int first = c.steps / 2;
+  std::string bytes;
+  {
+    Built a = fracdem::test::build(c.scene);
+    perturb(a.world(), c.perturb);
+    a.sim->prepare();
+    for (int s = 0; s < first; ++s) a.sim->step();
+    bytes = fracdem::serialize_checkpoint(a.sim->checkpoint());
+  }
+  // A fresh build of the scene, unperturbed: the checkpoint alone must carry the state.
+  Built b = fracdem::test::build(c.scene);
+  b.sim->restore(fracdem::parse_checkpoint(bytes, c.name + " checkpoint"), c.name + " checkpoint", false);
+  for (int s = first; s < c.steps; ++s) b.sim->step();
+  return {record_state("after", b, true)};
 }
 
 std::vector<Frame> replay_generator(const Case& c, int threads) {

@@ -18,6 +18,11 @@ namespace fracdem::reference {
 // splits across the team.
 std::vector<Frame> replay_dynamics(const Case& c, int threads);
 
+// The dynamics replay cut in two: steps/2 steps, a checkpoint (serialized and
+// parsed back), a fresh build of the scene restored from it, the remaining
+// steps; frame "after" only. Must equal the plain replay's bit for bit.
+std::vector<Frame> replay_dynamics_restarted(const Case& c);
+
 // Generators: frame "built", the particles and bond tables as generated.
 std::vector<Frame> replay_generator(const Case& c, int threads);
 

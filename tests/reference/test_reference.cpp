@@ -3,7 +3,10 @@
 //   - plain (one thread), and compared with its reference within its tolerance;
 //   - on two threads with the parallel grain at 1, so even a few dozen
 //     particles split across the team, and compared bit for bit with the plain
-//     replay (results must not depend on the thread count).
+//     replay (results must not depend on the thread count);
+//   - cut in two by a checkpoint (dynamics families): half the steps, a
+//     checkpoint, a fresh build restored from it, the other half; bit for bit
+//     the plain replay's final frame.
 // FRACDEM_REFERENCE_GENERATE=1 (scripts/reference-generate) writes the
 // references instead. A last test checks that every plugin the build ships has
 // a case. How to add a case: docs/writing-plugins.md, "Reference tests".
@@ -42,7 +45,7 @@ Replay replay_of(const std::string& family) {
 
 class ReferenceCase : public ::testing::TestWithParam<std::filesystem::path> {};
 
-TEST_P(ReferenceCase, ReplaysPlainAndOnTwoThreads) {
+TEST_P(ReferenceCase, ReplaysPlainOnTwoThreadsAndRestarted) {
   const Case c = load_case(GetParam());
   // The case must exercise the plugin it is about.
   ASSERT_NE(c.scene.find("type: " + c.plugin), std::string::npos)
@@ -51,6 +54,12 @@ TEST_P(ReferenceCase, ReplaysPlainAndOnTwoThreads) {
   const auto plain = replay(c, 1);
   check_or_generate(c, plain);
   expect_identical(plain, replay(c, 2), c.name + ": one thread against two");
+  // After a checkpoint: the dynamics families, whose state evolves.
+  if (replay == replay_dynamics && c.steps >= 2) {
+    const auto restarted = replay_dynamics_restarted(c);
+    expect_identical({plain.back()}, restarted, c.name + ": plain against restarted from a checkpoint at step " +
+                                                   std::to_string(c.steps / 2));
+  }
 }
 
 std::string test_name(const ::testing::TestParamInfo<std::filesystem::path>& info) {
