@@ -201,6 +201,18 @@ class RigidWall : public Wall {
     return push(P, p, E_ * o.area / lc, E_ * w / lc, o.nx, o.ny, o.cx - P.x[p], o.cy - P.y[p], h);
   }
 
+  // The tangential spring of every particle against the wall (static
+  // friction) carries history; the force it last carried is reported.
+  void save(CheckpointWriter& out) const override {
+    out.put("slip", slip_);
+    out.put("force_x", total_.x);
+    out.put("force_y", total_.y);
+  }
+  void restore(const CheckpointReader& in) override {
+    in.get("slip", slip_, static_cast<long long>(slip_.size()));
+    total_ = Vec2{in.scalar<double>("force_x"), in.scalar<double>("force_y")};
+  }
+
  private:
   double E_, nu_, gn_, mu_, gt_, kt_, estar_;
   std::vector<double> fx_, fy_, req_, slip_;

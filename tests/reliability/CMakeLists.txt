@@ -1,0 +1,2 @@
+# Checkpoint, restart and interrupted runs (docs/reliability.md).
+fracdem_add_test(test_restart SOURCES test_restart.cpp)

@@ -1,0 +1,77 @@
+#pragma once
+// Helpers of the reliability tests: run the fracdem binary on a scene of the
+// repository shrunk by --set, list its checkpoints, and compare two output
+// folders file by file (every byte of every CSV, VTK frame and index).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "harness.hpp"
+
+namespace fracdem::test {
+
+namespace fs = std::filesystem;
+
+inline std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string shell_quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+// `fracdem run` with the given arguments (each one quoted); returns the exit status.
+inline int fracdem_run(const std::vector<std::string>& args, std::string* output = nullptr) {
+  std::string cmd = "OMP_NUM_THREADS=1 " + fracdem_binary() + " run";
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  int status = 0;
+  const std::string out = run_command(cmd, status);
+  if (output) *output = out;
+  return status;
+}
+
+// The checkpoints of a run folder, oldest first.
+inline std::vector<fs::path> checkpoints_of(const fs::path& run) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(run / "checkpoints", ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".fdc") out.push_back(it->path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Every output file of a run folder (not run.json, which holds wall times, nor
+// the checkpoints), by name.
+inline std::vector<std::string> output_files(const fs::path& run) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(run))
+    if (e.is_regular_file() && e.path().filename() != "run.json") out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Byte-for-byte equality of the outputs of two runs; `what` names the comparison.
+inline void expect_same_outputs(const fs::path& a, const fs::path& b, const std::string& what) {
+  const auto fa = output_files(a), fb = output_files(b);
+  EXPECT_EQ(fa, fb) << what << ": the runs wrote different files";
+  int reported = 0;
+  for (const auto& f : fa) {
+    if (!fs::exists(b / f)) continue;
+    if (read_bytes(a / f) != read_bytes(b / f) && reported++ < 5)
+      ADD_FAILURE() << what << ": " << f << " differs between " << a << " and " << b;
+  }
+  EXPECT_GT(fa.size(), 1u) << what;
+}
+
+}  // namespace fracdem::test
