@@ -1,6 +1,6 @@
-# half_plane (built-in wall): six disks dropped onto a damped floor with static
-# friction (its tangential springs are history a checkpoint must carry)
-# that rises, twenty steps. Tolerance 1e-10 relative, as in bond/central_spring.yaml.
+# half_plane (built-in wall): six disks dropped onto a rising, damped floor with
+# static friction (its tangential springs are history a checkpoint must carry),
+# twenty steps. Tolerance 1e-10 relative, as in bond/central_spring.yaml.
 plugin: half_plane
 steps: 20
 tolerance: 1.0e-10
