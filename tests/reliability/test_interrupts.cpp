@@ -1,0 +1,196 @@
+// Interrupted runs (docs/reliability.md). SIGINT and SIGTERM finish the step,
+// write a checkpoint and the final output, and exit with 128 + the signal; a
+// restart from that checkpoint ends with the files of the run that was never
+// interrupted. A second signal ends the run at once. SIGKILL at random moments
+// (a bounded, seeded set of trials) always leaves a readable newest checkpoint
+// and readable outputs: whole CSV rows, a .pvd listing only complete frames.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "checkpoint_file.hpp"
+#include "run_files.hpp"
+
+extern char** environ;
+
+using namespace fracdem::test;
+
+namespace {
+
+// A beam lattice pulled until beams break: about 2 s on one core.
+const char* kScene =
+    "fracdem: 1\nseed: 5\n"
+    "model: {type: square_lattice, nx: 30, ny: 10, spacing: 1.0, density: 1.0}\n"
+    "bonds: [{type: timoshenko_beam, E: 100.0, width: 0.3}]\n"
+    "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: 0.05, shape: 4}}, theta_max: 0.2}]\n"
+    "loading:\n"
+    "  - {type: velocity, group: {x_below: 0.5}, v: [0, 0], dofs: xyt}\n"
+    "  - {type: velocity, group: {x_above: 28.5}, v: [0.02, 0], dofs: xyt}\n"
+    "damping: {type: viscous, gamma: 0.2}\n"
+    "integrator: {type: velocity_verlet, dt: 0.01}\n"
+    "output: [{type: csv, every: 50}, {type: vtk, every: 2000}]\n"
+    "checkpoint: {every: 1000, keep: 2}\n"
+    "stop: {max_steps: 40000}\n";
+
+struct Child {
+  pid_t pid = -1;
+};
+
+Child spawn(const fs::path& scene, const fs::path& out, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> args = {fracdem_binary(), "run", scene.string(), "--out", out.string(), "--quiet"};
+  args.insert(args.end(), more.begin(), more.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  Child c;
+  if (posix_spawn(&c.pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) c.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return c;
+}
+
+int wait_for(const Child& c) {
+  int status = 0;
+  waitpid(c.pid, &status, 0);
+  return status;
+}
+
+// Waits until the run has written its first checkpoint (or gives up after 20 s).
+void wait_for_checkpoint(const fs::path& out) {
+  for (int k = 0; k < 2000 && checkpoints_of(out).empty(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+// Readable outputs: CSV rows whole and of the header's width, every frame the
+// .pvd lists present and readable by VTK.
+void expect_readable_outputs(const fs::path& out, const std::string& what) {
+  for (const char* csv : {"observables.csv", "breaks.csv"}) {
+    if (!fs::exists(out / csv)) continue;
+    const std::string text = read_bytes(out / csv);
+    if (text.empty()) continue;
+    EXPECT_EQ(text.back(), '\n') << what << ": " << csv << " ends in the middle of a row";
+    std::size_t width = 0, line = 0, at = 0;
+    while (at < text.size()) {
+      const std::size_t e = text.find('\n', at);
+      const std::string row = text.substr(at, e - at);
+      const std::size_t fields = 1 + std::count(row.begin(), row.end(), ',');
+      if (line == 0) width = fields;
+      else EXPECT_EQ(fields, width) << what << ": " << csv << " row " << line << " is cut";
+      ++line;
+      at = e == std::string::npos ? text.size() : e + 1;
+    }
+  }
+  if (!fs::exists(out / "scene.pvd")) return;
+  const std::string pvd = read_bytes(out / "scene.pvd");
+  EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << what << ": scene.pvd is cut";
+  for (std::size_t at = pvd.find("file=\""); at != std::string::npos; at = pvd.find("file=\"", at + 1)) {
+    const std::string f = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
+    ASSERT_TRUE(fs::exists(out / f)) << what << ": scene.pvd lists " << f << ", which is missing";
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName((out / f).string().c_str());
+    r->Update();
+    EXPECT_GT(r->GetOutput()->GetNumberOfPoints(), 0) << what << ": " << f << " does not read back";
+  }
+}
+
+class Interrupts : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("fracdem_interrupts_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    std::ofstream(root_ / "scene.yaml") << kScene;
+    if (!fs::exists(root_ / "whole" / "observables.csv")) {
+      std::string out;
+      ASSERT_EQ(fracdem_run({(root_ / "scene.yaml").string(), "--out", (root_ / "whole").string(), "--quiet"}, &out), 0)
+          << out;
+    }
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(root_);
+  }
+  // Interrupted with `sig` once the first checkpoint exists; returns the wait status.
+  int interrupt(const fs::path& out, int sig, int times = 1) {
+    const Child c = spawn(root_ / "scene.yaml", out);
+    EXPECT_GT(c.pid, 0);
+    wait_for_checkpoint(out);
+    for (int k = 0; k < times; ++k) ::kill(c.pid, sig);
+    return wait_for(c);
+  }
+  void expect_restart_completes_the_run(const fs::path& out, const std::string& what) {
+    std::string log;
+    ASSERT_EQ(fracdem_run({(root_ / "scene.yaml").string(), "--out", out.string(), "--quiet", "--restart",
+                           (out / "checkpoints").string()}, &log), 0) << what << "\n" << log;
+    expect_same_outputs(root_ / "whole", out, what);
+  }
+  fs::path root_;
+};
+
+TEST_F(Interrupts, SigintAndSigtermCheckpointAndExitWith128PlusTheSignal) {
+  for (int sig : {SIGINT, SIGTERM}) {
+    const fs::path out = root_ / ("sig" + std::to_string(sig));
+    const int status = interrupt(out, sig);
+    ASSERT_TRUE(WIFEXITED(status)) << "signal " << sig << ": the run did not exit by itself";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    // The checkpoint of the step it stopped at, and the final row of that step.
+    const auto cks = checkpoints_of(out);
+    ASSERT_FALSE(cks.empty());
+    fracdem::CheckpointReader r(fracdem::read_checkpoint_file(cks.back().string()), cks.back().string());
+    const auto step = r.scalar<std::int64_t>("meta/step");
+    EXPECT_LT(step, 40000) << "the run was not interrupted before its end";
+    const std::string csv = read_bytes(out / "observables.csv");
+    const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+    EXPECT_EQ(last.substr(last.find(',') + 1, last.find(',', last.find(',') + 1) - last.find(',') - 1),
+              std::to_string(step)) << last;
+    expect_readable_outputs(out, "after signal " + std::to_string(sig));
+    expect_restart_completes_the_run(out, "restarted after signal " + std::to_string(sig));
+  }
+}
+
+TEST_F(Interrupts, ASecondSignalEndsTheRunAtOnceAndTheFilesStayReadable) {
+  const fs::path out = root_ / "twice";
+  const int status = interrupt(out, SIGINT, 2);
+  EXPECT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 130));
+  expect_readable_outputs(out, "after two signals");
+  ASSERT_FALSE(checkpoints_of(out).empty());
+  EXPECT_NO_THROW(fracdem::read_checkpoint_file(checkpoints_of(out).back().string()));
+  expect_restart_completes_the_run(out, "restarted after two signals");
+}
+
+TEST_F(Interrupts, SigkillAtRandomMomentsLeavesAReadableCheckpointAndOutputs) {
+  std::mt19937 rng(20261213);  // seeded: the same moments every run of the test
+  std::uniform_int_distribution<int> delay_ms(0, 400);  // the run takes about 1.3 s
+  int killed = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const fs::path out = root_ / ("kill" + std::to_string(trial));
+    const Child c = spawn(root_ / "scene.yaml", out);
+    ASSERT_GT(c.pid, 0);
+    wait_for_checkpoint(out);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    ::kill(c.pid, SIGKILL);
+    const int status = wait_for(c);
+    const std::string what = "kill trial " + std::to_string(trial);
+    if (WIFEXITED(status)) continue;  // it finished first: nothing to check
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << what;
+    ++killed;
+    const auto cks = checkpoints_of(out);
+    ASSERT_FALSE(cks.empty()) << what;
+    EXPECT_NO_THROW(fracdem::read_checkpoint_file(cks.back().string())) << what << ": the newest checkpoint";
+    expect_readable_outputs(out, what);
+    expect_restart_completes_the_run(out, what + ", restarted");
+  }
+  EXPECT_GE(killed, 3) << "the runs ended before the kills: the test checked nothing";
+}
+
+}  // namespace
