@@ -12,6 +12,7 @@ add_library(fracdem_kernel SHARED
   src/param_parse.cpp
   src/parallel.cpp
   src/quasi_static.cpp
+  src/resources.cpp
   src/reference_pages.cpp
   src/plugin_catalog.cpp
   src/run_report.cpp

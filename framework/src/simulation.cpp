@@ -15,6 +15,7 @@
 #include "fracdem/atomic_file.hpp"
 #include "fracdem/gather.hpp"
 #include "json.hpp"
+#include "resources.hpp"
 #include "run_report.hpp"
 
 namespace fs = std::filesystem;
@@ -125,6 +126,11 @@ void Simulation::build_world() {
                                          "' has no rotational degrees of freedom, but " + who + " needs them");
   }
 
+  // Before generate() allocates anything: a scene too large for the machine
+  // fails here, with the estimate, not with an out-of-memory kill later.
+  if (const std::string too_large = check_model_size(generator_->estimate(), {rotations, contact_ != nullptr});
+      !too_large.empty())
+    fail(scene_.model, "", too_large);
   GeneratedModel model;
   located(scene_.model, [&] { generator_->generate(world_.seed, model); });
   world_.particles = std::move(model.particles);

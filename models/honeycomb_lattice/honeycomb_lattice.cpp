@@ -131,6 +131,13 @@ class HoneycombLattice final : public fracdem::Generator {
   }
 
  private:
+ public:
+  Size estimate() const override {
+    const double cells = double(nx_ + 1) * double(ny_ + 1);
+    return {2.0 * cells, 3.0 * cells, 0};
+  }
+
+ private:
   std::int64_t nx_, ny_;
   double l_, theta_, h_, density_, t_, radius_;
 };

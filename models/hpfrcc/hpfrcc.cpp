@@ -105,6 +105,15 @@ class Hpfrcc final : public fracdem::Generator {
     }
   }
 
+  // The lattice and N = v_f A / (h_f L_f) fibres (the count placement aims at).
+  Size estimate() const override {
+    const double n = double(lattice_.nx) * double(lattice_.ny), a = n * lattice_.spacing * lattice_.spacing;
+    const double fibres = fibers_.volume_fraction > 0 && fibers_.width > 0 && fibers_.length > 0
+                              ? fibers_.volume_fraction * a / (fibers_.width * fibers_.length)
+                              : double(listed_.size());
+    return {n, (lattice_.hexagonal ? 3.0 : 2.0) * n + fibres, (lattice_.hexagonal ? 6.0 : 4.0) * n * 1.5};
+  }
+
  private:
   struct Listed {
     fracdem::Vec2 from, to;

@@ -133,6 +133,15 @@ class RandomDisks final : public fracdem::Generator {
   }
 
  private:
+ public:
+  Size estimate() const override {
+    const double n = double(nx_) * double(ny_);
+    // The container's disks, wall_spacing × 2 r_max apart along its three sides.
+    const double wall = walls_ ? (double(nx_) * s_ + 2.0 * wall_height_) / (wall_spacing_ * 2.0 * rmax_) : 0.0;
+    return {n + wall, 0, 0};
+  }
+
+ private:
   std::int64_t nx_, ny_;
   double s_, rmin_, rmax_, density_, jitter_;
   bool walls_;

@@ -20,6 +20,11 @@ class RandomLattice final : public fracdem::Generator {
     fracdem::random_lattice::generate(spec_, seed, m, "lattice");
   }
 
+  Size estimate() const override {
+    const double n = double(spec_.nx) * double(spec_.ny);
+    return {n, (spec_.hexagonal ? 3.0 : 2.0) * n, (spec_.hexagonal ? 6.0 : 4.0) * n * 1.5};
+  }
+
  private:
   fracdem::random_lattice::Spec spec_;
 };

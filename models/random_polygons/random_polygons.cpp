@@ -225,6 +225,13 @@ class RandomPolygons final : public fracdem::Generator {
                              std::to_string(j) + "): " + why);
   }
 
+ public:
+  Size estimate() const override {
+    const double n = double(nx_) * double(ny_);
+    return {n, 0, 8.0 * n};  // Voronoi-like cells: six vertices on average
+  }
+
+ private:
   std::int64_t nx_, ny_;
   double s_, density_, jitter_, shrink_;
   std::string where_;

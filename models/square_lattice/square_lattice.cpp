@@ -58,6 +58,13 @@ class SquareLattice final : public fracdem::Generator {
   }
 
  private:
+ public:
+  Size estimate() const override {
+    const double n = double(nx_) * double(ny_);
+    return {n, (diagonals_ ? 4.0 : 2.0) * n, 0};
+  }
+
+ private:
   std::int64_t nx_, ny_;
   double s_, density_, radius_;
   bool diagonals_;

@@ -104,6 +104,13 @@ class TransversePly final : public fracdem::Generator {
   }
 
  private:
+ public:
+  Size estimate() const override {
+    const double n = double(nx_) * double(ny_), rails = 2.0 * double(nx_ + 2);
+    return {n + rails, 3.0 * n + 2.0 * rails, 0};
+  }
+
+ private:
   std::int64_t nx_, ny_;
   double s_, density_, vf_;
 };

@@ -69,6 +69,10 @@ class TriangularLattice final : public fracdem::Generator {
   }
 
  private:
+ public:
+  Size estimate() const override { return {double(nx_) * double(ny_), 3.0 * double(nx_) * double(ny_), 0}; }
+
+ private:
   std::int64_t nx_, ny_;
   double s_, density_, r_ = 0;
 };

@@ -252,6 +252,16 @@ class Wood final : public fracdem::Generator {
     }
   }
 
+  // Cells of l_T by the mean radial size W / N (2 nodes and 3 walls each),
+  // over the specimen rotated by the radial angle (its bounding box).
+  Size estimate() const override {
+    const double c = std::fabs(std::cos(alpha_)), s = std::fabs(std::sin(alpha_));
+    const double bw = width_ * c + height_ * s, bh = width_ * s + height_ * c;
+    const double cell = l_T_ * ring_.width / (0.5 * static_cast<double>(ring_.halves()));
+    const double cells = bw * bh / cell + bw / l_T_ + bh / l_T_;
+    return {2.0 * cells, 3.0 * cells, 0};
+  }
+
  private:
   static void add_wall(fracdem::GeneratedModel& m, std::uint32_t a, std::uint32_t b, std::uint16_t family, double w,
                        std::vector<double>& widest) {

@@ -157,6 +157,13 @@ struct GeneratedModel {
 class Generator : public Plugin {
  public:
   virtual void generate(std::uint64_t seed, GeneratedModel& model) = 0;
+  // How large the model will be, from the parameters alone (within a factor
+  // of about 2), so that the kernel refuses a scene too large for the machine
+  // before generate() allocates anything; zeros: unknown.
+  struct Size {
+    double particles = 0, bonds = 0, vertices = 0;  // vertices: of polygon particles
+  };
+  virtual Size estimate() const { return {}; }
 };
 
 // Adds forces that are not bonds or contacts: damping, gravity.
