@@ -155,8 +155,15 @@ class PlyAnalysis final : public fracdem::Analysis {
   void open(const std::string& out_dir) override {
     const std::string path = out_dir + "/cracks.csv";
     // A restart cuts the file back to its length at the checkpoint and appends.
-    if (resume_bytes_ > 0 && ::truncate(path.c_str(), resume_bytes_) != 0)
-      throw std::runtime_error("cannot cut " + path + " back to its checkpoint");
+    if (resume_bytes_ > 0) {
+      std::FILE* f = std::fopen(path.c_str(), "r");
+      long have = -1;
+      if (f) std::fseek(f, 0, SEEK_END), have = std::ftell(f), std::fclose(f);
+      if (have < resume_bytes_ || ::truncate(path.c_str(), resume_bytes_) != 0)
+        throw std::runtime_error("cannot continue " + path + ": the checkpoint was written when it had " +
+                                 std::to_string(resume_bytes_) + " bytes; restart into the output folder of the run "
+                                 "that wrote the checkpoint (or a copy of it)");
+    }
     file_ = std::fopen(path.c_str(), resume_bytes_ > 0 ? "a" : "w");
     if (!file_) throw std::runtime_error("cannot write " + path);
     if (resume_bytes_ <= 0)

@@ -6,6 +6,7 @@
 // to that length and appends, so the rows continue without gap or duplicate.
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -22,9 +23,19 @@ namespace {
 class RowFile {
  public:
   ~RowFile() { close(); }
-  // Truncates to `keep` bytes (0: a new file) and appends from there.
+  // Truncates to `keep` bytes (0: a new file) and appends from there. A file
+  // shorter than `keep` is not the one the checkpoint was written beside.
   void open(const std::string& path, long long keep) {
     path_ = path;
+    if (keep > 0) {
+      struct stat st {};
+      const long long have = ::stat(path.c_str(), &st) == 0 ? static_cast<long long>(st.st_size) : -1;
+      if (have < keep)
+        throw std::runtime_error(
+            "cannot continue " + path + ": the checkpoint was written when it had " + std::to_string(keep) +
+            " bytes, it has " + (have < 0 ? std::string("none (missing)") : std::to_string(have)) +
+            "; restart into the output folder of the run that wrote the checkpoint (or a copy of it)");
+    }
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (keep > 0 ? 0 : O_TRUNC), 0644);
     if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
     if (keep > 0 && ::ftruncate(fd_, keep) != 0)

@@ -113,7 +113,15 @@ class VtkOutput final : public fracdem::Output {
 
   void open(const fracdem::OutputContext& ctx) override {
     pvd_ = ctx.out_dir + "/scene.pvd";
-    if (resume_) remove_unlisted_frames(ctx.out_dir);
+    if (resume_) {
+      for (const auto& f : frames_)
+        for (const std::string* file : {&f.particles, &f.bonds, &f.polygons})
+          if (!file->empty() && !std::filesystem::exists(ctx.out_dir + "/" + *file))
+            throw std::runtime_error("cannot continue " + pvd_ + ": its frame " + *file +
+                                     " is missing; restart into the output folder of the run that wrote the "
+                                     "checkpoint (or a copy of it)");
+      remove_unlisted_frames(ctx.out_dir);
+    }
     write_index();
   }
 
