@@ -363,6 +363,8 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   r.prefix.clear();
   prepared_ = true;
   restarted_ = true;
+  restart_file_ = file;
+  restart_step_ = world_.step;
 }
 
 void Simulation::write_checkpoint() {

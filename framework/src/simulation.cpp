@@ -778,6 +778,9 @@ std::string Simulation::run_json(const RunResult* r, double wall, const std::str
      << ",\n  \"steps_per_second\": " << json_number(wall > 0 ? world_.step / wall : 0.0)
      << ",\n  \"broken_bonds\": " << world_.broken_count();
   if (track_residual_) os << ",\n  \"residual_force\": " << json_number(residual_);
+  if (restarted_)
+    os << ",\n  \"restarted_from\": " << json_string(restart_file_) << ",\n  \"restart_step\": " << restart_step_;
+  if (last_checkpoint_ >= 0) os << ",\n  \"last_checkpoint_step\": " << last_checkpoint_;
   os << ",\n  \"plugins\": [";
   std::vector<const Block*> blocks = {&scene_.model, &scene_.integrator};
   for (auto* list : {&scene_.bonds, &scene_.fracture, &scene_.contacts, &scene_.walls, &scene_.loading, &scene_.output})

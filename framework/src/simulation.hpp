@@ -207,6 +207,8 @@ class Simulation {
   std::size_t relax_breaks_ = 0;
   std::int64_t relax_since_break_ = 0;
   bool restarted_ = false;
+  std::string restart_file_;  // for run.json
+  std::int64_t restart_step_ = 0;
   std::string checkpoint_dir_;  // empty: no checkpoints (no output folder)
   std::int64_t checkpoint_every_ = 0, checkpoint_keep_ = 2, last_checkpoint_ = -1;
   mutable std::vector<std::uint32_t> uf_parent_;  // scratch of broken_in_two()
