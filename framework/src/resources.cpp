@@ -76,7 +76,9 @@ std::string check_model_size(const Generator::Size& s, const ModelFootprint& f) 
   std::ostringstream os;
   // Particle and bond indices are 32-bit (bond ends, gather lists of 2 × bonds).
   const double index_limit = static_cast<double>(std::numeric_limits<std::uint32_t>::max());
-  if (s.particles >= index_limit || 2 * s.bonds >= index_limit) {
+  // Written so that a non-finite estimate (a length of 1e300 over a size of
+  // 1e-300) is refused too.
+  if (!(s.particles < index_limit) || !(2 * s.bonds < index_limit) || !(s.vertices < index_limit)) {
     os << "the scene asks for about " << s.particles << " particles and " << s.bonds
        << " bonds; fracdem indexes particles and bond ends with 32 bits (at most " << index_limit
        << "): make the model smaller";
