@@ -54,7 +54,7 @@ function(fracdem_add_fuzz_target NAME SOURCE)
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_replay_corpus)
     set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_replay_artifacts)
     file(MAKE_DIRECTORY ${scratch} ${artifacts})
-    add_test(NAME ${test} COMMAND ${target} -runs=0 -artifact_prefix=${artifacts}/ ${scratch} ${dirs})
+    add_test(NAME ${test} COMMAND ${target} -runs=0 -timeout=20 -artifact_prefix=${artifacts}/ ${scratch} ${dirs})
   else()
     set(target replay_${NAME})
     add_executable(${target} ${SOURCE} ${FRACDEM_FUZZ_SOURCE_DIR}/replay_main.cpp)
@@ -64,7 +64,8 @@ function(fracdem_add_fuzz_target NAME SOURCE)
   # The catalog finds the build's plugins next to libfracdem.so: build them all.
   get_property(plugins GLOBAL PROPERTY FRACDEM_PLUGINS)
   add_dependencies(${target} fracdem_kernel ${plugins})
-  set_tests_properties(${test} PROPERTIES TIMEOUT 300 LABELS fuzz ENVIRONMENT OMP_NUM_THREADS=1)
+  # A hang ends the replay after 20 s (FRACDEM_REPLAY_TIMEOUT; libFuzzer: -timeout).
+  set_tests_properties(${test} PROPERTIES TIMEOUT 120 LABELS fuzz ENVIRONMENT OMP_NUM_THREADS=1)
 
   string(REPLACE ";" "\n" lines "${dirs}")
   file(WRITE ${PROJECT_BINARY_DIR}/fuzz/${NAME}.corpus "${lines}\n")

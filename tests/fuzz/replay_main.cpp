@@ -4,10 +4,16 @@
 // '.' skipped), or the file itself, to LLVMFuzzerTestOneInput, in sorted order,
 // naming each file before it runs so a crash or sanitizer report points at it.
 // Exit status 0 when every input ran (the target returning is all it checks),
-// 1 on a usage error or an unreadable path.
+// 1 on a usage error or an unreadable path, 2 when one input runs longer than
+// FRACDEM_REPLAY_TIMEOUT seconds (default 20: a hang, as libFuzzer's -timeout).
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +26,20 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 namespace fs = std::filesystem;
+
+namespace {
+char g_current[4096] = "";  // the input being run, for the timeout message
+
+extern "C" void on_alarm(int) {
+  const char* a = "replay: TIMEOUT: ";
+  const char* b = " runs longer than FRACDEM_REPLAY_TIMEOUT (a hang)\n";
+  ssize_t r = write(2, a, std::strlen(a));
+  r = write(2, g_current, std::strlen(g_current));
+  r = write(2, b, std::strlen(b));
+  (void)r;
+  _exit(2);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -50,6 +70,9 @@ int main(int argc, char** argv) {
       ++bad;
     }
   }
+  unsigned timeout = 20;
+  if (const char* t = std::getenv("FRACDEM_REPLAY_TIMEOUT")) timeout = static_cast<unsigned>(std::strtoul(t, nullptr, 10));
+  std::signal(SIGALRM, on_alarm);
   const auto start = std::chrono::steady_clock::now();
   std::size_t ran = 0;
   for (auto& f : files) {
@@ -62,8 +85,11 @@ int main(int argc, char** argv) {
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::fprintf(stderr, "replay: %s (%zu bytes)\n", f.c_str(), bytes.size());
     std::fflush(stderr);
+    std::strncpy(g_current, f.c_str(), sizeof g_current - 1);
     const auto t0 = std::chrono::steady_clock::now();
+    alarm(timeout);
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    alarm(0);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (s > 1.0) std::fprintf(stderr, "replay:   slow: %.2f s\n", s);
     ++ran;
