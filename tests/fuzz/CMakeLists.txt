@@ -78,3 +78,7 @@ fracdem_add_fuzz_target(scene_loader fuzz_scene_loader.cpp
   ${PROJECT_SOURCE_DIR}/scenes
   ${PROJECT_SOURCE_DIR}/tests/input/bad_scenes
   ${PROJECT_SOURCE_DIR}/tests/input/scenes)
+
+# The checkpoint reader and restore (fuzz_checkpoint_reader.cpp), seeded with
+# real checkpoints of its scene (make_checkpoint_seeds writes them).
+fracdem_add_fuzz_target(checkpoint_reader fuzz_checkpoint_reader.cpp ${CMAKE_CURRENT_SOURCE_DIR}/seeds/checkpoint_reader)
