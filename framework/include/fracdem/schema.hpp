@@ -62,7 +62,15 @@ class Params;
 class Schema;
 
 // The value of a List parameter: one validated Params per entry, in scene order.
+// Its special members are defined after Params (below): defaulted here, clang
+// would instantiate vector<Params>'s destructor while Params is incomplete.
 struct ParamList {
+  ParamList();
+  ParamList(const ParamList&);
+  ParamList(ParamList&&) noexcept;
+  ParamList& operator=(const ParamList&);
+  ParamList& operator=(ParamList&&) noexcept;
+  ~ParamList();
   std::vector<Params> items;
 };
 
@@ -181,5 +189,12 @@ class Params {
   std::string where_;
   std::map<std::string, ParamValue> values_;
 };
+
+inline ParamList::ParamList() = default;
+inline ParamList::ParamList(const ParamList&) = default;
+inline ParamList::ParamList(ParamList&&) noexcept = default;
+inline ParamList& ParamList::operator=(const ParamList&) = default;
+inline ParamList& ParamList::operator=(ParamList&&) noexcept = default;
+inline ParamList::~ParamList() = default;
 
 }  // namespace fracdem
