@@ -84,6 +84,8 @@ class Cursor {
 
 }  // namespace
 
+std::uint64_t checkpoint_checksum(const char* bytes, std::size_t n) { return fnv1a(bytes, n); }
+
 std::string serialize_checkpoint(const std::vector<CheckpointSection>& sections) {
   std::string out(kMagic, sizeof kMagic);
   append(out, kCheckpointFormat);

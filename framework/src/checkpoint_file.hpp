@@ -11,6 +11,7 @@
 //   u64 FNV-1a of everything before   "FRACDEME"
 // Numbers are little-endian, as in memory on the machines fracdem runs on.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ namespace fracdem {
 inline constexpr std::uint32_t kCheckpointFormat = 1;
 
 std::string serialize_checkpoint(const std::vector<CheckpointSection>& sections);
+// The checksum stored before the end marker: FNV-1a (64 bit) of the n bytes.
+std::uint64_t checkpoint_checksum(const char* bytes, std::size_t n);
 // `name` is the file, for messages.
 std::vector<CheckpointSection> parse_checkpoint(const std::string& bytes, const std::string& name);
 

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
@@ -59,7 +60,15 @@ Fixture& fixture() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  // The checksum is repaired when the end marker is in place: a mutation inside
+  // the file then reaches the section parser and restore() instead of stopping
+  // at the checksum (whose refusals tests/reliability/test_checkpoint_file.cpp
+  // covers byte by byte).
+  if (size >= 24 && bytes.compare(size - 8, 8, "FRACDEME") == 0) {
+    const std::uint64_t sum = fracdem::checkpoint_checksum(bytes.data(), size - 16);
+    std::memcpy(bytes.data() + size - 16, &sum, 8);
+  }
   std::vector<fracdem::CheckpointSection> sections;
   try {
     sections = fracdem::parse_checkpoint(bytes, "fuzz.fdc");
