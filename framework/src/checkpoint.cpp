@@ -10,6 +10,7 @@
 // (velocity Verlet kicks with them), so nothing is recomputed.
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -81,6 +82,39 @@ std::vector<std::string> lines(const std::string& s) {
   return out;
 }
 
+// The double columns a checkpoint carries, by section name: one list for
+// checkpoint() and restore() alike (State and Table const or not).
+template <class State>
+auto particle_columns(State& P) {
+  return std::array{std::pair{"x", &P.x},       std::pair{"y", &P.y},         std::pair{"x0", &P.x0},
+                    std::pair{"y0", &P.y0},     std::pair{"vx", &P.vx},       std::pair{"vy", &P.vy},
+                    std::pair{"fx", &P.fx},     std::pair{"fy", &P.fy},       std::pair{"mass", &P.mass},
+                    std::pair{"inv_mass_x", &P.inv_mass_x}, std::pair{"inv_mass_y", &P.inv_mass_y},
+                    std::pair{"radius", &P.radius}};
+}
+template <class State>
+auto rotation_columns(State& P) {
+  return std::array{std::pair{"theta", &P.theta},   std::pair{"theta0", &P.theta0},
+                    std::pair{"omega", &P.omega},   std::pair{"torque", &P.torque},
+                    std::pair{"inertia", &P.inertia}, std::pair{"inv_inertia", &P.inv_inertia}};
+}
+template <class Table>
+auto bond_columns(Table& T) {
+  return std::array{std::pair{"rest_length", &T.rest_length}, std::pair{"width", &T.width},
+                    std::pair{"inclination", &T.inclination}, std::pair{"strain", &T.strain},
+                    std::pair{"axial_force", &T.axial_force}, std::pair{"fxi", &T.fxi},
+                    std::pair{"fyi", &T.fyi},                 std::pair{"phi_i", &T.phi_i},
+                    std::pair{"phi_j", &T.phi_j},             std::pair{"ti", &T.ti},
+                    std::pair{"tj", &T.tj},                   std::pair{"shear_force", &T.shear_force}};
+}
+template <class Table>
+auto contact_columns(Table& C) {
+  return std::array{std::pair{"overlap", &C.overlap}, std::pair{"normal_force", &C.normal_force},
+                    std::pair{"fxi", &C.fxi},         std::pair{"fyi", &C.fyi},
+                    std::pair{"ti", &C.ti},           std::pair{"tj", &C.tj},
+                    std::pair{"slip", &C.slip}};
+}
+
 template <class T>
 void put_if(CheckpointWriter& w, const std::string& name, const std::vector<T>& v) {
   if (!v.empty()) w.put(name, v);
@@ -118,12 +152,10 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
 
   const auto& P = world_.particles;
   w.put("particles/n", static_cast<std::uint64_t>(P.n));
-  for (auto [name, col] : {std::pair{"x", &P.x}, {"y", &P.y}, {"x0", &P.x0}, {"y0", &P.y0}, {"vx", &P.vx},
-                           {"vy", &P.vy}, {"fx", &P.fx}, {"fy", &P.fy}, {"mass", &P.mass}, {"inv_mass_x", &P.inv_mass_x},
-                           {"inv_mass_y", &P.inv_mass_y}, {"radius", &P.radius}, {"theta", &P.theta},
-                           {"theta0", &P.theta0}, {"omega", &P.omega}, {"torque", &P.torque}, {"inertia", &P.inertia},
-                           {"inv_inertia", &P.inv_inertia}, {"vertex_x", &P.vertex_x}, {"vertex_y", &P.vertex_y}})
-    put_if(w, std::string("particles/") + name, *col);
+  for (auto [name, col] : particle_columns(P)) put_if(w, std::string("particles/") + name, *col);
+  for (auto [name, col] : rotation_columns(P)) put_if(w, std::string("particles/") + name, *col);
+  put_if(w, "particles/vertex_x", P.vertex_x);
+  put_if(w, "particles/vertex_y", P.vertex_y);
   w.put("particles/group", P.group);
   put_if(w, "particles/vertex_offset", P.vertex_offset);
 
@@ -134,20 +166,14 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
     w.put(pre + "j", T.j);
     w.put(pre + "id", T.id);
     w.put(pre + "broken", T.broken);
-    for (auto [name, col] : {std::pair{"rest_length", &T.rest_length}, {"width", &T.width},
-                             {"inclination", &T.inclination}, {"strain", &T.strain}, {"axial_force", &T.axial_force},
-                             {"fxi", &T.fxi}, {"fyi", &T.fyi}, {"phi_i", &T.phi_i}, {"phi_j", &T.phi_j}, {"ti", &T.ti},
-                             {"tj", &T.tj}, {"shear_force", &T.shear_force}})
-      put_if(w, pre + name, *col);
+    for (auto [name, col] : bond_columns(T)) put_if(w, pre + name, *col);
   }
 
   const ContactTable& C = world_.contacts;
   w.put("contacts/i", C.i);
   w.put("contacts/j", C.j);
   w.put("contacts/dt", C.dt);
-  for (auto [name, col] : {std::pair{"overlap", &C.overlap}, {"normal_force", &C.normal_force}, {"fxi", &C.fxi},
-                           {"fyi", &C.fyi}, {"ti", &C.ti}, {"tj", &C.tj}, {"slip", &C.slip}})
-    put_if(w, std::string("contacts/") + name, *col);
+  for (auto [name, col] : contact_columns(C)) put_if(w, std::string("contacts/") + name, *col);
   if (broad_phase_) {
     w.prefix = "broad_phase/";
     broad_phase_->save(w);
@@ -238,14 +264,9 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
     throw CheckpointError(file + ": the checkpoint has " + std::to_string(n) + " particles, this scene builds " +
                           std::to_string(P.n));
   const long long np = static_cast<long long>(P.n);
-  for (auto [name, col] : {std::pair{"x", &P.x}, {"y", &P.y}, {"x0", &P.x0}, {"y0", &P.y0}, {"vx", &P.vx},
-                           {"vy", &P.vy}, {"fx", &P.fx}, {"fy", &P.fy}, {"mass", &P.mass}, {"inv_mass_x", &P.inv_mass_x},
-                           {"inv_mass_y", &P.inv_mass_y}, {"radius", &P.radius}})
-    r.get(std::string("particles/") + name, *col, np);
+  for (auto [name, col] : particle_columns(P)) r.get(std::string("particles/") + name, *col, np);
   if (P.has_rotations)
-    for (auto [name, col] : {std::pair{"theta", &P.theta}, {"theta0", &P.theta0}, {"omega", &P.omega},
-                             {"torque", &P.torque}, {"inertia", &P.inertia}, {"inv_inertia", &P.inv_inertia}})
-      r.get(std::string("particles/") + name, *col, np);
+    for (auto [name, col] : rotation_columns(P)) r.get(std::string("particles/") + name, *col, np);
   r.get("particles/group", P.group, np);
   if (P.has_polygons) {
     r.get("particles/vertex_offset", P.vertex_offset, np + 1);
@@ -265,10 +286,7 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
                             " join other particles than this scene's (another model)");
     r.get(pre + "id", T.id, m);
     r.get(pre + "broken", T.broken, m);
-    for (auto [name, col] : {std::pair{"rest_length", &T.rest_length}, {"width", &T.width},
-                             {"inclination", &T.inclination}, {"strain", &T.strain}, {"axial_force", &T.axial_force},
-                             {"fxi", &T.fxi}, {"fyi", &T.fyi}, {"phi_i", &T.phi_i}, {"phi_j", &T.phi_j}, {"ti", &T.ti},
-                             {"tj", &T.tj}, {"shear_force", &T.shear_force}})
+    for (auto [name, col] : bond_columns(T))
       if (!col->empty()) r.get(pre + name, *col, m);
   }
 
@@ -286,8 +304,7 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   C.finalize(P.n, P.has_rotations);  // the gather lists; the slots come next
   C.dt = r.scalar<double>("contacts/dt");
   const long long mc = static_cast<long long>(C.size());
-  for (auto [name, col] : {std::pair{"overlap", &C.overlap}, {"normal_force", &C.normal_force}, {"fxi", &C.fxi},
-                           {"fyi", &C.fyi}, {"ti", &C.ti}, {"tj", &C.tj}, {"slip", &C.slip}})
+  for (auto [name, col] : contact_columns(C))
     if (!col->empty()) r.get(std::string("contacts/") + name, *col, mc);  // sized by finalize()
   if (broad_phase_) {
     r.prefix = "broad_phase/";
