@@ -38,8 +38,23 @@ add_library(fracdem_kernel_private INTERFACE)
 target_include_directories(fracdem_kernel_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 
-add_executable(fracdem runner/main.cpp)
+add_executable(fracdem runner/main.cpp runner/ensemble.cpp runner/ensemble_aggregate.cpp runner/ensemble_mpi.cpp
+                       runner/child_process.cpp)
 target_link_libraries(fracdem PRIVATE fracdem_kernel_private)
+# MPI only for `fracdem ensemble` under mpirun (its work queue); without it the
+# ensemble runs on the local cores and a run under mpirun is refused clearly.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(fracdem PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(fracdem PRIVATE FRACDEM_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  set(FRACDEM_HAVE_MPI ON CACHE INTERNAL "fracdem ensemble has its MPI work queue")
+else()
+  set(FRACDEM_HAVE_MPI OFF CACHE INTERNAL "fracdem ensemble has its MPI work queue")
+  message(STATUS "fracdem: MPI not found; fracdem ensemble runs on the local cores only")
+endif()
+# The band plots of an ensemble (fracdem ensemble runs it after the statistics).
+configure_file(${PROJECT_SOURCE_DIR}/scripts/plot_ensemble.py ${PROJECT_BINARY_DIR}/share/fracdem/plot_ensemble.py COPYONLY)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_ensemble.py DESTINATION share/fracdem)
 set_target_properties(fracdem PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")
 
 # Installed: the kernel, the public headers (fracdem/*.hpp: the whole plugin API,

@@ -1,4 +1,4 @@
-// The fracdem command line: run, check, plugins.
+// The fracdem command line: run, check, plugins; ensemble lives in ensemble.cpp.
 
 #include <omp.h>
 
@@ -16,6 +16,7 @@
 
 #include "checkpoint_file.hpp"
 #include "describe.hpp"
+#include "ensemble.hpp"
 #include "reference_pages.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
@@ -42,14 +43,23 @@ extern "C" void on_signal(int sig) {
   }
 }
 
-const char* kUsage =
+const char* kUsageFormat =
     "usage:\n"
     "  fracdem run SCENE [--out DIR] [--set key.path=value]... [--threads N] [--seed S]\n"
     "                    [--dry-run] [--profile] [--quiet] [--restart CHECKPOINT [--allow-changes]]\n"
     "  fracdem run --restart CHECKPOINT [options]   (the scene stored in the checkpoint)\n"
     "  fracdem check SCENE [--set key.path=value]...\n"
+    "%s"
     "  fracdem plugins [--describe NAME] [--markdown] [--reference DIR]\n"
     "  fracdem --version\n";
+
+std::string usage_text() {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf, kUsageFormat, fracdem::runner::kEnsembleUsage);
+  return buf;
+}
+const std::string kUsageText = usage_text();
+const char* const kUsage = kUsageText.c_str();
 
 struct Args {
   std::string command, scene, out, describe, reference, restart;
@@ -305,6 +315,8 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stdout);
     return kExitOk;
   }
+  // The ensemble parses its own options (and may start MPI before it does).
+  if (argc >= 2 && std::strcmp(argv[1], "ensemble") == 0) return fracdem::runner::ensemble_main(argc, argv);
   if (!parse(argc, argv, a, err)) {
     std::fprintf(stderr, "fracdem: error: %s\n%s", err.c_str(), kUsage);
     return kExitUsage;

@@ -1,0 +1,702 @@
+// fracdem ensemble: the plan (which realisations, their seeds, folders and
+// what is left to run), the scheduler (local child processes, or the MPI work
+// queue of ensemble_mpi.hpp), the report (realizations.csv, ensemble.json) and
+// the statistics (ensemble_aggregate.hpp) with their plots.
+//
+// Folder of an ensemble (--out, default runs/<scene>_ensemble):
+//   realization_0000/ …   each realisation's own `fracdem run` output
+//   logs/realization_0000.log   its stdout and stderr, appended run after run
+//   realizations.csv      index, seed, status, exit, steps, wall time, message
+//   ensemble.json         what was run and how it went
+//   aggregate/            observables.csv, extremes.csv, per_realization.csv, plots/
+
+#include "ensemble.hpp"
+
+#include <omp.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "child_process.hpp"
+#include "ensemble_aggregate.hpp"
+#include "ensemble_mpi.hpp"
+#include "fracdem/atomic_file.hpp"
+#include "fracdem/version.hpp"
+#include "json.hpp"
+#include "scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace fracdem::runner {
+
+const char* const kEnsembleUsage =
+    "  fracdem ensemble SCENE --realizations N [--seed-base S] [--out DIR] [--set key.path=value]...\n"
+    "                   [--set-realization K:key.path=value]... [--jobs J] [--threads T] [--key COLUMN]\n"
+    "                   [--no-plots] [--quiet]\n"
+    "  mpirun -np R fracdem ensemble SCENE --realizations N ...   (ranks share the work queue)\n";
+
+namespace {
+
+// Exit statuses (docs/user-guide.md "Exit status").
+constexpr int kOk = 0, kUsage = 1, kBadScene = 2, kFailed = 3, kSomeFailed = 4;
+
+std::atomic<int> g_signal{0};
+extern "C" void on_ensemble_signal(int sig) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, sig);
+}
+
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::string scene, out, key;
+  long realizations = -1;
+  std::optional<std::uint64_t> seed_base;
+  std::vector<std::string> sets;
+  std::map<long, std::vector<std::string>> realization_sets;
+  int threads = 1;
+  int jobs = 0;  // 0: the cores over --threads (local), 1 per rank (MPI)
+  bool plots = true, quiet = false, help = false;
+};
+
+std::optional<long long> whole(const std::string& v, long long lo, long long hi) {
+  char* end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end || errno || x < lo || x > hi) return std::nullopt;
+  return x;
+}
+
+bool parse(int argc, char** argv, Options& o, std::string& err) {
+  for (int k = 2; k < argc; ++k) {
+    const std::string s = argv[k];
+    auto value = [&](const char* name) -> std::optional<std::string> {
+      const std::string eq = std::string(name) + "=";
+      if (s.rfind(eq, 0) == 0) return s.substr(eq.size());
+      if (s != name) return std::nullopt;
+      if (k + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
+      return std::string(argv[++k]);
+    };
+    try {
+      if (auto v = value("--realizations")) {
+        auto n = whole(*v, 1, 100000000);
+        if (!n) { err = "--realizations expects a whole number from 1 to 1e8, found '" + *v + "'"; return false; }
+        o.realizations = *n;
+      } else if (auto v = value("--seed-base")) {
+        char* end = nullptr;
+        errno = 0;
+        const unsigned long long sd = std::strtoull(v->c_str(), &end, 10);
+        if (v->empty() || *end || errno || (*v)[0] == '-') {
+          err = "--seed-base expects a whole number >= 0, found '" + *v + "'";
+          return false;
+        }
+        o.seed_base = sd;
+      } else if (auto v = value("--out")) o.out = *v;
+      else if (auto v = value("--key")) o.key = *v;
+      else if (auto v = value("--set")) o.sets.push_back(*v);
+      else if (auto v = value("--set-realization")) {
+        const auto colon = v->find(':');
+        auto idx = colon == std::string::npos ? std::nullopt : whole(v->substr(0, colon), 0, 100000000);
+        if (!idx || colon + 1 >= v->size()) {
+          err = "--set-realization expects K:key.path=value (K the realisation's index), found '" + *v + "'";
+          return false;
+        }
+        o.realization_sets[static_cast<long>(*idx)].push_back(v->substr(colon + 1));
+      } else if (auto v = value("--jobs")) {
+        auto j = whole(*v, 1, 4096);
+        if (!j) { err = "--jobs expects a whole number >= 1, found '" + *v + "'"; return false; }
+        o.jobs = static_cast<int>(*j);
+      } else if (auto v = value("--threads")) {
+        auto t = whole(*v, 1, 1024);
+        if (!t) { err = "--threads expects a whole number >= 1, found '" + *v + "'"; return false; }
+        o.threads = static_cast<int>(*t);
+      } else if (s == "--no-plots") o.plots = false;
+      else if (s == "--quiet") o.quiet = true;
+      else if (s == "--help" || s == "-h") o.help = true;
+      else if (!s.empty() && s[0] == '-') { err = "unknown option '" + s + "'"; return false; }
+      else if (o.scene.empty()) o.scene = s;
+      else { err = "unexpected argument '" + s + "'"; return false; }
+    } catch (const std::exception& e) {
+      err = e.what();
+      return false;
+    }
+  }
+  if (o.help) return true;
+  if (o.scene.empty()) { err = "missing SCENE"; return false; }
+  if (o.realizations < 0) { err = "missing --realizations N"; return false; }
+  for (const auto& [k, _] : o.realization_sets)
+    if (k >= o.realizations) {
+      err = "--set-realization " + std::to_string(k) + ":… names no realisation (indices run from 0 to " +
+            std::to_string(o.realizations - 1) + ")";
+      return false;
+    }
+  return true;
+}
+
+// One realisation: where it runs, with which seed and overrides, and how it went.
+struct Realization {
+  long index = 0;
+  std::uint64_t seed = 0;
+  fs::path dir, log;
+  std::vector<std::string> sets;  // --set of the ensemble, then its own --set-realization
+  std::string resolved;           // its scene.resolved.yaml as `fracdem run` will write it
+  enum class Todo { Run, Restart, Done } todo = Todo::Run;
+  std::string status = "pending";  // completed, failed, interrupted, pending
+  std::string exit = "", message;
+  long long steps = -1;
+  double wall = 0;
+  bool earlier = false;  // finished by an earlier invocation
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return in ? s.str() : std::string();
+}
+
+// A field of run.json (a flat value: "status": "completed", "steps": 123).
+std::string json_field(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": (\"([^\"]*)\"|[-0-9.eE+]+)");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) return "";
+  return m[2].matched ? m[2].str() : m[1].str();
+}
+
+bool has_checkpoint(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir / "checkpoints", ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".fdc") return true;
+  return false;
+}
+
+// What an earlier invocation left in a realisation's folder decides what is to do:
+// finished with this very scene → nothing; cut short (interrupted, killed, the
+// machine went down) with this scene and a checkpoint → continue from it;
+// anything else (failed, another scene, nothing) → run it from the start.
+void decide(Realization& r) {
+  const std::string run_json = slurp(r.dir / "run.json");
+  if (run_json.empty()) return;
+  const bool same_scene = slurp(r.dir / "scene.resolved.yaml") == r.resolved;
+  const std::string status = json_field(run_json, "status");
+  if (same_scene && status == "completed") {
+    r.todo = Realization::Todo::Done;
+    r.status = "completed";
+    r.earlier = true;
+    r.message = "finished earlier";
+    r.exit = "0";
+    if (auto s = json_field(run_json, "steps"); !s.empty()) r.steps = std::atoll(s.c_str());
+    if (auto w = json_field(run_json, "wall_seconds"); !w.empty()) r.wall = std::atof(w.c_str());
+  } else if (same_scene && status != "failed" && has_checkpoint(r.dir)) {
+    r.todo = Realization::Todo::Restart;
+  }
+}
+
+// The line of a realisation's log that says what went wrong: its last error,
+// else its last line.
+std::string failure_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last, last_error;
+  while (std::getline(in, line)) {
+    if (line.empty() || line.rfind("== ", 0) == 0) continue;
+    last = line;
+    if (line.find("error") != std::string::npos) last_error = line;
+  }
+  return last_error.empty() ? last : last_error;
+}
+
+std::string csv_quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return b;
+}
+
+class Ensemble {
+ public:
+  Ensemble(Options o, int rank, int ranks) : o_(std::move(o)), rank_(rank), ranks_(ranks) {}
+
+  // Loads and checks the scene once per realisation's overrides (the loader
+  // reports every error before anything runs) and lays out the plan.
+  int plan() {
+    PluginCatalog catalog;
+    scene_abs_ = fs::absolute(o_.scene).string();
+    out_ = fs::absolute(o_.out.empty() ? fs::path("runs") / (fs::path(o_.scene).stem().string() + "_ensemble")
+                                       : fs::path(o_.out));
+    // Loads the scene with the given overrides; false (and the errors printed
+    // once, by rank 0) if it does not validate.
+    auto load = [&](const std::vector<std::string>& sets, const std::string& whose, Scene& scene) {
+      Diagnostics diag;
+      SceneOptions so;
+      so.set = sets;
+      scene = load_scene(o_.scene, so, catalog, diag);
+      if (diag.empty()) return true;
+      if (rank_ == 0) {
+        std::fputs(diag.format().c_str(), stderr);
+        std::fprintf(stderr, "fracdem: %zu error%s in %s%s; nothing was run\n", diag.size(), diag.size() == 1 ? "" : "s",
+                     o_.scene.c_str(), whose.c_str());
+      }
+      return false;
+    };
+    Scene base;
+    if (!load(o_.sets, "", base)) return kBadScene;
+    base_scene_ = base.resolved;
+    base_seed_ = base.seed;
+    // Realisations without overrides of their own differ only in the seed: the one load serves them all.
+    for (const auto& [k, own] : o_.realization_sets) {
+      std::vector<std::string> sets = o_.sets;
+      sets.insert(sets.end(), own.begin(), own.end());
+      Scene s;
+      if (!load(sets, " with the overrides of realization " + std::to_string(k), s)) return kBadScene;
+      own_scenes_[k] = s.resolved;
+    }
+    for (long k = 0; k < o_.realizations; ++k) {
+      Realization r;
+      r.index = k;
+      r.sets = o_.sets;
+      if (auto it = o_.realization_sets.find(k); it != o_.realization_sets.end())
+        r.sets.insert(r.sets.end(), it->second.begin(), it->second.end());
+      realizations_.push_back(std::move(r));
+    }
+    seed_base_ = o_.seed_base ? *o_.seed_base : base_seed_;
+    if (seed_base_ > UINT64_MAX - static_cast<std::uint64_t>(o_.realizations - 1)) {
+      if (rank_ == 0)
+        std::fprintf(stderr, "fracdem: error: --seed-base %llu: the seeds of %ld realisations pass 2^64 - 1\n",
+                     static_cast<unsigned long long>(seed_base_), o_.realizations);
+      return kUsage;
+    }
+    for (auto& r : realizations_) {
+      r.seed = seed_base_ + static_cast<std::uint64_t>(r.index);
+      char name[40];
+      std::snprintf(name, sizeof name, "realization_%04ld", r.index);
+      r.dir = out_ / name;
+      r.log = out_ / "logs" / (std::string(name) + ".log");
+      YAML::Node n = YAML::Clone(own_scenes_.count(r.index) ? own_scenes_[r.index] : base_scene_);
+      n["seed"] = r.seed;
+      r.resolved = emit_yaml(n);
+    }
+    return kOk;
+  }
+
+  int run_coordinator() {
+    std::error_code ec;
+    fs::create_directories(out_ / "logs", ec);
+    if (ec) {
+      std::fprintf(stderr, "fracdem: error: cannot create %s: %s\n", (out_ / "logs").c_str(), ec.message().c_str());
+      return kFailed;
+    }
+    std::deque<long> todo;
+    long earlier = 0, resumed = 0;
+    for (auto& r : realizations_) {
+      decide(r);
+      if (r.todo == Realization::Todo::Done) ++earlier;
+      else todo.push_back(r.index), resumed += r.todo == Realization::Todo::Restart;
+    }
+    jobs_ = o_.jobs > 0 ? o_.jobs
+                        : ranks_ > 1 ? 1
+                                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / o_.threads);
+    started_ = now_utc();
+    if (!o_.quiet) {
+      std::fprintf(stderr, "ensemble: %ld realisations of %s (seeds %llu to %llu) in %s\n", o_.realizations,
+                   o_.scene.c_str(), static_cast<unsigned long long>(seed_base_),
+                   static_cast<unsigned long long>(seed_base_ + o_.realizations - 1), out_.c_str());
+      std::fprintf(stderr, "ensemble: %ld finished earlier, %ld to continue from their checkpoints, %zu to run from the "
+                   "start; %d rank%s × %d job%s × %d thread%s\n", earlier, resumed, todo.size() - resumed, ranks_,
+                   ranks_ == 1 ? "" : "s", jobs_, jobs_ == 1 ? "" : "s", o_.threads, o_.threads == 1 ? "" : "s");
+    }
+    write_report();
+    const auto t0 = Clock::now();
+
+    std::map<pid_t, std::pair<long, Clock::time_point>> children;
+    int remote_alive = ranks_ - 1;
+    bool stopping = false;
+    auto next = [&]() -> long {
+      if (stopping || todo.empty()) return -1;
+      const long k = todo.front();
+      todo.pop_front();
+      realizations_[k].status = "running";
+      return k;
+    };
+    for (;;) {
+      if (g_signal.load() && !stopping) {
+        stopping = true;
+        // Each child runs in its own process group, so the terminal's Ctrl-C
+        // reached only this process: pass it on once, and every realisation
+        // writes a checkpoint and stops (a second signal would kill it outright).
+        for (auto& [pid, _] : children) ::kill(pid, g_signal.load());
+        if (!o_.quiet)
+          std::fprintf(stderr, "ensemble: interrupted; the running realisations write a checkpoint and stop\n");
+      }
+      while (static_cast<int>(children.size()) < jobs_) {
+        const long k = next();
+        if (k < 0) break;
+        std::string err;
+        const pid_t pid = start(realizations_[k], err);
+        if (pid < 0) {
+          finish(k, ChildExit{true, 127, 0}, 0, err);
+          continue;
+        }
+        children[pid] = {k, Clock::now()};
+      }
+      bool progressed = false;
+      // Reap local children: blocking when no other rank can call (one process
+      // sleeps in waitpid until a child ends or a signal comes).
+      while (!children.empty()) {
+        int st = 0;
+        const pid_t p = ::waitpid(-1, &st, remote_alive > 0 ? WNOHANG : 0);
+        if (p <= 0) break;
+        auto it = children.find(p);
+        if (it == children.end()) continue;
+        const auto [k, t] = it->second;
+        children.erase(it);
+        finish(k, decode_wait_status(st), std::chrono::duration<double>(Clock::now() - t).count(), "");
+        progressed = true;
+        if (remote_alive == 0) break;
+      }
+      if (remote_alive > 0) {
+        QueueMessage m;
+        int from = 0;
+        while (mpi_poll(m, from)) {
+          progressed = true;
+          if (m.kind == QueueMessage::ResultAndAsk || m.kind == QueueMessage::Result)
+            finish(m.index, ChildExit{m.exited != 0, static_cast<int>(m.code), static_cast<int>(m.signal)},
+                   m.wall_ms / 1000.0, "", from);
+          if (m.kind == QueueMessage::Bye) --remote_alive;
+          if (m.kind == QueueMessage::Ask || m.kind == QueueMessage::ResultAndAsk) {
+            QueueMessage reply;
+            reply.index = next();
+            reply.kind = reply.index < 0 ? QueueMessage::NoMoreWork : QueueMessage::Work;
+            if (reply.index >= 0) reply.restart = realizations_[reply.index].todo == Realization::Todo::Restart;
+            mpi_send(from, reply);
+          }
+        }
+      }
+      if ((todo.empty() || stopping) && children.empty() && remote_alive == 0) break;
+      if (!progressed && remote_alive > 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    wall_ = std::chrono::duration<double>(Clock::now() - t0).count();
+    write_report();
+    aggregate();
+    write_report();
+    return summary();
+  }
+
+  // Ranks > 0: ask rank 0 for work while a job slot is free, run it, report.
+  int run_worker() {
+    jobs_ = o_.jobs > 0 ? o_.jobs : 1;
+    std::map<pid_t, std::pair<long, Clock::time_point>> children;
+    bool more = true, forwarded = false;
+    auto take = [&](const QueueMessage& ask) {
+      mpi_send(0, ask);
+      const QueueMessage w = mpi_receive_from_coordinator();
+      if (w.kind != QueueMessage::Work) {
+        more = false;
+        return;
+      }
+      Realization& r = realizations_[w.index];
+      r.todo = w.restart ? Realization::Todo::Restart : Realization::Todo::Run;
+      std::string err;
+      const pid_t pid = start(r, err);
+      if (pid < 0) {
+        std::fprintf(stderr, "fracdem: error: rank %d: %s\n", rank_, err.c_str());
+        QueueMessage res;
+        res.kind = QueueMessage::Result, res.index = w.index, res.exited = 1, res.code = 127;
+        mpi_send(0, res);
+        return;
+      }
+      children[pid] = {w.index, Clock::now()};
+    };
+    for (int s = 0; s < jobs_ && more; ++s) take(QueueMessage{});
+    while (!children.empty()) {
+      int st = 0;
+      const pid_t p = ::waitpid(-1, &st, 0);
+      if (p < 0) {
+        if (errno != EINTR) break;
+        if (g_signal.load() && !forwarded) {
+          forwarded = true;
+          for (auto& [pid, _] : children) ::kill(pid, g_signal.load());
+        }
+        continue;
+      }
+      auto it = children.find(p);
+      if (it == children.end()) continue;
+      const auto e = decode_wait_status(st);
+      QueueMessage res;
+      res.index = it->second.first;
+      res.exited = e.exited, res.code = e.code, res.signal = e.signal;
+      res.wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - it->second.second).count();
+      children.erase(it);
+      if (more && !g_signal.load()) {
+        res.kind = QueueMessage::ResultAndAsk;
+        take(res);
+      } else {
+        res.kind = QueueMessage::Result;
+        mpi_send(0, res);
+      }
+    }
+    QueueMessage bye;
+    bye.kind = QueueMessage::Bye;
+    mpi_send(0, bye);
+    return kOk;
+  }
+
+ private:
+  pid_t start(Realization& r, std::string& err) {
+    std::vector<std::string> argv = {exe_, "run", scene_abs_, "--out", r.dir.string(), "--seed", std::to_string(r.seed),
+                                     "--threads", std::to_string(o_.threads), "--quiet"};
+    for (const auto& s : r.sets) argv.insert(argv.end(), {"--set", s});
+    const bool restart = r.todo == Realization::Todo::Restart;
+    if (restart) argv.insert(argv.end(), {"--restart", (r.dir / "checkpoints").string()});
+    {
+      std::ofstream log(r.log, std::ios::app);
+      log << "== fracdem ensemble, " << now_utc() << ": realization " << r.index << ", seed " << r.seed
+          << (restart ? ", continued from its checkpoints" : "") << " (rank " << rank_ << ")\n";
+    }
+    return spawn_logged(argv, r.log.string(), err);
+  }
+
+  void finish(long k, const ChildExit& e, double wall, const std::string& spawn_error, int rank = 0) {
+    Realization& r = realizations_[k];
+    r.wall = wall;
+    r.exit = e.exited ? std::to_string(e.code) : "signal " + std::to_string(e.signal);
+    const std::string run_json = slurp(r.dir / "run.json");
+    if (auto s = json_field(run_json, "steps"); !s.empty()) r.steps = std::atoll(s.c_str());
+    // 130 and 143: the run caught SIGINT or SIGTERM and wrote a checkpoint (a rerun continues it).
+    if (e.exited && e.code == 0) r.status = "completed", r.message = "";
+    else if (e.exited && (e.code == 130 || e.code == 143)) r.status = "interrupted", r.message = "checkpoint written";
+    else {
+      r.status = "failed";
+      r.message = !spawn_error.empty() ? spawn_error : failure_line(r.log);
+    }
+    if (r.status != "completed") r.message = e.describe() + (r.message.empty() ? "" : ": " + r.message);
+    ++finished_this_run_;
+    if (!o_.quiet) {
+      long done = 0, failed = 0;
+      for (const auto& x : realizations_) done += x.status == "completed", failed += x.status == "failed";
+      std::fprintf(stderr, "ensemble: realization %ld (seed %llu%s) %s after %.1f s%s%s [%ld of %ld completed, %ld failed]\n",
+                   k, static_cast<unsigned long long>(r.seed), rank ? (", rank " + std::to_string(rank)).c_str() : "",
+                   r.status.c_str(), wall, r.message.empty() ? "" : ": ", r.message.c_str(), done, o_.realizations,
+                   failed);
+    }
+    write_report();
+  }
+
+  void write_report() {
+    std::ostringstream csv;
+    csv << "realization,seed,status,exit,steps,wall_seconds,folder,message\n";
+    for (const auto& r : realizations_) {
+      char wall[32];
+      std::snprintf(wall, sizeof wall, "%.3f", r.wall);
+      csv << r.index << ',' << r.seed << ',' << r.status << ',' << r.exit << ',' << (r.steps >= 0 ? std::to_string(r.steps) : "")
+          << ',' << (r.status == "pending" || r.status == "running" ? "" : wall) << ','
+          << fs::relative(r.dir, out_).string() << ',' << csv_quoted(r.message) << '\n';
+    }
+    write_file_atomic((out_ / "realizations.csv").string(), csv.str());
+
+    std::ostringstream js;
+    js << "{\n  \"fracdem_version\": " << json_string(kVersion) << ",\n  \"scene_file\": " << json_string(o_.scene)
+       << ",\n  \"realizations\": " << o_.realizations << ",\n  \"seed_base\": " << seed_base_ << ",\n  \"set\": [";
+    for (std::size_t k = 0; k < o_.sets.size(); ++k) js << (k ? ", " : "") << json_string(o_.sets[k]);
+    js << "],\n  \"set_realization\": {";
+    bool first = true;
+    for (const auto& [k, v] : o_.realization_sets) {
+      js << (first ? "" : ", ") << json_string(std::to_string(k)) << ": [";
+      for (std::size_t j = 0; j < v.size(); ++j) js << (j ? ", " : "") << json_string(v[j]);
+      js << "]";
+      first = false;
+    }
+    long done = 0, failed = 0, interrupted = 0, earlier = 0;
+    for (const auto& r : realizations_) {
+      done += r.status == "completed", failed += r.status == "failed", interrupted += r.status == "interrupted";
+      earlier += r.earlier;
+    }
+    js << "},\n  \"ranks\": " << ranks_ << ",\n  \"jobs_per_rank\": " << jobs_ << ",\n  \"threads_per_realization\": "
+       << o_.threads << ",\n  \"started\": " << json_string(started_) << ",\n  \"wall_seconds\": " << json_number(wall_)
+       << ",\n  \"completed\": " << done << ",\n  \"completed_earlier\": " << earlier << ",\n  \"failed\": " << failed
+       << ",\n  \"interrupted\": " << interrupted;
+    if (!agg_key_.empty())
+      js << ",\n  \"aggregate\": {\"key\": " << json_string(agg_key_) << ", \"realizations\": " << agg_n_ << "}";
+    js << "\n}\n";
+    write_file_atomic((out_ / "ensemble.json").string(), js.str());
+  }
+
+  void aggregate() {
+    std::vector<RealizationData> data;
+    for (const auto& r : realizations_) {
+      if (r.status != "completed") continue;
+      try {
+        RealizationData d = read_observables((r.dir / "observables.csv").string());
+        d.index = static_cast<int>(r.index);
+        d.seed = r.seed;
+        data.push_back(std::move(d));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "ensemble: warning: realization %ld left out of the aggregate: %s\n", r.index, e.what());
+      }
+    }
+    if (data.empty()) {
+      std::fprintf(stderr, "ensemble: no completed realisation with an observables.csv: no aggregate written\n");
+      return;
+    }
+    try {
+      const AggregateSummary s = write_aggregate(data, (out_ / "aggregate").string(), o_.key);
+      for (const auto& w : s.warnings) std::fprintf(stderr, "ensemble: warning: %s\n", w.c_str());
+      agg_key_ = s.key;
+      agg_n_ = static_cast<long>(s.realizations);
+      if (!o_.quiet)
+        std::fprintf(stderr, "ensemble: aggregate of %zu realisations at %zu values of %s in %s\n", s.realizations,
+                     s.keys, s.key.c_str(), (out_ / "aggregate").c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ensemble: error: %s\n", e.what());
+      agg_failed_ = true;
+      return;
+    }
+    if (o_.plots) plot();
+  }
+
+  // The band plots come from a Python script next to the binary
+  // (share/fracdem/plot_ensemble.py); without matplotlib the CSV stays and a
+  // warning says how to make them later.
+  void plot() {
+    const fs::path bin = fs::path(exe_).parent_path();
+    const fs::path script = bin.parent_path() / "share" / "fracdem" / "plot_ensemble.py";
+    const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    if (!fs::exists(script)) {
+      std::fprintf(stderr, "ensemble: warning: %s not found; no plots\n", script.c_str());
+      return;
+    }
+    std::string err;
+    const std::string log = (out_ / "logs" / "plots.log").string();
+    std::vector<std::string> argv = {python, script.string(), out_.string()};
+    if (python == "python3") argv.insert(argv.begin(), "/usr/bin/env");
+    const pid_t pid = spawn_logged(argv, log, err);
+    int st = 0;
+    if (pid < 0 || ::waitpid(pid, &st, 0) < 0 || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+      std::fprintf(stderr, "ensemble: warning: no plots (%s); the statistics are in aggregate/*.csv\n",
+                   pid < 0 ? err.c_str() : ("see " + log).c_str());
+      return;
+    }
+    if (!o_.quiet) std::fprintf(stderr, "ensemble: plots in %s\n", (out_ / "aggregate" / "plots").c_str());
+  }
+
+  int summary() const {
+    long done = 0, earlier = 0, interrupted = 0;
+    std::vector<long> failed;
+    for (const auto& r : realizations_) {
+      done += r.status == "completed", earlier += r.earlier, interrupted += r.status == "interrupted";
+      if (r.status == "failed") failed.push_back(r.index);
+    }
+    if (!o_.quiet || !failed.empty()) {
+      std::string list;
+      for (std::size_t k = 0; k < failed.size() && k < 20; ++k) list += (k ? ", " : "") + std::to_string(failed[k]);
+      if (failed.size() > 20) list += ", …";
+      std::fprintf(stderr, "ensemble: %ld of %ld realisations completed (%ld earlier) in %.1f s%s%s; report in %s\n",
+                   done, o_.realizations, earlier, wall_, failed.empty() ? "" : "; failed: ", list.c_str(),
+                   (out_ / "realizations.csv").c_str());
+      if (interrupted || g_signal.load())
+        std::fprintf(stderr, "ensemble: interrupted; the same command continues the ensemble\n");
+    }
+    if (g_signal.load()) return 128 + g_signal.load();
+    if (!failed.empty()) return kSomeFailed;
+    if (agg_failed_) return kFailed;
+    return kOk;
+  }
+
+ public:
+  std::string exe_;
+
+ private:
+  Options o_;
+  int rank_ = 0, ranks_ = 1, jobs_ = 1;
+  std::string scene_abs_, started_, agg_key_;
+  fs::path out_;
+  std::vector<Realization> realizations_;
+  YAML::Node base_scene_;
+  std::map<long, YAML::Node> own_scenes_;
+  std::uint64_t base_seed_ = 1, seed_base_ = 1;
+  bool agg_failed_ = false;
+  long finished_this_run_ = 0, agg_n_ = 0;
+  double wall_ = 0;
+};
+
+}  // namespace
+
+int ensemble_main(int argc, char** argv) {
+  const bool mpi = launched_by_mpi();
+  int rank = 0, ranks = 1;
+  if (mpi) {
+    if (!mpi_built()) {
+      std::fprintf(stderr,
+                   "fracdem: error: started by an MPI launcher, but this fracdem was built without MPI "
+                   "(install libopenmpi-dev and rebuild), or run the ensemble without mpirun\n");
+      return kUsage;
+    }
+    mpi_start(&argc, &argv, rank, ranks);
+  }
+  auto done = [&](int status) {
+    if (mpi) mpi_stop();
+    return status;
+  };
+  Options o;
+  std::string err;
+  if (!parse(argc, argv, o, err)) {
+    if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nusage:\n%s", err.c_str(), kEnsembleUsage);
+    return done(kUsage);
+  }
+  if (o.help) {
+    if (rank == 0) std::printf("usage:\n%s", kEnsembleUsage);
+    return done(kOk);
+  }
+  omp_set_num_threads(1);  // the driver computes nothing; its children take --threads
+  Ensemble e(o, rank, ranks);
+  e.exe_ = self_executable();
+  if (e.exe_.empty()) {
+    std::fprintf(stderr, "fracdem: error: cannot find the fracdem executable (/proc/self/exe)\n");
+    return done(kFailed);
+  }
+  int status = kOk;
+  try {
+    status = e.plan();
+  } catch (const std::exception& ex) {
+    if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", ex.what());
+    status = kBadScene;
+  }
+  if (status != kOk) return done(status);
+  struct sigaction sa {};
+  sa.sa_handler = on_ensemble_signal;  // no SA_RESTART: waitpid returns EINTR and the loop sees the signal
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  try {
+    status = rank == 0 ? e.run_coordinator() : e.run_worker();
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "fracdem: error: ensemble: %s\n", ex.what());
+    status = kFailed;
+  }
+  return done(status);
+}
+
+}  // namespace fracdem::runner
