@@ -39,6 +39,7 @@ target_include_directories(fracdem_kernel_private INTERFACE ${CMAKE_CURRENT_SOUR
 target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 
 add_executable(fracdem runner/main.cpp runner/ensemble.cpp runner/ensemble_aggregate.cpp runner/ensemble_mpi.cpp
+                       runner/ensemble_options.cpp runner/ensemble_realization.cpp
                        runner/child_process.cpp)
 target_link_libraries(fracdem PRIVATE fracdem_kernel_private)
 # MPI only for `fracdem ensemble` under mpirun (its work queue); without it the

@@ -28,8 +28,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -38,6 +36,8 @@
 #include "child_process.hpp"
 #include "ensemble_aggregate.hpp"
 #include "ensemble_mpi.hpp"
+#include "ensemble_options.hpp"
+#include "ensemble_realization.hpp"
 #include "fracdem/atomic_file.hpp"
 #include "fracdem/version.hpp"
 #include "json.hpp"
@@ -46,12 +46,6 @@
 namespace fs = std::filesystem;
 
 namespace fracdem::runner {
-
-const char* const kEnsembleUsage =
-    "  fracdem ensemble SCENE --realizations N [--seed-base S] [--out DIR] [--set key.path=value]...\n"
-    "                   [--set-realization K:key.path=value]... [--jobs J] [--threads T] [--key COLUMN]\n"
-    "                   [--no-plots] [--quiet]\n"
-    "  mpirun -np R fracdem ensemble SCENE --realizations N ...   (ranks share the work queue)\n";
 
 namespace {
 
@@ -66,175 +60,8 @@ extern "C" void on_ensemble_signal(int sig) {
 
 using Clock = std::chrono::steady_clock;
 
-struct Options {
-  std::string scene, out, key;
-  long realizations = -1;
-  std::optional<std::uint64_t> seed_base;
-  std::vector<std::string> sets;
-  std::map<long, std::vector<std::string>> realization_sets;
-  int threads = 1;
-  int jobs = 0;  // 0: the cores over --threads (local), 1 per rank (MPI)
-  bool plots = true, quiet = false, help = false;
-};
 
-std::optional<long long> whole(const std::string& v, long long lo, long long hi) {
-  char* end = nullptr;
-  errno = 0;
-  const long long x = std::strtoll(v.c_str(), &end, 10);
-  if (v.empty() || *end || errno || x < lo || x > hi) return std::nullopt;
-  return x;
-}
-
-bool parse(int argc, char** argv, Options& o, std::string& err) {
-  for (int k = 2; k < argc; ++k) {
-    const std::string s = argv[k];
-    auto value = [&](const char* name) -> std::optional<std::string> {
-      const std::string eq = std::string(name) + "=";
-      if (s.rfind(eq, 0) == 0) return s.substr(eq.size());
-      if (s != name) return std::nullopt;
-      if (k + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
-      return std::string(argv[++k]);
-    };
-    try {
-      if (auto v = value("--realizations")) {
-        auto n = whole(*v, 1, 100000000);
-        if (!n) { err = "--realizations expects a whole number from 1 to 1e8, found '" + *v + "'"; return false; }
-        o.realizations = *n;
-      } else if (auto v = value("--seed-base")) {
-        char* end = nullptr;
-        errno = 0;
-        const unsigned long long sd = std::strtoull(v->c_str(), &end, 10);
-        if (v->empty() || *end || errno || (*v)[0] == '-') {
-          err = "--seed-base expects a whole number >= 0, found '" + *v + "'";
-          return false;
-        }
-        o.seed_base = sd;
-      } else if (auto v = value("--out")) o.out = *v;
-      else if (auto v = value("--key")) o.key = *v;
-      else if (auto v = value("--set")) o.sets.push_back(*v);
-      else if (auto v = value("--set-realization")) {
-        const auto colon = v->find(':');
-        auto idx = colon == std::string::npos ? std::nullopt : whole(v->substr(0, colon), 0, 100000000);
-        if (!idx || colon + 1 >= v->size()) {
-          err = "--set-realization expects K:key.path=value (K the realisation's index), found '" + *v + "'";
-          return false;
-        }
-        o.realization_sets[static_cast<long>(*idx)].push_back(v->substr(colon + 1));
-      } else if (auto v = value("--jobs")) {
-        auto j = whole(*v, 1, 4096);
-        if (!j) { err = "--jobs expects a whole number >= 1, found '" + *v + "'"; return false; }
-        o.jobs = static_cast<int>(*j);
-      } else if (auto v = value("--threads")) {
-        auto t = whole(*v, 1, 1024);
-        if (!t) { err = "--threads expects a whole number >= 1, found '" + *v + "'"; return false; }
-        o.threads = static_cast<int>(*t);
-      } else if (s == "--no-plots") o.plots = false;
-      else if (s == "--quiet") o.quiet = true;
-      else if (s == "--help" || s == "-h") o.help = true;
-      else if (!s.empty() && s[0] == '-') { err = "unknown option '" + s + "'"; return false; }
-      else if (o.scene.empty()) o.scene = s;
-      else { err = "unexpected argument '" + s + "'"; return false; }
-    } catch (const std::exception& e) {
-      err = e.what();
-      return false;
-    }
-  }
-  if (o.help) return true;
-  if (o.scene.empty()) { err = "missing SCENE"; return false; }
-  if (o.realizations < 0) { err = "missing --realizations N"; return false; }
-  for (const auto& [k, _] : o.realization_sets)
-    if (k >= o.realizations) {
-      err = "--set-realization " + std::to_string(k) + ":… names no realisation (indices run from 0 to " +
-            std::to_string(o.realizations - 1) + ")";
-      return false;
-    }
-  return true;
-}
-
-// One realisation: where it runs, with which seed and overrides, and how it went.
-struct Realization {
-  long index = 0;
-  std::uint64_t seed = 0;
-  fs::path dir, log;
-  std::vector<std::string> sets;  // --set of the ensemble, then its own --set-realization
-  std::string resolved;           // its scene.resolved.yaml as `fracdem run` will write it
-  enum class Todo { Run, Restart, Done } todo = Todo::Run;
-  std::string status = "pending";  // completed, failed, interrupted, pending
-  std::string exit = "", message;
-  long long steps = -1;
-  double wall = 0;
-  bool earlier = false;  // finished by an earlier invocation
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return in ? s.str() : std::string();
-}
-
-// A field of run.json (a flat value: "status": "completed", "steps": 123).
-std::string json_field(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": (\"([^\"]*)\"|[-0-9.eE+]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) return "";
-  return m[2].matched ? m[2].str() : m[1].str();
-}
-
-bool has_checkpoint(const fs::path& dir) {
-  std::error_code ec;
-  for (fs::directory_iterator it(dir / "checkpoints", ec), end; !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".fdc") return true;
-  return false;
-}
-
-// What an earlier invocation left in a realisation's folder decides what is to do:
-// finished with this very scene → nothing; cut short (interrupted, killed, the
-// machine went down) with this scene and a checkpoint → continue from it;
-// anything else (failed, another scene, nothing) → run it from the start.
-void decide(Realization& r) {
-  const std::string run_json = slurp(r.dir / "run.json");
-  if (run_json.empty()) return;
-  const bool same_scene = slurp(r.dir / "scene.resolved.yaml") == r.resolved;
-  const std::string status = json_field(run_json, "status");
-  if (same_scene && status == "completed") {
-    r.todo = Realization::Todo::Done;
-    r.status = "completed";
-    r.earlier = true;
-    r.message = "finished earlier";
-    r.exit = "0";
-    if (auto s = json_field(run_json, "steps"); !s.empty()) r.steps = std::atoll(s.c_str());
-    if (auto w = json_field(run_json, "wall_seconds"); !w.empty()) r.wall = std::atof(w.c_str());
-  } else if (same_scene && status != "failed" && has_checkpoint(r.dir)) {
-    r.todo = Realization::Todo::Restart;
-  }
-}
-
-// The line of a realisation's log that says what went wrong: its last error,
-// else its last line.
-std::string failure_line(const fs::path& log) {
-  std::ifstream in(log);
-  std::string line, last, last_error;
-  while (std::getline(in, line)) {
-    if (line.empty() || line.rfind("== ", 0) == 0) continue;
-    last = line;
-    if (line.find("error") != std::string::npos) last_error = line;
-  }
-  return last_error.empty() ? last : last_error;
-}
-
-std::string csv_quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return b;
-}
+using Options = EnsembleOptions;
 
 class Ensemble {
  public:
@@ -662,7 +489,7 @@ int ensemble_main(int argc, char** argv) {
   };
   Options o;
   std::string err;
-  if (!parse(argc, argv, o, err)) {
+  if (!parse_ensemble_options(argc, argv, o, err)) {
     if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nusage:\n%s", err.c_str(), kEnsembleUsage);
     return done(kUsage);
   }

@@ -1,0 +1,27 @@
+#pragma once
+// The command line of `fracdem ensemble` (usage in kEnsembleUsage).
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fracdem::runner {
+
+struct EnsembleOptions {
+  std::string scene, out, key;
+  long realizations = -1;
+  std::optional<std::uint64_t> seed_base;
+  std::vector<std::string> sets;
+  std::map<long, std::vector<std::string>> realization_sets;  // --set-realization K:…
+  int threads = 1;
+  int jobs = 0;  // 0: the cores over --threads (local), 1 per rank (MPI)
+  bool plots = true, quiet = false, help = false;
+};
+
+// argv[1] is "ensemble". False with `err` the message on a bad option or a
+// missing SCENE or --realizations (not with --help).
+bool parse_ensemble_options(int argc, char** argv, EnsembleOptions& o, std::string& err);
+
+}  // namespace fracdem::runner
