@@ -298,6 +298,7 @@ class Ensemble {
     for (const auto& s : r.sets) argv.insert(argv.end(), {"--set", s});
     const bool restart = r.todo == Realization::Todo::Restart;
     if (restart) argv.insert(argv.end(), {"--restart", (r.dir / "checkpoints").string()});
+    else remove_checkpoints(r.dir);  // of an earlier scene: a later --restart must not find them
     {
       std::ofstream log(r.log, std::ios::app);
       log << "== fracdem ensemble, " << now_utc() << ": realization " << r.index << ", seed " << r.seed
@@ -372,6 +373,8 @@ class Ensemble {
   }
 
   void aggregate() {
+    std::error_code ec;
+    fs::remove_all(out_ / "aggregate", ec);  // an earlier invocation's statistics are not of these realisations
     std::vector<RealizationData> data;
     for (const auto& r : realizations_) {
       if (r.status != "completed") continue;

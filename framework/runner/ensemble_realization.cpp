@@ -4,6 +4,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -19,6 +20,14 @@ bool has_checkpoint(const fs::path& dir) {
 }
 
 }  // namespace
+
+void remove_checkpoints(const fs::path& dir) {
+  std::error_code ec;
+  std::vector<fs::path> old;
+  for (fs::directory_iterator it(dir / "checkpoints", ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".fdc") old.push_back(it->path());
+  for (const auto& p : old) fs::remove(p, ec);
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -27,6 +27,9 @@ struct Realization {
 // and for one finished earlier its status, steps and wall time.
 void decide(Realization& r);
 
+// Removes the checkpoints an earlier run left in dir/checkpoints/.
+void remove_checkpoints(const std::filesystem::path& dir);
+
 // The line of a realisation's log that says what went wrong: its last error,
 // else its last line.
 std::string failure_line(const std::filesystem::path& log);
