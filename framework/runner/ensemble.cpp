@@ -190,11 +190,11 @@ class Ensemble {
         children[pid] = {k, Clock::now()};
       }
       bool progressed = false;
-      // Reap local children: blocking when no other rank can call (one process
-      // sleeps in waitpid until a child ends or a signal comes).
+      // Reap local children without blocking: a signal that came just before a
+      // blocking waitpid would wait for a child's end to be seen.
       while (!children.empty()) {
         int st = 0;
-        const pid_t p = ::waitpid(-1, &st, remote_alive > 0 ? WNOHANG : 0);
+        const pid_t p = ::waitpid(-1, &st, WNOHANG);
         if (p <= 0) break;
         auto it = children.find(p);
         if (it == children.end()) continue;
@@ -202,7 +202,6 @@ class Ensemble {
         children.erase(it);
         finish(k, decode_wait_status(st), std::chrono::duration<double>(Clock::now() - t).count(), "");
         progressed = true;
-        if (remote_alive == 0) break;
       }
       if (remote_alive > 0) {
         QueueMessage m;
@@ -223,7 +222,8 @@ class Ensemble {
         }
       }
       if ((todo.empty() || stopping) && children.empty() && remote_alive == 0) break;
-      if (!progressed && remote_alive > 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      // 2 ms: answers another rank at once and costs nothing next to a realisation.
+      if (!progressed) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     wall_ = std::chrono::duration<double>(Clock::now() - t0).count();
     write_report();
@@ -259,14 +259,15 @@ class Ensemble {
     };
     for (int s = 0; s < jobs_ && more; ++s) take(QueueMessage{});
     while (!children.empty()) {
+      if (g_signal.load() && !forwarded) {
+        forwarded = true;
+        for (auto& [pid, _] : children) ::kill(pid, g_signal.load());
+      }
       int st = 0;
-      const pid_t p = ::waitpid(-1, &st, 0);
-      if (p < 0) {
-        if (errno != EINTR) break;
-        if (g_signal.load() && !forwarded) {
-          forwarded = true;
-          for (auto& [pid, _] : children) ::kill(pid, g_signal.load());
-        }
+      const pid_t p = ::waitpid(-1, &st, WNOHANG);
+      if (p < 0) break;
+      if (p == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
         continue;
       }
       auto it = children.find(p);
@@ -516,7 +517,7 @@ int ensemble_main(int argc, char** argv) {
   }
   if (status != kOk) return done(status);
   struct sigaction sa {};
-  sa.sa_handler = on_ensemble_signal;  // no SA_RESTART: waitpid returns EINTR and the loop sees the signal
+  sa.sa_handler = on_ensemble_signal;  // the scheduler loops see g_signal within a few milliseconds
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
