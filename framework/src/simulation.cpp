@@ -345,9 +345,16 @@ void Simulation::compute_forces() {
     tick = now;
   };
   auto& P = world_.particles;
-  std::fill(P.fx.begin(), P.fx.end(), 0.0);
-  std::fill(P.fy.begin(), P.fy.end(), 0.0);
-  if (P.has_rotations) std::fill(P.torque.begin(), P.torque.end(), 0.0);
+  {
+    // On the team: three passes over the particles, serial they were about 4 %
+    // of a spring-lattice step at 2 threads.
+    double *fx = P.fx.data(), *fy = P.fy.data(), *tq = P.has_rotations ? P.torque.data() : nullptr;
+    parallel_for(static_cast<long>(P.n), [=](long p) {
+      fx[p] = 0.0;
+      fy[p] = 0.0;
+      if (tq) tq[p] = 0.0;
+    });
+  }
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
     bond_laws_[l]->compute(P, world_.bonds[l]);
     gather_bond_forces(world_.bonds[l], P);
@@ -522,23 +529,28 @@ void Simulation::step(bool timed) {
 
 double Simulation::free_force_max() const {
   const auto& P = world_.particles;
-  double r = 0;
-  for (std::size_t p = 0; p < P.n; ++p) {
-    if (P.inv_mass_x[p] != 0.0) r = std::max(r, std::fabs(P.fx[p]));
-    if (P.inv_mass_y[p] != 0.0) r = std::max(r, std::fabs(P.fy[p]));
-    if (P.has_rotations && P.inv_inertia[p] != 0.0) r = std::max(r, std::fabs(P.torque[p]));
-  }
-  return r;
+  const double *fx = P.fx.data(), *fy = P.fy.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
+  const double *tq = P.has_rotations ? P.torque.data() : nullptr, *ii = P.has_rotations ? P.inv_inertia.data() : nullptr;
+  // Every step of a run with stop.residual_force: a maximum, the same for any split.
+  return parallel_max(static_cast<long>(P.n), 0.0, [=](long p) {
+    double r = 0;
+    if (imx[p] != 0.0) r = std::max(r, std::fabs(fx[p]));
+    if (imy[p] != 0.0) r = std::max(r, std::fabs(fy[p]));
+    if (tq && ii[p] != 0.0) r = std::max(r, std::fabs(tq[p]));
+    return r;
+  });
 }
 
 double Simulation::kinetic_energy() const {
   const auto& P = world_.particles;
-  double e = 0;
-  for (std::size_t p = 0; p < P.n; ++p) {
-    e += 0.5 * P.mass[p] * (P.vx[p] * P.vx[p] + P.vy[p] * P.vy[p]);
-    if (P.has_rotations) e += 0.5 * P.inertia[p] * P.omega[p] * P.omega[p];
-  }
-  return e;
+  const double *m = P.mass.data(), *vx = P.vx.data(), *vy = P.vy.data();
+  const double *I = P.has_rotations ? P.inertia.data() : nullptr, *om = P.has_rotations ? P.omega.data() : nullptr;
+  // Every observed row and every relaxation check of the quasi-static driver;
+  // parallel_sum's fixed blocks keep the bits independent of the thread count.
+  return parallel_add(static_cast<long>(P.n), [=](long p, double& e) {
+    e += 0.5 * m[p] * (vx[p] * vx[p] + vy[p] * vy[p]);
+    if (I) e += 0.5 * I[p] * om[p] * om[p];
+  });
 }
 
 double Simulation::potential_energy() const {
@@ -637,7 +649,20 @@ bool Simulation::broken_in_two() const {
 
 void Simulation::check_finite() const {
   const auto& P = world_.particles;
-  for (std::size_t p = 0; p < P.n; ++p) {
+  const long n = static_cast<long>(P.n);
+  // Each check is first a count on the team (order-free); only when it finds
+  // something does the serial loop below look for the first particle to name.
+  const double *x = P.x.data(), *y = P.y.data(), *vx = P.vx.data(), *vy = P.vy.data(), *fx = P.fx.data(),
+               *fy = P.fy.data();
+  const double *th = P.has_rotations ? P.theta.data() : nullptr, *om = P.has_rotations ? P.omega.data() : nullptr,
+               *tq = P.has_rotations ? P.torque.data() : nullptr;
+  const long non_finite = parallel_count(n, [=](long p) -> long {
+    bool ok = std::isfinite(x[p]) & std::isfinite(y[p]) & std::isfinite(vx[p]) & std::isfinite(vy[p]) &
+              std::isfinite(fx[p]) & std::isfinite(fy[p]);
+    if (th) ok &= std::isfinite(th[p]) & std::isfinite(om[p]) & std::isfinite(tq[p]);
+    return !ok;
+  });
+  for (std::size_t p = 0; non_finite > 0 && p < P.n; ++p) {
     const bool rot_bad = P.has_rotations && (!std::isfinite(P.theta[p]) || !std::isfinite(P.omega[p]) ||
                                              !std::isfinite(P.torque[p]));
     if (!std::isfinite(P.x[p]) || !std::isfinite(P.y[p]) || !std::isfinite(P.vx[p]) || !std::isfinite(P.vy[p]) ||
@@ -656,15 +681,19 @@ void Simulation::check_finite() const {
   // Energy blow-up beyond the scene's threshold (stop.max_kinetic_energy).
   if (scene_.stop.has("max_kinetic_energy")) {
     const double limit = scene_.stop.number("max_kinetic_energy");
-    double e = 0, top = -1;
-    std::size_t who = 0;
-    for (std::size_t p = 0; p < P.n; ++p) {
-      double ep = 0.5 * P.mass[p] * (P.vx[p] * P.vx[p] + P.vy[p] * P.vy[p]);
-      if (P.has_rotations) ep += 0.5 * P.inertia[p] * P.omega[p] * P.omega[p];
-      e += ep;
-      if (ep > top) top = ep, who = p;
-    }
+    const double* m = P.mass.data();
+    const double* I = P.has_rotations ? P.inertia.data() : nullptr;
+    auto energy_of = [=](long p) {
+      double ep = 0.5 * m[p] * (vx[p] * vx[p] + vy[p] * vy[p]);
+      if (I) ep += 0.5 * I[p] * om[p] * om[p];
+      return ep;
+    };
+    const double e = parallel_sum(n, energy_of);
     if (e > limit) {
+      double top = -1;
+      std::size_t who = 0;
+      for (long p = 0; p < n; ++p)
+        if (const double ep = energy_of(p); ep > top) top = ep, who = static_cast<std::size_t>(p);
       std::ostringstream os;
       os << "the kinetic energy " << e << " passed stop.max_kinetic_energy = " << limit << " at step " << world_.step
          << " (t = " << world_.time << "); the most energetic particle is " << who << " at (" << P.x[who] << ", "
@@ -678,7 +707,13 @@ void Simulation::check_finite() const {
   // left any stable, resolved motion (a contact would jump from apart to deep
   // overlap); stop before the numbers turn into NaN.
   const double dt = world_.dt;
-  for (std::size_t p = 0; p < P.n; ++p) {
+  const double *r = P.radius.data(), *imx = P.inv_mass_x.data(), *imy = P.inv_mass_y.data();
+  const long running = parallel_count(n, [=](long p) -> long {
+    if (!(r[p] > 0)) return 0;
+    const double sx = imx[p] != 0 ? vx[p] : 0.0, sy = imy[p] != 0 ? vy[p] : 0.0;
+    return std::sqrt(sx * sx + sy * sy) * dt > 0.5 * r[p];
+  });
+  for (std::size_t p = 0; running > 0 && p < P.n; ++p) {
     if (!(P.radius[p] > 0)) continue;
     const double sx = P.inv_mass_x[p] != 0 ? P.vx[p] : 0.0, sy = P.inv_mass_y[p] != 0 ? P.vy[p] : 0.0;
     const double per_step = std::sqrt(sx * sx + sy * sy) * dt;

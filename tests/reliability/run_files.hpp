@@ -31,10 +31,28 @@ inline std::string shell_quote(const std::string& s) {
   return o + "'";
 }
 
-// `fracdem run` with the given arguments (each one quoted); returns the exit status.
-inline int fracdem_run(const std::vector<std::string>& args, std::string* output = nullptr) {
-  std::string cmd = "OMP_NUM_THREADS=1 " + fracdem_binary() + " run";
-  for (const auto& a : args) cmd += " " + shell_quote(a);
+// `fracdem run` with the given arguments (each one quoted); returns the exit
+// status. `env` holds NAME=value settings for the child only, after
+// OMP_NUM_THREADS=1 (which --threads overrides); the value is quoted, the name
+// cannot be (a quoted '=' makes the shell take the word for a command).
+inline int fracdem_run(const std::vector<std::string>& args, std::string* output = nullptr,
+                       const std::vector<std::string>& env = {}) {
+  std::string cmd = "OMP_NUM_THREADS=1";
+  for (const auto& e : env) {
+    const auto eq = e.find('=');
+    cmd += ' ';
+    cmd.append(e, 0, eq);
+    cmd += '=';
+    cmd += shell_quote(eq == std::string::npos ? std::string() : e.substr(eq + 1));
+  }
+  // Appended piece by piece: `" " + string` here trips a false -Wrestrict of GCC 12.
+  cmd += ' ';
+  cmd += fracdem_binary();
+  cmd += " run";
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += shell_quote(a);
+  }
   int status = 0;
   const std::string out = run_command(cmd, status);
   if (output) *output = out;

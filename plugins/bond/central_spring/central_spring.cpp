@@ -70,14 +70,14 @@ class CentralSpring final : public fracdem::BondLaw {
   }
 
   double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {
-    double e = 0;
-    for (std::size_t b = 0; b < t.size(); ++b) {
-      if (t.broken[b]) continue;
+    // The quasi-static driver's relaxation checks call this every few steps: on
+    // the team, in parallel_add's fixed blocks (the same sum for any thread count).
+    return fracdem::parallel_add(static_cast<long>(t.size()), [&](long b, double& e) {
+      if (t.broken[b]) return;
       const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
       const double d = std::sqrt(dx * dx + dy * dy) - t.rest_length[b];
       e += 0.5 * k_of_[b] * d * d;
-    }
-    return e;
+    });
   }
 
  private:

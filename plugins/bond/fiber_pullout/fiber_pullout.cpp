@@ -280,18 +280,18 @@ class FiberPullout final : public fracdem::BondLaw {
 
   // ½ k(s) (w − s)², the part of the work that unloading gives back.
   double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {
-    double e = 0;
-    for (std::size_t b = 0; b < t.size(); ++b) {
-      if (t.broken[b]) continue;
+    // The quasi-static driver's relaxation checks call this every few steps: on
+    // the team, in parallel_add's fixed blocks (the same sum for any thread count).
+    return fracdem::parallel_add(static_cast<long>(t.size()), [&](long b, double& e) {
+      if (t.broken[b]) return;
       const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
       const Fibre& f = fib_[b];
       const double w = (std::sqrt(dx * dx + dy * dy) - t.rest_length[b]) * f.c;
       const double wm = std::max(wmax_[b], w);
       const double s = slip_of(f, wm);
-      if (pulled_out(f, wm, s)) continue;
+      if (pulled_out(f, wm, s)) return;
       e += 0.5 * stiffness_of(f, s) * (w - s) * (w - s);
-    }
-    return e;
+    });
   }
 
   // The committed slip history: the largest opening of every fibre.

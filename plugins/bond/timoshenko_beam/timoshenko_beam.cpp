@@ -127,9 +127,10 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
   }
 
   double energy(const fracdem::ParticleState& P, const fracdem::BondTable& t) const override {
-    double e = 0;
-    for (std::size_t b = 0; b < t.size(); ++b) {
-      if (t.broken[b]) continue;
+    // The quasi-static driver's relaxation checks call this every few steps: on
+    // the team, in parallel_add's fixed blocks (the same sum for any thread count).
+    return fracdem::parallel_add(static_cast<long>(t.size()), [&](long b, double& e) {
+      if (t.broken[b]) return;
       const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
       const double l = std::sqrt(dx * dx + dy * dy);
       const double chord = wrap(std::atan2(dy, dx) - psi0_[b]);
@@ -137,8 +138,7 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
       const double pj = wrap(P.theta[t.j[b]] - P.theta0[t.j[b]] - chord);
       const double dl = l - t.rest_length[b];
       e += 0.5 * ka_[b] * dl * dl + 0.5 * (kd_[b] * (pi * pi + pj * pj) + 2.0 * ko_[b] * pi * pj);
-    }
-    return e;
+    });
   }
 
  private:

@@ -112,18 +112,18 @@ class HertzDisk final : public fracdem::ContactLaw {
 
   double energy(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const override {
     const bool mixed = !material_.empty();
-    double e = 0;
-    for (std::size_t c = 0; c < t.size(); ++c) {
+    // The quasi-static driver's relaxation checks call this every few steps: on
+    // the team, in parallel_add's fixed blocks (the same sum for any thread count).
+    return fracdem::parallel_add(static_cast<long>(t.size()), [&](long c, double& e) {
       const std::uint32_t i = t.i[c], j = t.j[c];
       const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
       const double reach = P.radius[i] + P.radius[j];
       const double d = reach - std::sqrt(dx * dx + dy * dy);
-      if (d <= 0) continue;
+      if (d <= 0) return;
       const double rstar = P.radius[i] * P.radius[j] / reach;
       const double es = mixed ? 1.0 / (compliance_[material_[i]] + compliance_[material_[j]]) : estar_;
       e += 8.0 / 15.0 * es * std::sqrt(rstar) * d * d * std::sqrt(d);  // ∫ F_n dδ
-    }
-    return e;
+    });
   }
 
  private:

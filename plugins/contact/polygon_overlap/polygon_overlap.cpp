@@ -155,20 +155,20 @@ class PolygonOverlap final : public fracdem::ContactLaw {
   double energy(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const override {
     place_vertices(P);
     const std::uint32_t* off = P.vertex_offset.data();
-    double e = 0;
-    for (std::size_t c = 0; c < t.size(); ++c) {
+    // An overlap per pair, as costly as the force: a tenth of the HPFRCC tension
+    // run was this loop serial. On the team, in parallel_add's fixed blocks.
+    return fracdem::parallel_add(static_cast<long>(t.size()), [&](long c, double& e) {
       const std::uint32_t i = t.i[c], j = t.j[c];
       fracdem::ConvexOverlap o;
       if (!touching(P.x.data(), P.y.data(), P.radius.data(), off, wx_.data(), wy_.data(), i, j) ||
           !fracdem::convex_overlap(wx_.data() + off[i], wy_.data() + off[i], off[i + 1] - off[i],
                                    wx_.data() + off[j], wy_.data() + off[j], off[j + 1] - off[j], P.x[i], P.y[i],
                                    P.x[j], P.y[j], o))
-        continue;
+        return;
       const double lc = 2.0 * req_[i] * req_[j] / (req_[i] + req_[j]);
       const double w = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
       e += E_ * o.area * o.area / (2.0 * lc * w);
-    }
-    return e;
+    });
   }
 
  private:
