@@ -28,3 +28,6 @@ if(FRACDEM_BUILD_TESTS)
            COMMAND bench_stability --quick --check --out ${CMAKE_CURRENT_BINARY_DIR}/stability_quick)
   set_tests_properties(stability_bench_quick PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
 endif()
+# Step cost and memory against particle count, 10k to 2.56M (issue 11, docs/scaling.md).
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE fracdem_kernel_private benchmark::benchmark)
