@@ -346,8 +346,8 @@ void Simulation::compute_forces() {
   };
   auto& P = world_.particles;
   {
-    // On the team: three passes over the particles, serial they were about 4 %
-    // of a spring-lattice step at 2 threads.
+    // On the team like every other per-particle pass of the step: left serial,
+    // three passes over the particles (fx, fy, torque) wait for one thread.
     double *fx = P.fx.data(), *fy = P.fy.data(), *tq = P.has_rotations ? P.torque.data() : nullptr;
     parallel_for(static_cast<long>(P.n), [=](long p) {
       fx[p] = 0.0;

@@ -31,6 +31,7 @@ std::vector<ThreadCase> cases() {
     const std::string n = c.name;
     if (n == "hpfrcc_tension_qs" || n == "wood_rt_qs") t.sets.push_back("stop.max_steps=8000");
     if (n == "hpfrcc_bending") t.sets.push_back("stop.max_time=0.0015");
+    if (n == "disks_hertz") t.sets.push_back("stop.max_time=0.15");
     out.push_back(t);
   }
   // Scenes of scenes/ that the restart set does not hold, shrunk the same way,
