@@ -8,6 +8,7 @@
 //    gone it runs only the failed one, and the statistics equal the clean run's;
 //  - an ensemble interrupted by SIGINT continues from its checkpoints and ends
 //    with the statistics of the ensemble that never stopped;
+//  - a changed scene reruns only the realisations it changes, a larger N adds some;
 //  - bad options and bad scenes are refused before anything runs.
 
 #include <fcntl.h>
@@ -279,4 +280,28 @@ TEST(Ensemble, BadInputIsRefusedBeforeAnythingRuns) {
   EXPECT_EQ(st, 2);
   EXPECT_NE(out.find("with the overrides of realization 1"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(d)) << "a refused ensemble created its folder";
+}
+
+TEST(Ensemble, AChangedSceneRerunsWhatItChangesAndALargerNAddsRealisations) {
+  const fs::path d = scratch("grow");
+  const std::string base = kSmall + " --jobs 2 --no-plots --out " + d.string();
+  int st = 0;
+  std::string out = ensemble(base + " --realizations 2", st);
+  ASSERT_EQ(st, 0) << out;
+  // Realisation 1 with another scene: it alone runs again.
+  out = ensemble(base + " --realizations 2 --set-realization 1:quasi_static.max_strain=0.004", st);
+  ASSERT_EQ(st, 0) << out;
+  EXPECT_NE(out.find("1 finished earlier, 0 to continue from their checkpoints, 1 to run"), std::string::npos) << out;
+  EXPECT_NE(slurp(d / "realization_0001" / "scene.resolved.yaml").find("max_strain: 0.004"), std::string::npos);
+  // Back to the common scene and one more: realisation 0 stays, 1 runs again, 2 is new.
+  out = ensemble(base + " --realizations 3", st);
+  ASSERT_EQ(st, 0) << out;
+  EXPECT_NE(out.find("1 finished earlier, 0 to continue from their checkpoints, 2 to run"), std::string::npos) << out;
+  const auto rows = report(d);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) EXPECT_EQ(r[2], "completed") << r[0];
+  EXPECT_EQ(count(slurp(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
+  EXPECT_EQ(count(slurp(d / "logs" / "realization_0001.log"), "== fracdem ensemble"), 3);
+  EXPECT_NE(slurp(d / "ensemble.json").find("\"realizations\": 3}"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(d);
 }
