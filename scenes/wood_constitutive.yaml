@@ -31,7 +31,7 @@ bonds:                        # the cell-wall material across the fibres; widths
 
 integrator:
   type: velocity_verlet
-  dt: 6.0e-10                 # ω_max Δt ≈ 0.36 (the stubby latewood walls are the fastest)
+  dt: 6.0e-10                 # ω_max Δt ≈ 0.36 (the short, thick latewood walls are the fastest)
 
 loading:                      # the vertical boundaries, along x only: free to contract
   - {type: velocity, group: {name: left}, v: [-1.0, 0], dofs: x}

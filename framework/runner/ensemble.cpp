@@ -136,12 +136,12 @@ class Ensemble {
       std::fprintf(stderr, "fracdem: error: cannot create %s: %s\n", (out_ / "logs").c_str(), ec.message().c_str());
       return kFailed;
     }
-    std::deque<long> todo;
+    std::deque<long> queue;  // realisations still to hand out, in index order
     long earlier = 0, resumed = 0;
     for (auto& r : realizations_) {
       decide(r);
-      if (r.todo == Realization::Todo::Done) ++earlier;
-      else todo.push_back(r.index), resumed += r.todo == Realization::Todo::Restart;
+      if (r.action == Realization::Action::Skip) ++earlier;
+      else queue.push_back(r.index), resumed += r.action == Realization::Action::Restart;
     }
     jobs_ = o_.jobs > 0 ? o_.jobs
                         : ranks_ > 1 ? 1
@@ -152,7 +152,7 @@ class Ensemble {
                    o_.scene.c_str(), static_cast<unsigned long long>(seed_base_),
                    static_cast<unsigned long long>(seed_base_ + o_.realizations - 1), out_.c_str());
       std::fprintf(stderr, "ensemble: %ld finished earlier, %ld to continue from their checkpoints, %zu to run from the "
-                   "start; %d rank%s × %d job%s × %d thread%s\n", earlier, resumed, todo.size() - resumed, ranks_,
+                   "start; %d rank%s × %d job%s × %d thread%s\n", earlier, resumed, queue.size() - resumed, ranks_,
                    ranks_ == 1 ? "" : "s", jobs_, jobs_ == 1 ? "" : "s", o_.threads, o_.threads == 1 ? "" : "s");
     }
     write_report();
@@ -162,9 +162,9 @@ class Ensemble {
     int remote_alive = ranks_ - 1;
     bool stopping = false;
     auto next = [&]() -> long {
-      if (stopping || todo.empty()) return -1;
-      const long k = todo.front();
-      todo.pop_front();
+      if (stopping || queue.empty()) return -1;
+      const long k = queue.front();
+      queue.pop_front();
       realizations_[k].status = "running";
       return k;
     };
@@ -216,12 +216,12 @@ class Ensemble {
             QueueMessage reply;
             reply.index = next();
             reply.kind = reply.index < 0 ? QueueMessage::NoMoreWork : QueueMessage::Work;
-            if (reply.index >= 0) reply.restart = realizations_[reply.index].todo == Realization::Todo::Restart;
+            if (reply.index >= 0) reply.restart = realizations_[reply.index].action == Realization::Action::Restart;
             mpi_send(from, reply);
           }
         }
       }
-      if ((todo.empty() || stopping) && children.empty() && remote_alive == 0) break;
+      if ((queue.empty() || stopping) && children.empty() && remote_alive == 0) break;
       // 2 ms: answers another rank at once and costs nothing next to a realisation.
       if (!progressed) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -245,7 +245,7 @@ class Ensemble {
         return;
       }
       Realization& r = realizations_[w.index];
-      r.todo = w.restart ? Realization::Todo::Restart : Realization::Todo::Run;
+      r.action = w.restart ? Realization::Action::Restart : Realization::Action::Run;
       std::string err;
       const pid_t pid = start(r, err);
       if (pid < 0) {
@@ -297,7 +297,7 @@ class Ensemble {
     std::vector<std::string> argv = {exe_, "run", scene_abs_, "--out", r.dir.string(), "--seed", std::to_string(r.seed),
                                      "--threads", std::to_string(o_.threads), "--quiet"};
     for (const auto& s : r.sets) argv.insert(argv.end(), {"--set", s});
-    const bool restart = r.todo == Realization::Todo::Restart;
+    const bool restart = r.action == Realization::Action::Restart;
     if (restart) argv.insert(argv.end(), {"--restart", (r.dir / "checkpoints").string()});
     else remove_checkpoints(r.dir);  // of an earlier scene: a later --restart must not find them
     {

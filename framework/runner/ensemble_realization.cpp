@@ -54,7 +54,7 @@ void decide(Realization& r) {
   const bool same_scene = slurp(r.dir / "scene.resolved.yaml") == r.resolved;
   const std::string status = json_field(run_json, "status");
   if (same_scene && status == "completed") {
-    r.todo = Realization::Todo::Done;
+    r.action = Realization::Action::Skip;
     r.status = "completed";
     r.earlier = true;
     r.message = "finished earlier";
@@ -62,7 +62,7 @@ void decide(Realization& r) {
     if (auto s = json_field(run_json, "steps"); !s.empty()) r.steps = std::atoll(s.c_str());
     if (auto w = json_field(run_json, "wall_seconds"); !w.empty()) r.wall = std::atof(w.c_str());
   } else if (same_scene && status != "failed" && has_checkpoint(r.dir)) {
-    r.todo = Realization::Todo::Restart;
+    r.action = Realization::Action::Restart;
   }
 }
 

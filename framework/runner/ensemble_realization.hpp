@@ -15,7 +15,7 @@ struct Realization {
   std::filesystem::path dir, log;
   std::vector<std::string> sets;  // --set of the ensemble, then its own --set-realization
   std::string resolved;           // its scene.resolved.yaml as `fracdem run` will write it
-  enum class Todo { Run, Restart, Done } todo = Todo::Run;
+  enum class Action { Run, Restart, Skip } action = Action::Run;  // what this invocation does with it
   std::string status = "pending";  // pending, running, completed, failed, interrupted
   std::string exit = "", message;
   long long steps = -1;
@@ -23,7 +23,7 @@ struct Realization {
   bool earlier = false;  // finished by an earlier invocation
 };
 
-// Reads r.dir (run.json, scene.resolved.yaml, checkpoints/) and sets r.todo,
+// Reads r.dir (run.json, scene.resolved.yaml, checkpoints/) and sets r.action,
 // and for one finished earlier its status, steps and wall time.
 void decide(Realization& r);
 
