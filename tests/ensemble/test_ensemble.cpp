@@ -11,9 +11,7 @@
 //  - a changed scene reruns only the realisations it changes, a larger N adds some;
 //  - bad options and bad scenes are refused before anything runs.
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,8 +21,6 @@
 #include <thread>
 
 #include "harness.hpp"
-
-extern char** environ;
 
 using namespace fracdem::test;
 namespace fs = std::filesystem;
@@ -39,13 +35,6 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string scene() { return source_dir() + "/scenes/transverse_ply_small.yaml"; }
 
 // `fracdem ensemble SCENE ARGS` with its output (stdout and stderr) and exit status.
@@ -56,7 +45,7 @@ std::string ensemble(const std::string& args, int& status, const std::string& la
 // realizations.csv as rows of cells (the message, quoted, is the last cell).
 std::vector<std::vector<std::string>> report(const fs::path& dir) {
   std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurp(dir / "realizations.csv"));
+  std::istringstream in(read_file(dir / "realizations.csv"));
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
@@ -80,7 +69,7 @@ int count(const std::string& text, const std::string& what) {
 
 void expect_same_statistics(const fs::path& a, const fs::path& b, const std::string& what) {
   for (const char* f : {"observables.csv", "extremes.csv", "per_realization.csv"}) {
-    const std::string x = slurp(a / "aggregate" / f), y = slurp(b / "aggregate" / f);
+    const std::string x = read_file(a / "aggregate" / f), y = read_file(b / "aggregate" / f);
     EXPECT_FALSE(x.empty()) << a / "aggregate" / f;
     EXPECT_TRUE(x == y) << what << ": aggregate/" << f << " differs";
   }
@@ -162,9 +151,9 @@ TEST(Ensemble, MpirunWithTwoRanksWritesTheStatisticsOfTheLocalRun) {
       "OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun -np 2 ";
   const std::string out = ensemble(kSmall + " --realizations 4 --no-plots --out " + d.string(), st, launcher);
   ASSERT_EQ(st, 0) << out;
-  EXPECT_NE(slurp(d / "ensemble.json").find("\"ranks\": 2"), std::string::npos);
+  EXPECT_NE(read_file(d / "ensemble.json").find("\"ranks\": 2"), std::string::npos);
   int by_rank1 = 0;
-  for (int k = 0; k < 4; ++k) by_rank1 += count(slurp(d / "logs" / ("realization_000" + std::to_string(k) + ".log")), "(rank 1)");
+  for (int k = 0; k < 4; ++k) by_rank1 += count(read_file(d / "logs" / ("realization_000" + std::to_string(k) + ".log")), "(rank 1)");
   EXPECT_GE(by_rank1, 1) << "rank 1 ran no realisation:\n" << out;
   expect_same_statistics(local_four(), d, "mpirun -np 2 against 2 local jobs");
   if (!HasFailure()) fs::remove_all(d);
@@ -185,14 +174,14 @@ TEST(Ensemble, AFailedRealisationIsReportedTheOthersFinishAndARerunResumes) {
   EXPECT_EQ(rows[2][3], "3");
   EXPECT_NE(rows[2][7].find("the motion ran away"), std::string::npos) << rows[2][7];
   EXPECT_NE(out.find("failed: 2"), std::string::npos) << out;
-  EXPECT_NE(slurp(d / "ensemble.json").find("\"aggregate\": {\"key\": \"load_step\", \"realizations\": 3}"),
+  EXPECT_NE(read_file(d / "ensemble.json").find("\"aggregate\": {\"key\": \"load_step\", \"realizations\": 3}"),
             std::string::npos);
 
   // The same command: the three finished realisations are not run again.
   out = ensemble(bad, st);
   EXPECT_EQ(st, 4) << out;
   EXPECT_NE(out.find("3 finished earlier, 0 to continue from their checkpoints, 1 to run"), std::string::npos) << out;
-  EXPECT_EQ(count(slurp(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
+  EXPECT_EQ(count(read_file(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
 
   // The override gone: only realisation 2 runs, and the ensemble is the clean one.
   out = ensemble(base, st);
@@ -200,7 +189,7 @@ TEST(Ensemble, AFailedRealisationIsReportedTheOthersFinishAndARerunResumes) {
   EXPECT_NE(out.find("3 finished earlier"), std::string::npos) << out;
   rows = report(d);
   for (const auto& r : rows) EXPECT_EQ(r[2], "completed") << r[0];
-  EXPECT_EQ(count(slurp(d / "logs" / "realization_0002.log"), "== fracdem ensemble"), 3);
+  EXPECT_EQ(count(read_file(d / "logs" / "realization_0002.log"), "== fracdem ensemble"), 3);
   expect_same_statistics(local_four(), d, "the failed realisation rerun");
   if (!HasFailure()) fs::remove_all(d);
 }
@@ -219,15 +208,8 @@ TEST(Ensemble, AnInterruptedEnsembleContinuesFromItsCheckpoints) {
   std::vector<std::string> argv = {fracdem_binary(), "ensemble", scene()};
   argv.insert(argv.end(), args.begin(), args.end());
   argv.insert(argv.end(), {"--out", cut.string()});
-  std::vector<char*> cargs;
-  for (auto& a : argv) cargs.push_back(a.data());
-  cargs.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, cargs[0], &fa, nullptr, cargs.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = spawn_silent(argv);
+  ASSERT_GT(pid, 0);
   // Interrupt once realisation 0 has written its first checkpoint.
   const auto t0 = std::chrono::steady_clock::now();
   auto has_checkpoint = [&] {
@@ -251,11 +233,11 @@ TEST(Ensemble, AnInterruptedEnsembleContinuesFromItsCheckpoints) {
   ASSERT_EQ(st, 0) << out;
   rows = report(cut);
   for (const auto& r : rows) EXPECT_EQ(r[2], "completed") << r[0];
-  EXPECT_NE(slurp(cut / "realization_0000" / "run.json").find("\"restarted_from\""), std::string::npos)
+  EXPECT_NE(read_file(cut / "realization_0000" / "run.json").find("\"restarted_from\""), std::string::npos)
       << "realisation 0 did not continue from its checkpoint";
   expect_same_statistics(whole, cut, "interrupted and continued");
   for (const char* f : {"observables.csv", "breaks.csv", "cracks.csv"})
-    EXPECT_TRUE(slurp(whole / "realization_0000" / f) == slurp(cut / "realization_0000" / f)) << f;
+    EXPECT_TRUE(read_file(whole / "realization_0000" / f) == read_file(cut / "realization_0000" / f)) << f;
   if (!HasFailure()) fs::remove_all(whole), fs::remove_all(cut);
 }
 
@@ -292,7 +274,7 @@ TEST(Ensemble, AChangedSceneRerunsWhatItChangesAndALargerNAddsRealisations) {
   out = ensemble(base + " --realizations 2 --set-realization 1:quasi_static.max_strain=0.004", st);
   ASSERT_EQ(st, 0) << out;
   EXPECT_NE(out.find("1 finished earlier, 0 to continue from their checkpoints, 1 to run"), std::string::npos) << out;
-  EXPECT_NE(slurp(d / "realization_0001" / "scene.resolved.yaml").find("max_strain: 0.004"), std::string::npos);
+  EXPECT_NE(read_file(d / "realization_0001" / "scene.resolved.yaml").find("max_strain: 0.004"), std::string::npos);
   // Back to the common scene and one more: realisation 0 stays, 1 runs again, 2 is new.
   out = ensemble(base + " --realizations 3", st);
   ASSERT_EQ(st, 0) << out;
@@ -300,8 +282,8 @@ TEST(Ensemble, AChangedSceneRerunsWhatItChangesAndALargerNAddsRealisations) {
   const auto rows = report(d);
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& r : rows) EXPECT_EQ(r[2], "completed") << r[0];
-  EXPECT_EQ(count(slurp(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
-  EXPECT_EQ(count(slurp(d / "logs" / "realization_0001.log"), "== fracdem ensemble"), 3);
-  EXPECT_NE(slurp(d / "ensemble.json").find("\"realizations\": 3}"), std::string::npos);
+  EXPECT_EQ(count(read_file(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
+  EXPECT_EQ(count(read_file(d / "logs" / "realization_0001.log"), "== fracdem ensemble"), 3);
+  EXPECT_NE(read_file(d / "ensemble.json").find("\"realizations\": 3}"), std::string::npos);
   if (!HasFailure()) fs::remove_all(d);
 }

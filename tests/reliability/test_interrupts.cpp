@@ -5,9 +5,7 @@
 // (a bounded, seeded set of trials) always leaves a readable newest checkpoint
 // and readable outputs: whole CSV rows, a .pvd listing only complete frames.
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -19,8 +17,6 @@
 
 #include "checkpoint_file.hpp"
 #include "run_files.hpp"
-
-extern char** environ;
 
 using namespace fracdem::test;
 
@@ -48,17 +44,7 @@ struct Child {
 Child spawn(const fs::path& scene, const fs::path& out, const std::vector<std::string>& more = {}) {
   std::vector<std::string> args = {fracdem_binary(), "run", scene.string(), "--out", out.string(), "--quiet"};
   args.insert(args.end(), more.begin(), more.end());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  Child c;
-  if (posix_spawn(&c.pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) c.pid = -1;
-  posix_spawn_file_actions_destroy(&fa);
-  return c;
+  return Child{spawn_silent(std::move(args))};
 }
 
 int wait_for(const Child& c) {

@@ -35,13 +35,6 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& p) {
   vtkNew<vtkXMLPolyDataReader> r;
   r->SetFileName(p.string().c_str());
@@ -68,7 +61,7 @@ fracdem::RunResult run(fracdem::test::Built& b, const fs::path& dir) {
 
 // (part, name, file) of every DataSet in scene.pvd.
 std::vector<std::tuple<int, std::string, std::string>> datasets(const fs::path& dir) {
-  const std::string pvd = slurp(dir / "scene.pvd");
+  const std::string pvd = fracdem::test::read_file(dir / "scene.pvd");
   std::regex ds("part=\"([0-9]+)\" name=\"([a-z]+)\" file=\"([a-z]+_[0-9]{6}\\.vtp)\"");
   std::vector<std::tuple<int, std::string, std::string>> v;
   for (std::sregex_iterator it(pvd.begin(), pvd.end(), ds), end; it != end; ++it)
@@ -121,7 +114,7 @@ TEST(VtkPolygons, PolygonCellsAtTheirPositionAndAngle) {
 
   // Three frames (steps 0, 5, 10), each with particles, bonds and polygons as parts 0, 1, 2.
   const auto ds = datasets(dir);
-  ASSERT_EQ(ds.size(), 9u) << slurp(dir / "scene.pvd");
+  ASSERT_EQ(ds.size(), 9u) << fracdem::test::read_file(dir / "scene.pvd");
   const char* names[] = {"particles", "bonds", "polygons"};
   for (std::size_t k = 0; k < ds.size(); ++k) {
     EXPECT_EQ(std::get<0>(ds[k]), static_cast<int>(k % 3));

@@ -2,13 +2,19 @@
 // Builds a Simulation from scene text for tests: the same loader, validation
 // and plugin libraries a user's run goes through.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
 
 #include <memory>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+extern char** environ;
 
 #include "scene.hpp"
 #include "simulation.hpp"
@@ -144,6 +150,31 @@ inline std::string source_file(const std::string& rel) {
 }
 
 inline std::string fracdem_binary() { return std::string(FRACDEM_BINARY_DIR) + "/bin/fracdem"; }
+
+// A whole file as bytes ("" if it cannot be read).
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Starts args[0] with the arguments args[1..] in the background, stdout and
+// stderr to /dev/null (tests that signal or kill it wait for it themselves).
+// Returns the pid, or -1.
+inline pid_t spawn_silent(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
 inline std::string source_dir() { return FRACDEM_SOURCE_DIR; }
 
 }  // namespace fracdem::test
