@@ -72,21 +72,27 @@ def main():
     for name in wanted:
         mean, std = cols[name + "_mean"], cols[name + "_std"]
         lo, hi = cols[name + "_p05"], cols[name + "_p95"]
-        fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
+        fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=120)
         ax.fill_between(x, lo, hi, color="tab:blue", alpha=0.18, linewidth=0, label="5th–95th percentile")
         ax.fill_between(x, [m - s for m, s in zip(mean, std)], [m + s for m, s in zip(mean, std)],
                         color="tab:blue", alpha=0.35, linewidth=0, label="mean ± std")
         ax.plot(x, mean, color="tab:blue", linewidth=1.4, label=f"mean of {int(n_max)} realisations")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(name)
+        top = ax
         if min(n) < n_max:  # realisations that stopped early: the count behind each point
-            ax2 = ax.twinx()
-            ax2.plot(x, n, color="0.5", linewidth=0.8, linestyle=":")
-            ax2.set_ylabel("realisations at this point", color="0.4")
-            ax2.set_ylim(0, n_max * 1.05)
-        ax.legend(loc="best", fontsize="small", frameon=False)
+            top = ax.twinx()
+            top.plot(x, n, color="0.5", linewidth=0.8, linestyle=":", label="realisations at this point")
+            top.set_ylabel("realisations at this point", color="0.4")
+            top.set_ylim(0, n_max * 1.05)
+        # One legend below the axes: inside, it would hide some curve or band.
+        handles, labels = ax.get_legend_handles_labels()
+        if top is not ax:
+            h2, l2 = top.get_legend_handles_labels()
+            handles, labels = handles + h2, labels + l2
+        fig.legend(handles, labels, loc="lower center", ncol=2, fontsize="small", frameon=False)
         ax.set_title(f"{name} over {int(n_max)} realisations")
-        fig.tight_layout()
+        fig.tight_layout(rect=(0, 0.12, 1, 1))
         fig.savefig(os.path.join(out, name + ".png"))
         plt.close(fig)
     print(f"plot_ensemble.py: {len(wanted)} plots in {out}")

@@ -9,7 +9,8 @@
 //  - an ensemble interrupted by SIGINT continues from its checkpoints and ends
 //    with the statistics of the ensemble that never stopped;
 //  - a changed scene reruns only the realisations it changes, a larger N adds some;
-//  - bad options and bad scenes are refused before anything runs.
+//  - bad options and bad scenes are refused before anything runs;
+//  - the band plots are drawn (matplotlib from scripts/install-deps).
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -285,5 +286,26 @@ TEST(Ensemble, AChangedSceneRerunsWhatItChangesAndALargerNAddsRealisations) {
   EXPECT_EQ(count(read_file(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
   EXPECT_EQ(count(read_file(d / "logs" / "realization_0001.log"), "== fracdem ensemble"), 3);
   EXPECT_NE(read_file(d / "ensemble.json").find("\"realizations\": 3}"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(d);
+}
+
+TEST(Ensemble, DrawsABandPlotPerObservable) {
+  // A 10 x 6 spring lattice pulled for 200 steps: two realisations, then the plots
+  // (scripts/plot_ensemble.py from the build's share/fracdem, with matplotlib).
+  const fs::path d = scratch("plots");
+  int st = 0;
+  const std::string out = run_command(fracdem_binary() + " ensemble " + source_dir() +
+                                          "/scenes/lattice_tension.yaml --realizations 2 --jobs 2 --set model.nx=10"
+                                          " --set model.ny=6 --set loading[1].group.x_above=8.75"
+                                          " --set stop.max_steps=200 --out " + d.string(),
+                                      st);
+  ASSERT_EQ(st, 0) << out;
+  EXPECT_NE(out.find("ensemble: plots in"), std::string::npos) << out;
+  for (const char* name : {"stress", "broken_bonds", "potential_energy"}) {
+    const std::string png = read_file(d / "aggregate" / "plots" / (std::string(name) + ".png"));
+    EXPECT_GT(png.size(), 10000u) << name;
+    EXPECT_EQ(png.substr(0, 4), "\x89PNG") << name;
+  }
+  EXPECT_FALSE(fs::exists(d / "aggregate" / "plots" / "time.png")) << "the clock has no plot of its own";
   if (!HasFailure()) fs::remove_all(d);
 }
