@@ -19,11 +19,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -322,7 +320,6 @@ class Ensemble {
       r.message = !spawn_error.empty() ? spawn_error : failure_line(r.log);
     }
     if (r.status != "completed") r.message = e.describe() + (r.message.empty() ? "" : ": " + r.message);
-    ++finished_this_run_;
     if (!o_.quiet) {
       long done = 0, failed = 0;
       for (const auto& x : realizations_) done += x.status == "completed", failed += x.status == "failed";
@@ -469,7 +466,7 @@ class Ensemble {
   std::map<long, YAML::Node> own_scenes_;
   std::uint64_t base_seed_ = 1, seed_base_ = 1;
   bool agg_failed_ = false;
-  long finished_this_run_ = 0, agg_n_ = 0;
+  long agg_n_ = 0;
   double wall_ = 0;
 };
 
