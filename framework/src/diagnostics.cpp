@@ -7,7 +7,13 @@ namespace fracdem {
 
 std::string Diagnostic::format() const {
   std::string s = where.file;
-  if (where.line > 0) s += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  // Appended piece by piece: ":" + std::to_string(...) trips GCC 12's -Wrestrict false positive.
+  if (where.line > 0) {
+    s += ':';
+    s += std::to_string(where.line);
+    s += ':';
+    s += std::to_string(where.column);
+  }
   s += ": error: ";
   if (!path.empty()) s += path + ": ";
   return s + message;

@@ -240,8 +240,8 @@ class PinLoading final : public fracdem::Loading {
   Vec2 pin_, v_;
   bool rotates_;
   double damping_, extra_inertia_;
-  std::string where_;
   bool hinged_;
+  std::string where_;
   bool rot_dofs_ = false;  // rotational dofs exist and the joints weld them to the body
   std::vector<double> dx_, dy_;  // x0_k − P0 of every member
   double I_ = 0;

@@ -198,7 +198,7 @@ class Wood final : public fracdem::Generator {
     std::vector<std::uint8_t> kept(sites, 0);
     for (const Cell& q : cells) kept[site(q.k, q.j)] = 1;
     auto is_kept = [&](long k, long j) { return k >= k0 && k <= k1 && j >= j0 && j <= j1 && kept[site(k, j)]; };
-    auto outer = [&](long k, long j) { return 0.5 * types_[mod(k, H)].wall; };
+    auto outer = [&](long k, long) { return 0.5 * types_[mod(k, H)].wall; };  // j: which neighbour, same type
     for (const Cell& q : cells) {
       const long k = q.k, j = q.j;
       if (!is_kept(k - 2, j)) tangential[site(k, j)] += outer(k - 2, j);

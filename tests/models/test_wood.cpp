@@ -126,7 +126,9 @@ TEST(WoodRing, EveryCellHasTheSolidFractionOfItsDensity) {
       const auto sh = cell.shape();
       EXPECT_LT(t, sh.half_perimeter / (2 * sh.corner));
       // (The cell across the ring boundary spans the table's jump from 38 to 20 µm.)
-      if (q + 1 < ring.halves()) EXPECT_NEAR((x2 - x0) / table(x), 1.0, 0.04) << "x = " << x;
+      if (q + 1 < ring.halves()) {
+        EXPECT_NEAR((x2 - x0) / table(x), 1.0, 0.04) << "x = " << x;
+      }
       peak = std::max(peak, rho(x));
     }
   }

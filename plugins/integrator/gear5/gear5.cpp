@@ -297,19 +297,25 @@ class Gear5 final : public fracdem::Integrator {
   }
 
  public:
+  // "r2".."r5", built by appending: "r" + std::to_string() trips GCC 12's -Wrestrict false positive.
+  static std::string column_name(int k) {
+    std::string name = "r";
+    name += std::to_string(k + 2);
+    return name;
+  }
   // The Nordsieck values r2..r5 and the step they are scaled with carry the
   // motion's history: a restart without them would start a new predictor.
   void save(fracdem::CheckpointWriter& out) const override {
     out.put("h", h_);
     out.put("ncoord", static_cast<std::int64_t>(ncoord_));
-    for (int k = 0; k < 4; ++k) out.put("r" + std::to_string(k + 2), r_[k]);
+    for (int k = 0; k < 4; ++k) out.put(column_name(k), r_[k]);
     out.put("err", err_);
   }
   void restore(const fracdem::CheckpointReader& in) override {
     h_ = in.scalar<double>("h");
     if (in.scalar<std::int64_t>("ncoord") != ncoord_)
       throw fracdem::CheckpointError(in.file() + ": gear5 integrated another number of coordinates per particle");
-    for (int k = 0; k < 4; ++k) in.get("r" + std::to_string(k + 2), r_[k], static_cast<long long>(r_[k].size()));
+    for (int k = 0; k < 4; ++k) in.get(column_name(k), r_[k], static_cast<long long>(r_[k].size()));
     in.get("err", err_, static_cast<long long>(err_.size()));
   }
 
