@@ -2,11 +2,13 @@
 add_library(fracdem_kernel SHARED
   src/atomic_file.cpp
   src/broad_phase.cpp
+  src/catalog.cpp
   src/checkpoint.cpp
   src/checkpoint_file.cpp
   src/convex_overlap.cpp
   src/describe.cpp
   src/diagnostics.cpp
+  src/families.cpp
   src/groups.cpp
   src/json.cpp
   src/param_parse.cpp
@@ -15,8 +17,11 @@ add_library(fracdem_kernel SHARED
   src/resources.cpp
   src/reference_pages.cpp
   src/plugin_catalog.cpp
+  src/run_recorder.cpp
   src/run_report.cpp
   src/scene.cpp
+  src/scene_value.cpp
+  src/session.cpp
   src/schema.cpp
   src/simulation.cpp
   src/stability.cpp
@@ -41,7 +46,9 @@ target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 add_executable(fracdem runner/main.cpp runner/ensemble.cpp runner/ensemble_aggregate.cpp runner/ensemble_mpi.cpp
                        runner/ensemble_options.cpp runner/ensemble_realization.cpp
                        runner/child_process.cpp)
-target_link_libraries(fracdem PRIVATE fracdem_kernel_private)
+# The runner is a program on the public API (fracdem/session.hpp, catalog.hpp):
+# no private header, no yaml-cpp.
+target_link_libraries(fracdem PRIVATE fracdem_kernel)
 # MPI only for `fracdem ensemble` under mpirun (its work queue); without it the
 # ensemble runs on the local cores and a run under mpirun is refused clearly.
 find_package(MPI COMPONENTS CXX)

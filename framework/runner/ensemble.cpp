@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -37,9 +38,9 @@
 #include "ensemble_options.hpp"
 #include "ensemble_realization.hpp"
 #include "fracdem/atomic_file.hpp"
+#include "fracdem/json_text.hpp"
+#include "fracdem/session.hpp"
 #include "fracdem/version.hpp"
-#include "json.hpp"
-#include "scene.hpp"
 
 namespace fs = std::filesystem;
 
@@ -68,36 +69,36 @@ class Ensemble {
   // Loads and checks the scene once per realisation's overrides (the loader
   // reports every error before anything runs) and lays out the plan.
   int plan() {
-    PluginCatalog catalog;
     scene_abs_ = fs::absolute(o_.scene).string();
     out_ = fs::absolute(o_.out.empty() ? fs::path("runs") / (fs::path(o_.scene).stem().string() + "_ensemble")
                                        : fs::path(o_.out));
-    // Loads the scene with the given overrides; false (and the errors printed
+    // Loads the scene with the given overrides; nullopt (and the errors printed
     // once, by rank 0) if it does not validate.
-    auto load = [&](const std::vector<std::string>& sets, const std::string& whose, Scene& scene) {
-      Diagnostics diag;
-      SceneOptions so;
+    auto load = [&](const std::vector<std::string>& sets, const std::string& whose) -> std::optional<CheckedScene> {
+      LoadOptions so;
       so.set = sets;
-      scene = load_scene(o_.scene, so, catalog, diag);
-      if (diag.empty()) return true;
-      if (rank_ == 0) {
-        std::fputs(diag.format().c_str(), stderr);
-        std::fprintf(stderr, "fracdem: %zu error%s in %s%s; nothing was run\n", diag.size(), diag.size() == 1 ? "" : "s",
-                     o_.scene.c_str(), whose.c_str());
+      try {
+        return CheckedScene::from_file(o_.scene, so);
+      } catch (const SceneError& e) {
+        if (rank_ == 0) {
+          const std::size_t n = e.issues().size();
+          std::fprintf(stderr, "%s\nfracdem: %zu error%s in %s%s; nothing was run\n", e.what(), n, n == 1 ? "" : "s",
+                       o_.scene.c_str(), whose.c_str());
+        }
+        return std::nullopt;
       }
-      return false;
     };
-    Scene base;
-    if (!load(o_.sets, "", base)) return kBadScene;
-    base_scene_ = base.resolved;
-    base_seed_ = base.seed;
+    auto base = load(o_.sets, "");
+    if (!base) return kBadScene;
+    base_seed_ = base->seed();
+    scenes_.emplace(-1, *base);
     // Realisations without overrides of their own differ only in the seed: the one load serves them all.
     for (const auto& [k, own] : o_.realization_sets) {
       std::vector<std::string> sets = o_.sets;
       sets.insert(sets.end(), own.begin(), own.end());
-      Scene s;
-      if (!load(sets, " with the overrides of realization " + std::to_string(k), s)) return kBadScene;
-      own_scenes_[k] = s.resolved;
+      auto s = load(sets, " with the overrides of realization " + std::to_string(k));
+      if (!s) return kBadScene;
+      scenes_.emplace(k, *s);
     }
     for (long k = 0; k < o_.realizations; ++k) {
       Realization r;
@@ -120,9 +121,8 @@ class Ensemble {
       std::snprintf(name, sizeof name, "realization_%04ld", r.index);
       r.dir = out_ / name;
       r.log = out_ / "logs" / (std::string(name) + ".log");
-      YAML::Node n = YAML::Clone(own_scenes_.count(r.index) ? own_scenes_[r.index] : base_scene_);
-      n["seed"] = r.seed;
-      r.resolved = emit_yaml(n);
+      const auto own = scenes_.find(r.index);
+      r.resolved = (own != scenes_.end() ? own->second : scenes_.at(-1)).resolved_yaml(r.seed);
     }
     return kOk;
   }
@@ -462,8 +462,7 @@ class Ensemble {
   std::string scene_abs_, started_, agg_key_;
   fs::path out_;
   std::vector<Realization> realizations_;
-  YAML::Node base_scene_;
-  std::map<long, YAML::Node> own_scenes_;
+  std::map<long, CheckedScene> scenes_;  // -1: the base scene; k: realisation k's own overrides
   std::uint64_t base_seed_ = 1, seed_base_ = 1;
   bool agg_failed_ = false;
   long agg_n_ = 0;

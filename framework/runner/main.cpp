@@ -11,15 +11,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "checkpoint_file.hpp"
-#include "describe.hpp"
 #include "ensemble.hpp"
-#include "reference_pages.hpp"
-#include "scene.hpp"
-#include "simulation.hpp"
+#include "fracdem/catalog.hpp"
+#include "fracdem/session.hpp"
+#include "fracdem/version.hpp"
 
 namespace fs = std::filesystem;
 using namespace fracdem;
@@ -63,7 +62,7 @@ const char* const kUsage = kUsageText.c_str();
 
 struct Args {
   std::string command, scene, out, describe, reference, restart;
-  SceneOptions scene_opts;
+  LoadOptions scene_opts;
   int threads = 1;
   bool dry_run = false, profile = false, quiet = false, markdown = false, help = false, allow_changes = false;
 };
@@ -115,18 +114,18 @@ bool parse(int argc, char** argv, Args& a, std::string& err) {
 }
 
 int cmd_plugins(const Args& a) {
-  PluginCatalog catalog;
   std::vector<std::string> errors;
-  auto all = catalog.load_all(errors);
-  for (auto& e : errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
   if (a.markdown) {
-    std::fputs(parameter_reference_markdown(all).c_str(), stdout);
+    const std::string md = catalog::parameter_reference_markdown(errors);
+    for (auto& e : errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
+    std::fputs(md.c_str(), stdout);
     return errors.empty() ? kExitOk : kExitBadScene;
   }
   if (!a.reference.empty()) {
     // One page per plugin into a folder (docs/reference/ through scripts/gen-docs).
-    namespace fs = std::filesystem;
-    for (const auto& [path, text] : reference_pages(all)) {
+    const auto pages = catalog::reference_pages(errors);
+    for (auto& e : errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
+    for (const auto& [path, text] : pages) {
       const fs::path file = fs::path(a.reference) / path;
       fs::create_directories(file.parent_path());
       std::ofstream out(file, std::ios::binary);
@@ -139,38 +138,34 @@ int cmd_plugins(const Args& a) {
     return errors.empty() ? kExitOk : kExitBadScene;
   }
   if (!a.describe.empty()) {
-    bool found = false;
-    for (auto* p : all)
-      if (a.describe == p->name() || a.describe == p->family() + "/" + p->name()) {
-        std::fputs(describe_plugin(*p).c_str(), stdout);
-        found = true;
-      }
-    if (is_kernel_block(a.describe)) {
-      std::fputs(describe_kernel_block(a.describe).c_str(), stdout);
-      found = true;
-    }
-    if (!found) {
+    const auto text = catalog::describe(a.describe, errors);
+    for (auto& e : errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
+    if (!text) {
       std::fprintf(stderr, "fracdem: error: no plugin named '%s'; run 'fracdem plugins' for the list\n",
                    a.describe.c_str());
       return kExitUsage;
     }
+    std::fputs(text->c_str(), stdout);
     return kExitOk;
   }
-  std::printf("plugin folders: %s\n", join(catalog.dirs()).c_str());
+  const catalog::Listing all = catalog::list_plugins();
+  for (auto& e : all.errors) std::fprintf(stderr, "fracdem: error: %s\n", e.c_str());
+  std::string dirs;
+  for (const auto& d : all.dirs) dirs += (dirs.empty() ? "" : ", ") + d;
+  std::printf("plugin folders: %s\n", dirs.c_str());
   std::string fam;
-  for (auto* p : all) {
-    if (p->family() != fam) std::printf("%s%s:\n", fam.empty() ? "" : "\n", (fam = p->family()).c_str());
-    std::printf("  %-20s %-8s %s\n    %s\n", p->name().c_str(), p->descriptor->version, p->descriptor->summary,
-                p->library.c_str());
+  for (const auto& p : all.plugins) {
+    if (p.family != fam) std::printf("%s%s:\n", fam.empty() ? "" : "\n", (fam = p.family).c_str());
+    std::printf("  %-20s %-8s %s\n    %s\n", p.name.c_str(), p.version.c_str(), p.summary.c_str(), p.library.c_str());
   }
-  return errors.empty() ? kExitOk : kExitBadScene;
+  return all.errors.empty() ? kExitOk : kExitBadScene;
 }
 
 // The checkpoint to restart from: FILE, or the newest readable step_*.fdc of a
 // folder (an unreadable newer one, say cut short by a crash, is reported and skipped).
 struct Restart {
-  std::string path, scene_text, scene_file, out_dir;
-  std::vector<CheckpointSection> sections;
+  CheckpointFile file;
+  std::string out_dir;
 };
 
 bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
@@ -190,11 +185,7 @@ bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
   std::string skipped;
   for (const auto& c : candidates) {
     try {
-      r.sections = read_checkpoint_file(c.string());
-      CheckpointReader in(r.sections, c.string());
-      r.path = c.string();
-      r.scene_text = in.text("meta/scene");
-      r.scene_file = in.text("meta/scene_file");
+      r.file = read_checkpoint(c.string());
       const fs::path folder = fs::absolute(c).parent_path();
       if (folder.filename() == "checkpoints") r.out_dir = folder.parent_path().string();
       if (!skipped.empty()) std::fprintf(stderr, "%s", skipped.c_str());
@@ -225,38 +216,38 @@ int cmd_run(const Args& a, bool check_only) {
       return kExitBadScene;
     }
   }
-  PluginCatalog catalog;
-  Diagnostics diag;
-  const std::string scene_name = a.scene.empty() ? restart.scene_file : a.scene;
-  Scene scene = a.scene.empty() ? load_scene_text(restart.scene_text, scene_name, a.scene_opts, catalog, diag)
-                                : load_scene(a.scene, a.scene_opts, catalog, diag);
-  if (!diag.empty()) {
-    std::fputs(diag.format().c_str(), stderr);
-    std::fprintf(stderr, "fracdem: %zu error%s in %s; nothing was run\n", diag.size(), diag.size() == 1 ? "" : "s",
+  const std::string scene_name = a.scene.empty() ? restart.file.scene_file : a.scene;
+  std::optional<CheckedScene> scene;
+  try {
+    scene = a.scene.empty() ? CheckedScene::from_text(restart.file.scene_text, scene_name, a.scene_opts)
+                            : CheckedScene::from_file(a.scene, a.scene_opts);
+  } catch (const SceneError& e) {
+    const std::size_t n = e.issues().size();
+    std::fprintf(stderr, "%s\nfracdem: %zu error%s in %s; nothing was run\n", e.what(), n, n == 1 ? "" : "s",
                  scene_name.c_str());
     return kExitBadScene;
   }
   omp_set_num_threads(a.threads);
-  std::unique_ptr<Simulation> sim;
+  std::optional<Session> sim;
   try {
-    sim = std::make_unique<Simulation>(scene, catalog);
+    sim.emplace(*scene);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\nfracdem: nothing was run\n", e.what());
     return kExitBadScene;
   }
-  if (!restart.path.empty()) {
+  if (!restart.file.path.empty()) {
     try {
-      sim->restore(restart.sections, restart.path, a.allow_changes);
+      sim->restore(restart.file, a.allow_changes);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", e.what());
       return kExitBadScene;
     }
     if (!a.quiet)
-      std::fprintf(stderr, "fracdem: restarting from %s (step %lld, t = %.6g)\n", restart.path.c_str(),
-                   static_cast<long long>(sim->world().step), sim->world().time);
+      std::fprintf(stderr, "fracdem: restarting from %s (step %lld, t = %.6g)\n", restart.file.path.c_str(),
+                   static_cast<long long>(sim->step_count()), sim->time());
   }
   if (check_only) {
-    std::printf("%s: ok (%zu particles)\n", scene_name.c_str(), sim->world().particles.n);
+    std::printf("%s: ok (%zu particles)\n", scene_name.c_str(), sim->particles().n);
     return kExitOk;
   }
   // The first neighbour build, the initial forces and the time-step check,
@@ -272,7 +263,7 @@ int cmd_run(const Args& a, bool check_only) {
     std::fputs(sim->describe_pipeline().c_str(), stdout);
     return kExitOk;
   }
-  RunOptions ro;
+  RunSettings ro;
   ro.out_dir = !a.out.empty()            ? a.out
                : !restart.out_dir.empty() ? restart.out_dir
                                           : (fs::path("runs") / fs::path(scene_name).stem()).string();
@@ -283,7 +274,7 @@ int cmd_run(const Args& a, bool check_only) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   RunResult r = sim->run(ro);
-  const auto& w = sim->world();
+  const World& w = sim->world();
   if (r.status == RunStatus::Failed) {
     std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", scene_name.c_str(),
                  r.stop_reason.c_str(), static_cast<long long>(w.step), ro.out_dir.c_str());

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -62,16 +63,13 @@ void diff(const YAML::Node& a, const YAML::Node& b, const std::string& path, std
   if (x != y) out.push_back(path + ": " + x + " in the checkpoint, " + y + " now");
 }
 
-// One line per block of the scene: where, which plugin, which version.
+// One line per block of the scene, in the family table's order: where, which
+// plugin, which version.
 std::string plugin_list(const Scene& scene) {
   std::ostringstream os;
-  auto one = [&](const Block& b) { os << b.path << " " << b.family << "/" << b.type << " " << b.plugin->descriptor->version << "\n"; };
-  one(scene.model);
-  for (const auto* list : {&scene.bonds, &scene.contacts, &scene.walls, &scene.fracture, &scene.loading,
-                           &scene.analyses, &scene.output})
-    for (const auto& b : *list) one(b);
-  one(scene.integrator);
-  if (scene.damping) one(*scene.damping);
+  for (const FamilyInfo& f : families())
+    for (const Block& b : scene.of(f.id))
+      os << b.path << " " << b.family << "/" << b.type << " " << b.plugin->descriptor->version << "\n";
   return os.str();
 }
 
@@ -124,16 +122,8 @@ void put_if(CheckpointWriter& w, const std::string& name, const std::vector<T>& 
 
 std::vector<std::pair<std::string, Plugin*>> Simulation::checkpointed_plugins() const {
   std::vector<std::pair<std::string, Plugin*>> out;
-  auto add = [&](const Block& b, Plugin* p) { out.emplace_back(b.path + "/" + b.type + "/", p); };
-  for (std::size_t k = 0; k < bond_laws_.size(); ++k) add(scene_.bonds[k], bond_laws_[k].get());
-  if (contact_) add(scene_.contacts[0], contact_.get());
-  for (std::size_t k = 0; k < walls_.size(); ++k) add(scene_.walls[k], walls_[k].get());
-  for (std::size_t k = 0; k < fracture_.size(); ++k) add(scene_.fracture[k], fracture_[k].get());
-  for (std::size_t k = 0; k < loadings_.size(); ++k) add(scene_.loading[k], loadings_[k].get());
-  if (damping_) add(*scene_.damping, damping_.get());
-  add(scene_.integrator, integrator_.get());
-  for (std::size_t k = 0; k < analyses_.size(); ++k) add(scene_.analyses[k], analyses_[k].get());
-  for (std::size_t k = 0; k < outputs_.size(); ++k) add(scene_.output[k], outputs_[k].get());
+  for (const auto& e : plugins_)
+    if (e.family->checkpointed) out.emplace_back(e.block->path + "/" + e.block->type + "/", e.plugin.get());
   return out;
 }
 
@@ -240,10 +230,16 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
                           std::to_string(kAbiVersion) + "): the state layout differs, the run cannot continue");
   std::vector<std::string> differs;
   {
-    const auto was = lines(r.text("meta/plugins")), now = lines(plugin_list(scene_));
-    for (std::size_t k = 0; k < std::max(was.size(), now.size()); ++k) {
-      const std::string a = k < was.size() ? was[k] : "(none)", b = k < now.size() ? now[k] : "(none)";
-      if (a != b) differs.push_back("plugin " + a + " in the checkpoint, " + b + " now");
+    // Compared as sets: checkpoints before the family table listed the blocks in another order.
+    auto was = lines(r.text("meta/plugins")), now = lines(plugin_list(scene_));
+    std::sort(was.begin(), was.end());
+    std::sort(now.begin(), now.end());
+    std::vector<std::string> gone, added;
+    std::set_difference(was.begin(), was.end(), now.begin(), now.end(), std::back_inserter(gone));
+    std::set_difference(now.begin(), now.end(), was.begin(), was.end(), std::back_inserter(added));
+    for (std::size_t k = 0; k < std::max(gone.size(), added.size()); ++k) {
+      const std::string a = k < gone.size() ? gone[k] : "(none)", b = k < added.size() ? added[k] : "(none)";
+      differs.push_back("plugin " + a + " in the checkpoint, " + b + " now");
     }
     std::vector<std::string> scene_diff;
     diff(comparable(YAML::Load(r.text("meta/scene"))), comparable(scene_.resolved), "", scene_diff);

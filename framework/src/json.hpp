@@ -5,8 +5,8 @@
 
 #include <string>
 
+#include "fracdem/json_text.hpp"
+
 namespace fracdem {
-std::string json_string(const std::string& s);
-std::string json_number(double v);
 std::string yaml_to_json(const YAML::Node& n, int indent = 0);
 }  // namespace fracdem

@@ -1,5 +1,7 @@
 #include "plugin_catalog.hpp"
 
+#include "fracdem/families.hpp"
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -153,8 +155,8 @@ std::vector<std::string> PluginCatalog::available(const std::string& family) con
 
 std::vector<const PluginInfo*> PluginCatalog::load_all(std::vector<std::string>& errors) {
   std::vector<const PluginInfo*> out;
-  for (const char* fam : {family::generator, family::bond, family::contact, family::wall, family::fracture,
-                          family::integrator, family::loading, family::damping, family::analysis, family::output}) {
+  for (const FamilyInfo& f : families()) {
+    const char* fam = f.name;
     for (auto& n : available(fam)) {
       try {
         out.push_back(&get(fam, n));

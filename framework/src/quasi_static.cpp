@@ -29,13 +29,13 @@ void Simulation::setup_quasi_static() {
   const Params& q = *scene_.quasi_static;
   for (std::size_t k = 0; k < walls_.size(); ++k)
     if (walls_[k]->moving())
-      fail_at(scene_, "", scene_.walls[k].path + " moves at a prescribed velocity; a quasi-static run cannot hold a "
+      fail_at(scene_, "", scene_.walls()[k].path + " moves at a prescribed velocity; a quasi-static run cannot hold a "
                           "moving wall yet (its contact damping would act on that velocity while it stands): give it "
                           "velocity [0, 0] and load through a loading");
   for (std::size_t k = 0; k < loadings_.size(); ++k) {
     const double s = loadings_[k]->steady_from();
     if (s > 0 && std::isfinite(s))
-      fail_at(scene_, "", scene_.loading[k].path + " (" + scene_.loading[k].type +
+      fail_at(scene_, "", scene_.loading()[k].path + " (" + scene_.loading()[k].type +
                               ") ramps to a final value; the load steps advance every loading at a constant rate: "
                               "use velocity, stretch or force without ramp_time");
   }

@@ -1,38 +1,19 @@
 #include "reference_pages.hpp"
 
 #include "describe.hpp"
+#include "fracdem/families.hpp"
 #include "param_parse.hpp"
 
 namespace fracdem {
 
 namespace {
 
-struct FamilyUse {
-  const char* family;
-  const char* key;   // scene key the plugin goes under
-  bool list;         // a list of blocks, or one block
-  const char* what;  // the family in words
-};
-
-const FamilyUse kUses[] = {
-    {"generator", "model", false, "generator (model)"},  {"bond", "bonds", true, "bond law"},
-    {"contact", "contacts", true, "contact law"},         {"wall", "walls", true, "wall"},
-    {"fracture", "fracture", true, "fracture law"},       {"integrator", "integrator", false, "integrator"},
-    {"loading", "loading", true, "loading"},             {"damping", "damping", false, "damping"},
-    {"analysis", "analyses", true, "analysis"},           {"output", "output", true, "output"},
-};
-
-const FamilyUse* use_of(const std::string& family) {
-  for (const auto& u : kUses)
-    if (family == u.family) return &u;
-  return nullptr;
-}
-
 // The block with its required keys, each with what it expects: a start a
 // user can fill in (optional keys are in the table below it).
-std::string skeleton(const PluginInfo& p, const FamilyUse& u) {
-  const std::string ind = u.list ? "    " : "  ";
-  std::string o = "```yaml\n" + std::string(u.key) + ":\n" + (u.list ? "  - " : "  ") + "type: " + p.name() + "\n";
+std::string skeleton(const PluginInfo& p, const FamilyInfo& u) {
+  const bool list = u.count == Multiplicity::list;
+  const std::string ind = list ? "    " : "  ";
+  std::string o = "```yaml\n" + std::string(u.scene_key) + ":\n" + (list ? "  - " : "  ") + "type: " + p.name() + "\n";
   for (const auto& s : p.schema.params()) {
     bool first_of_group = false;
     std::string others;
@@ -49,12 +30,13 @@ std::string skeleton(const PluginInfo& p, const FamilyUse& u) {
 }
 
 std::string plugin_page(const PluginInfo& p) {
-  const FamilyUse* u = use_of(p.family());
-  std::string o = "# `" + p.name() + "`: " + (u ? u->what : p.family()) + "\n\n" + p.descriptor->summary + "\n\n";
+  const FamilyInfo* u = find_family(p.family());
+  std::string o = "# `" + p.name() + "`: " + (u ? u->title : p.family()) + "\n\n" + p.descriptor->summary + "\n\n";
   o += "Family `" + p.family() + "`, version " + p.descriptor->version + ". ";
   if (u) {
-    o += std::string("In a scene it goes under `") + u->key + ":`" +
-         (u->list ? " (a list: several blocks may use it)" : "") + "; the required keys:\n\n" + skeleton(p, *u);
+    o += std::string("In a scene it goes under `") + u->scene_key + ":`" +
+         (u->count == Multiplicity::list ? " (a list: several blocks may use it)" : "") + "; the required keys:\n\n" +
+         skeleton(p, *u);
   } else {
     o += "\n";
   }

@@ -78,9 +78,19 @@ void describe_quasi_static(Schema& s) {
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"fracdem", "seed", "plugin_path", "model", "bonds", "fracture",
-                                           "contacts", "walls", "integrator", "loading", "damping", "gravity", "output",
-                                           "analyses", "quasi_static", "neighbors", "stop", "measure", "checkpoint"};
+// The kernel's own top-level keys, before and after the plugin families' (fracdem/families.hpp).
+const char* const kKernelKeysBefore[] = {"fracdem", "seed", "plugin_path"};
+const char* const kKernelKeysAfter[] = {"gravity", "quasi_static", "neighbors", "stop", "measure", "checkpoint"};
+
+const std::vector<std::string>& top_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k(std::begin(kKernelKeysBefore), std::end(kKernelKeysBefore));
+    for (const FamilyInfo& f : families()) k.push_back(f.scene_key);
+    k.insert(k.end(), std::begin(kKernelKeysAfter), std::end(kKernelKeysAfter));
+    return k;
+  }();
+  return keys;
+}
 
 // "a bond", "an integrator": for messages.
 std::string article(const std::string& word) {
@@ -301,8 +311,18 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     diag.error(Location{name, 0, 0}, "", "malformed YAML: " + e.msg);
     return scene;
   }
+  return load_scene_yaml(root, name, opts, catalog, diag);
+}
+
+Scene load_scene_yaml(YAML::Node root, const std::string& name, const SceneOptions& opts, PluginCatalog& catalog,
+                      Diagnostics& diag) {
+  Scene scene;
+  scene.file = name;
+  // A scene file's errors without a place of their own point at its top; a
+  // scene built in code has no lines: its errors carry the key path alone.
+  const Location top{name, root.Mark().line >= 0 ? 1 : 0, root.Mark().line >= 0 ? 1 : 0};
   if (!root.IsMap()) {
-    diag.error(Location{name, 1, 1}, "", "expected a map of scene blocks (fracdem, model, bonds, integrator, ...), found " +
+    diag.error(top, "", "expected a map of scene blocks (fracdem, model, bonds, integrator, ...), found " +
                                              describe_node(root));
     return scene;
   }
@@ -319,11 +339,11 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   // Unknown top-level keys.
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.Scalar();
-    if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end()) {
+    if (std::find(top_keys().begin(), top_keys().end(), k) == top_keys().end()) {
       std::string msg = "unknown top-level key '" + k + "'";
-      const std::string near = nearest_name(k, kTopKeys);
+      const std::string near = nearest_name(k, top_keys());
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      L.error(it->first, k, msg + "; valid keys: " + join(kTopKeys));
+      L.error(it->first, k, msg + "; valid keys: " + join(top_keys()));
     }
   }
   auto get = [&](const std::string& k) {
@@ -342,7 +362,7 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     s.min = 1;
     s.max = 1;
     if (!v.IsDefined())
-      diag.error(Location{name, 1, 1}, "fracdem", "missing the scene format version: add 'fracdem: 1' at the top");
+      diag.error(top, "fracdem", "missing the scene format version: add 'fracdem: 1' at the top");
     else if (auto val = parse_param(s, v, "fracdem", L.reporter()))
       scene.format_version = static_cast<int>(std::get<std::int64_t>(*val));
   }
@@ -375,30 +395,31 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
     }
   }
 
-  // Plugin blocks.
-  if (YAML::Node v = get("model"); !v.IsDefined())
-    diag.error(Location{name, 1, 1}, "model", "missing 'model': expected a generator block such as {type: triangular_lattice, ...}");
-  else if (auto b = L.block(v, family::generator, "model"))
-    scene.model = *b;
-  if (YAML::Node v = get("integrator"); !v.IsDefined())
-    diag.error(Location{name, 1, 1}, "integrator", "missing 'integrator': expected a block such as {type: velocity_verlet, dt: 0.05}");
-  else if (auto b = L.block(v, family::integrator, "integrator"))
-    scene.integrator = *b;
-  if (YAML::Node v = get("damping"); v.IsDefined() && !v.IsNull())
-    if (auto b = L.block(v, family::damping, "damping")) scene.damping = *b;
-
-  scene.bonds = L.block_list(get("bonds"), family::bond, "bonds", {"family"});
-  scene.fracture = L.block_list(get("fracture"), family::fracture, "fracture");
-  scene.contacts = L.block_list(get("contacts"), family::contact, "contacts");
-  scene.walls = L.block_list(get("walls"), family::wall, "walls");
-  scene.loading = L.block_list(get("loading"), family::loading, "loading");
-  scene.output = L.block_list(get("output"), family::output, "output");
-  scene.analyses = L.block_list(get("analyses"), family::analysis, "analyses");
+  // Plugin blocks, family by family (fracdem/families.hpp).
+  for (const FamilyInfo& f : families()) {
+    YAML::Node v = get(f.scene_key);
+    auto& into = scene.of(f.id);
+    switch (f.count) {
+      case Multiplicity::exactly_one:
+        if (!v.IsDefined()) diag.error(top, f.scene_key, f.missing_hint);
+        else if (auto b = L.block(v, f.name, f.scene_key)) into.push_back(*b);
+        break;
+      case Multiplicity::at_most_one:
+        if (v.IsDefined() && !v.IsNull())
+          if (auto b = L.block(v, f.name, f.scene_key)) into.push_back(*b);
+        break;
+      case Multiplicity::list:
+        // A bond block may name the generated family it takes.
+        into = L.block_list(v, f.name, f.scene_key,
+                            f.id == FamilyId::bond ? std::vector<std::string>{"family"} : std::vector<std::string>{});
+        break;
+    }
+  }
 
   // Bond family selectors.
   {
     YAML::Node bonds = get("bonds");
-    for (auto& b : scene.bonds) {
+    for (auto& b : scene.of(FamilyId::bond)) {
       const std::size_t idx = std::stoul(b.path.substr(6, b.path.size() - 7));
       YAML::Node bn = bonds.IsSequence() ? bonds[idx] : bonds;
       for (auto it = bn.begin(); it != bn.end(); ++it)
@@ -414,7 +435,7 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   describe_stop(stop_schema);
   describe_measure(measure_schema);
   if (YAML::Node v = get("stop"); !v.IsDefined()) {
-    diag.error(Location{name, 1, 1}, "stop", "missing 'stop': expected a map with max_steps or max_time (and optionally broken_in_two)");
+    diag.error(top, "stop", "missing 'stop': expected a map with max_steps or max_time (and optionally broken_in_two)");
   } else if (!v.IsMap()) {
     L.error(v, "stop", "expected a map with max_steps or max_time, found " + describe_node(v));
   } else {
@@ -463,21 +484,17 @@ Scene load_scene_text(const std::string& text, const std::string& name, const Sc
   r["fracdem"] = scene.format_version;
   r["seed"] = scene.seed;
   if (!scene.plugin_path.empty()) r["plugin_path"] = scene.plugin_path;
-  r["model"] = block_yaml(scene.model, scene.model.plugin->schema);
-  auto list = [&](const char* key, const std::vector<Block>& blocks) {
+  for (const FamilyInfo& f : families()) {
+    const auto& blocks = scene.of(f.id);
+    if (f.count != Multiplicity::list) {
+      if (!blocks.empty()) r[f.scene_key] = block_yaml(blocks.front(), blocks.front().plugin->schema);
+      continue;
+    }
+    if (blocks.empty() && !f.listed_when_empty) continue;
     YAML::Node l(YAML::NodeType::Sequence);
     for (auto& b : blocks) l.push_back(block_yaml(b, b.plugin->schema));
-    r[key] = l;
-  };
-  list("bonds", scene.bonds);
-  list("fracture", scene.fracture);
-  list("contacts", scene.contacts);
-  if (!scene.walls.empty()) list("walls", scene.walls);
-  r["integrator"] = block_yaml(scene.integrator, scene.integrator.plugin->schema);
-  list("loading", scene.loading);
-  if (scene.damping) r["damping"] = block_yaml(*scene.damping, scene.damping->plugin->schema);
-  list("output", scene.output);
-  if (!scene.analyses.empty()) list("analyses", scene.analyses);
+    r[f.scene_key] = l;
+  }
   if (scene.quasi_static) {
     Schema qs;
     describe_quasi_static(qs);

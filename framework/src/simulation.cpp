@@ -44,17 +44,21 @@ void located(const Block& b, F&& f) {
   }
 }
 
-template <class T>
-std::unique_ptr<T> create(const Block& b) {
+// Creates the plugin of a block and checks that it implements its family's base class.
+std::unique_ptr<Plugin> create(const Block& b, const FamilyInfo& f) {
   Plugin* raw = nullptr;
   located(b, [&] { raw = b.plugin->descriptor->create(b.params); });
-  auto* typed = dynamic_cast<T*>(raw);
-  if (!typed) {
+  if (!f.implements(raw)) {
     delete raw;
     fail(b, "", "plugin '" + b.type + "' from " + b.plugin->library + " does not implement the " + b.family +
                     " interface");
   }
-  return std::unique_ptr<T>(typed);
+  return std::unique_ptr<Plugin>(raw);
+}
+
+template <class T>
+T* as(const std::unique_ptr<Plugin>& p) {
+  return static_cast<T*>(p.get());  // create() checked the family's base class
 }
 
 using Clock = std::chrono::steady_clock;
@@ -64,16 +68,6 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 std::uint32_t uf_find(std::vector<std::uint32_t>& parent, std::uint32_t a) {
   while (parent[a] != a) a = parent[a] = parent[parent[a]];
   return a;
-}
-
-// Files an earlier run left in the output folder would mix with this run's
-// frames; remove exactly the names fracdem writes, nothing else.
-void remove_previous_output(const std::string& dir) {
-  static const std::regex ours(
-      R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds|polygons)_[0-9]+\.vtp)(\.tmp)?)");
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file() && std::regex_match(it->path().filename().string(), ours)) fs::remove(it->path(), ec);
 }
 
 }  // namespace
@@ -87,64 +81,60 @@ Simulation::~Simulation() = default;
 
 void Simulation::build_world() {
   world_.seed = scene_.seed;
-  generator_ = create<Generator>(scene_.model);
-  for (auto& b : scene_.bonds) {
-    bond_laws_.push_back(create<BondLaw>(b));
-    bond_names_.push_back(b.type);
+  for (const FamilyInfo& f : families())
+    for (const Block& b : scene_.of(f.id)) plugins_.push_back({&b, &f, create(b, f)});
+  for (const auto& e : plugins_) {
+    switch (e.family->id) {
+      case FamilyId::generator: generator_ = as<Generator>(e.plugin); break;
+      case FamilyId::bond:
+        bond_laws_.push_back(as<BondLaw>(e.plugin));
+        bond_names_.push_back(e.block->type);
+        break;
+      case FamilyId::fracture: fracture_.push_back(as<FractureLaw>(e.plugin)); break;
+      case FamilyId::contact:
+        if (contact_)
+          fail(*e.block, "", "one contact law per scene for now; " + scene_.contacts()[0].path + " is already there");
+        contact_ = as<ContactLaw>(e.plugin);
+        break;
+      case FamilyId::wall: walls_.push_back(as<Wall>(e.plugin)); break;
+      case FamilyId::integrator: integrator_ = as<Integrator>(e.plugin); break;
+      case FamilyId::loading: loadings_.push_back(as<Loading>(e.plugin)); break;
+      case FamilyId::damping: damping_ = as<ForceField>(e.plugin); break;
+      case FamilyId::output: outputs_.push_back(as<Output>(e.plugin)); break;
+      case FamilyId::analysis: analyses_.push_back(as<Analysis>(e.plugin)); break;
+    }
   }
-  for (auto& b : scene_.fracture) fracture_.push_back(create<FractureLaw>(b));
-  if (scene_.contacts.size() > 1)
-    fail(scene_.contacts[1], "", "one contact law per scene for now; " + scene_.contacts[0].path +
-                                     " is already there");
-  if (!scene_.contacts.empty()) contact_ = create<ContactLaw>(scene_.contacts[0]);
-  for (auto& b : scene_.walls) walls_.push_back(create<Wall>(b));
-  integrator_ = create<Integrator>(scene_.integrator);
-  for (auto& b : scene_.loading) loadings_.push_back(create<Loading>(b));
-  if (scene_.damping) damping_ = create<ForceField>(*scene_.damping);
-  for (auto& b : scene_.output) outputs_.push_back(create<Output>(b));
-  for (auto& b : scene_.analyses) analyses_.push_back(create<Analysis>(b));
 
   bool rotations = false;
-  auto need = [&](const Plugin& p) { rotations |= p.needs().rotations; };
-  for (auto& p : bond_laws_) need(*p);
-  for (auto& p : fracture_) need(*p);
-  for (auto& p : loadings_) need(*p);
-  if (damping_) need(*damping_);
-  if (contact_) need(*contact_);
-  for (auto& wl : walls_) need(*wl);
-  for (auto& a : analyses_) need(*a);
-  need(*integrator_);
+  for (const auto& e : plugins_) rotations |= e.plugin->needs().rotations;
   if (rotations && !integrator_->integrates_rotations()) {
     std::string who;
-    auto name = [&](const Plugin& p, const Block& b) {
-      if (p.needs().rotations) who += (who.empty() ? "" : ", ") + b.path + " (" + b.type + ")";
-    };
-    for (std::size_t k = 0; k < bond_laws_.size(); ++k) name(*bond_laws_[k], scene_.bonds[k]);
-    for (std::size_t k = 0; k < loadings_.size(); ++k) name(*loadings_[k], scene_.loading[k]);
-    if (contact_) name(*contact_, scene_.contacts[0]);
-    fail(scene_.integrator, ".type", "integrator '" + scene_.integrator.type +
-                                         "' has no rotational degrees of freedom, but " + who + " needs them");
+    for (const auto& e : plugins_)
+      if (e.plugin->needs().rotations)
+        who += (who.empty() ? "" : ", ") + e.block->path + " (" + e.block->type + ")";
+    fail(scene_.integrator(), ".type", "integrator '" + scene_.integrator().type +
+                                           "' has no rotational degrees of freedom, but " + who + " needs them");
   }
 
   // Before generate() allocates anything: a scene too large for the machine
   // fails here, with the estimate, not with an out-of-memory kill later.
   if (const std::string too_large = check_model_size(generator_->estimate(), {rotations, contact_ != nullptr});
       !too_large.empty())
-    fail(scene_.model, "", too_large);
+    fail(scene_.model(), "", too_large);
   GeneratedModel model;
-  located(scene_.model, [&] { generator_->generate(world_.seed, model); });
+  located(scene_.model(), [&] { generator_->generate(world_.seed, model); });
   world_.particles = std::move(model.particles);
   if (world_.particles.has_polygons && !walls_.empty() && !rotations) {
     // A wall pushes a polygon at the overlap centroid, off its centre: moments.
     if (!integrator_->integrates_rotations())
-      fail(scene_.integrator, ".type", "integrator '" + scene_.integrator.type +
+      fail(scene_.integrator(), ".type", "integrator '" + scene_.integrator().type +
                                            "' has no rotational degrees of freedom, but the walls of this scene "
                                            "push polygon particles off their centres");
     rotations = true;
   }
   if (rotations && !world_.particles.has_rotations)
-    fail(scene_.model, "", "a plugin of this scene needs rotational degrees of freedom, but generator '" +
-                               scene_.model.type + "' gives its particles no moment of inertia");
+    fail(scene_.model(), "", "a plugin of this scene needs rotational degrees of freedom, but generator '" +
+                               scene_.model().type + "' gives its particles no moment of inertia");
   if (!rotations && world_.particles.has_rotations) {
     // Nobody needs rotations: drop the columns, so no stage touches them.
     auto& Q = world_.particles;
@@ -155,17 +145,17 @@ void Simulation::build_world() {
   if (P.has_polygons) {
     // Particles after the last polygon are disks: complete their offsets.
     if (P.vertex_offset.size() != P.n + 1)
-      fail(scene_.model, "", "generator '" + scene_.model.type + "' left the polygon offsets unsized");
+      fail(scene_.model(), "", "generator '" + scene_.model().type + "' left the polygon offsets unsized");
     for (std::size_t q = 1; q <= P.n; ++q) P.vertex_offset[q] = std::max(P.vertex_offset[q], P.vertex_offset[q - 1]);
     if (P.vertex_offset[P.n] != P.vertex_x.size() || P.vertex_y.size() != P.vertex_x.size())
-      fail(scene_.model, "", "generator '" + scene_.model.type + "' stored inconsistent polygon vertices");
+      fail(scene_.model(), "", "generator '" + scene_.model().type + "' stored inconsistent polygon vertices");
   }
   P.x0 = P.x;
   P.y0 = P.y;
   if (rotations) P.theta0 = P.theta;
   for (std::size_t p = 0; p < P.n; ++p) {
     if (!(P.mass[p] > 0))
-      fail(scene_.model, "", "particle " + std::to_string(p) + " has mass " + std::to_string(P.mass[p]) +
+      fail(scene_.model(), "", "particle " + std::to_string(p) + " has mass " + std::to_string(P.mass[p]) +
                                  "; every particle needs a positive mass");
     P.inv_mass_x[p] = P.inv_mass_y[p] = 1.0 / P.mass[p];
     if (rotations) P.inv_inertia[p] = P.inertia[p] > 0 ? 1.0 / P.inertia[p] : 0.0;
@@ -173,33 +163,33 @@ void Simulation::build_world() {
   world_.section_x = model.section_x;
   world_.section_y = model.section_y;
   if (model.group_names.size() > 32)
-    fail(scene_.model, "", "generator '" + scene_.model.type + "' names " + std::to_string(model.group_names.size()) +
+    fail(scene_.model(), "", "generator '" + scene_.model().type + "' names " + std::to_string(model.group_names.size()) +
                                " particle groups; the group flags hold 32");
   world_.group_names = model.group_names;
 
   // Assign each generated bond family to exactly one bond law.
   std::vector<int> law_of_family(model.families.size(), -1);
-  for (std::size_t l = 0; l < scene_.bonds.size(); ++l) {
-    const auto& fam = scene_.bonds[l].bond_family;
+  for (std::size_t l = 0; l < scene_.bonds().size(); ++l) {
+    const auto& fam = scene_.bonds()[l].bond_family;
     if (fam.empty()) {
-      if (scene_.bonds.size() > 1)
-        fail(scene_.bonds[l], "", "with several bond laws each needs 'family:' naming the bonds it takes; the model makes: " +
+      if (scene_.bonds().size() > 1)
+        fail(scene_.bonds()[l], "", "with several bond laws each needs 'family:' naming the bonds it takes; the model makes: " +
                                       join(model.families));
       std::fill(law_of_family.begin(), law_of_family.end(), static_cast<int>(l));
       continue;
     }
     auto it = std::find(model.families.begin(), model.families.end(), fam);
     if (it == model.families.end())
-      fail(scene_.bonds[l], ".family", "the model makes no bond family '" + fam + "'; it makes: " + join(model.families));
+      fail(scene_.bonds()[l], ".family", "the model makes no bond family '" + fam + "'; it makes: " + join(model.families));
     const std::size_t f = it - model.families.begin();
     if (law_of_family[f] >= 0)
-      fail(scene_.bonds[l], ".family", "family '" + fam + "' already goes to " + scene_.bonds[law_of_family[f]].path);
+      fail(scene_.bonds()[l], ".family", "family '" + fam + "' already goes to " + scene_.bonds()[law_of_family[f]].path);
     law_of_family[f] = static_cast<int>(l);
   }
   world_.bonds.resize(bond_laws_.size());
   for (std::size_t l = 0; l < bond_laws_.size(); ++l) {
     world_.bonds[l].law = bond_names_[l];
-    world_.bonds[l].family = scene_.bonds[l].bond_family;
+    world_.bonds[l].family = scene_.bonds()[l].bond_family;
   }
   // A scene without bond laws takes none of the generated bonds (loose particles).
   if (bond_laws_.empty()) {
@@ -210,7 +200,7 @@ void Simulation::build_world() {
     const auto& gb = model.bonds[k];
     const int l = law_of_family[gb.family];
     if (l < 0)
-      fail(scene_.model, "", "the model makes bonds of family '" + model.families[gb.family] +
+      fail(scene_.model(), "", "the model makes bonds of family '" + model.families[gb.family] +
                                  "' but no bond law takes them: add a bond block with 'family: " +
                                  model.families[gb.family] + "'");
     const double dx = P.x[gb.j] - P.x[gb.i], dy = P.y[gb.j] - P.y[gb.i];
@@ -219,7 +209,7 @@ void Simulation::build_world() {
     const bool first = tab.size() == 0;
     if (first && gb.width > 0) tab.width.reserve(model.bonds.size());
     if (!first && (gb.width > 0) != !tab.width.empty())
-      fail(scene_.model, "", "generator '" + scene_.model.type + "' gave a width to some bonds of family '" +
+      fail(scene_.model(), "", "generator '" + scene_.model().type + "' gave a width to some bonds of family '" +
                                  model.families[gb.family] + "' but not to others (bond " + std::to_string(k) +
                                  "): every bond of a bond block needs one, or none");
     if (gb.width > 0) tab.width.push_back(gb.width);
@@ -236,34 +226,34 @@ void Simulation::build_world() {
     auto& inc = world_.bonds[l].inclination;
     if (!inc.empty()) inc.resize(world_.bonds[l].size(), 0.0);  // bonds after the last inclined one
     world_.bonds[l].finalize(P.n, rotations);
-    located(scene_.bonds[l], [&] { bond_laws_[l]->init(world_, world_.bonds[l]); });
+    located(scene_.bonds()[l], [&] { bond_laws_[l]->init(world_, world_.bonds[l]); });
     total += world_.bonds[l].size();
   }
   world_.breaks.reserve(total);
-  for (std::size_t k = 0; k < fracture_.size(); ++k) located(scene_.fracture[k], [&] { fracture_[k]->init(world_); });
-  for (std::size_t k = 0; k < loadings_.size(); ++k) located(scene_.loading[k], [&] { loadings_[k]->init(world_); });
-  if (damping_) located(*scene_.damping, [&] { damping_->init(world_); });
+  for (std::size_t k = 0; k < fracture_.size(); ++k) located(scene_.fracture()[k], [&] { fracture_[k]->init(world_); });
+  for (std::size_t k = 0; k < loadings_.size(); ++k) located(scene_.loading()[k], [&] { loadings_[k]->init(world_); });
+  if (damping_) located(*scene_.damping(), [&] { damping_->init(world_); });
   if (contact_) {
-    located(scene_.contacts[0], [&] { contact_->init(world_); });
+    located(scene_.contacts()[0], [&] { contact_->init(world_); });
     double rmax = 0;
     for (double r : P.radius) rmax = std::max(rmax, r);
     const double skin = scene_.neighbors && scene_.neighbors->has("skin") ? scene_.neighbors->number("skin")
                                                                           : 0.2 * rmax;
-    if (!(skin > 0)) fail(scene_.contacts[0], "", "particles have no radius: the broad phase needs radii > 0");
+    if (!(skin > 0)) fail(scene_.contacts()[0], "", "particles have no radius: the broad phase needs radii > 0");
     broad_phase_ = std::make_unique<BroadPhase>(skin);
   }
   if (scene_.gravity) gravity_ = true, g_ = scene_.gravity->vec2("g");
-  for (std::size_t k = 0; k < walls_.size(); ++k) located(scene_.walls[k], [&] { walls_[k]->init(world_); });
+  for (std::size_t k = 0; k < walls_.size(); ++k) located(scene_.walls()[k], [&] { walls_[k]->init(world_); });
   world_.dt = integrator_->initial_dt();
   track_residual_ = scene_.stop.has("residual_force");
   for (std::size_t k = 0; k < analyses_.size(); ++k) {
-    located(scene_.analyses[k], [&] { analyses_[k]->init(world_); });
+    located(scene_.analyses()[k], [&] { analyses_[k]->init(world_); });
     analysis_columns_.push_back(analyses_[k]->columns());
   }
   for (std::size_t k = 0; k < loadings_.size(); ++k)
     if (loadings_[k]->imposes_strain()) {
       if (strain_loading_ >= 0)
-        fail(scene_.loading[k], "", "a second loading that imposes the strain; " + scene_.loading[strain_loading_].path +
+        fail(scene_.loading()[k], "", "a second loading that imposes the strain; " + scene_.loading()[strain_loading_].path +
                                         " already does (the strain observable needs one)");
       strain_loading_ = static_cast<int>(k);
     }
@@ -286,11 +276,15 @@ void Simulation::build_world() {
 }
 
 void Simulation::build_pipeline() {
-  auto lib = [](const Block& b) { return b.type + " (" + b.plugin->library + ")"; };
-  stages_.push_back({"II predictor", lib(scene_.integrator), [this] { integrator_->predict(world_); }});
+  // A built-in's library reads "(built-in)" already: no second pair of brackets.
+  auto lib = [](const Block& b) {
+    const std::string& l = b.plugin->library;
+    return b.type + (l.rfind('(', 0) == 0 ? " " + l : " (" + l + ")");
+  };
+  stages_.push_back({"II predictor", lib(scene_.integrator()), [this] { integrator_->predict(world_); }});
   std::string moving;
   for (std::size_t k = 0; k < loadings_.size(); ++k)
-    if (loadings_[k]->prescribes_motion()) moving += (moving.empty() ? "" : ", ") + scene_.loading[k].type;
+    if (loadings_[k]->prescribes_motion()) moving += (moving.empty() ? "" : ", ") + scene_.loading()[k].type;
   if (!moving.empty())
     stages_.push_back({"II.4 boundary conditions", moving, [this] {
                          for (auto& l : loadings_)
@@ -306,29 +300,29 @@ void Simulation::build_pipeline() {
                          force_neighbors_ = false;
                        }});
   std::string forces;
-  for (auto& b : scene_.bonds) forces += (forces.empty() ? "" : ", ") + lib(b);
-  if (contact_) forces += (forces.empty() ? "" : ", ") + lib(scene_.contacts[0]);
-  for (auto& b : scene_.walls) forces += (forces.empty() ? "" : ", ") + b.type + " wall (built-in)";
+  for (auto& b : scene_.bonds()) forces += (forces.empty() ? "" : ", ") + lib(b);
+  if (contact_) forces += (forces.empty() ? "" : ", ") + lib(scene_.contacts()[0]);
+  for (auto& b : scene_.walls()) forces += (forces.empty() ? "" : ", ") + b.type + " wall (built-in)";
   if (gravity_) forces += (forces.empty() ? "" : ", ") + std::string("gravity (built-in)");
   for (std::size_t k = 0; k < loadings_.size(); ++k)
-    if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading[k].type + " (loading)";
-  if (scene_.damping) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping);
+    if (loadings_[k]->adds_forces()) forces += (forces.empty() ? "" : ", ") + scene_.loading()[k].type + " (loading)";
+  if (scene_.damping()) forces += (forces.empty() ? "" : ", ") + lib(*scene_.damping());
   stages_.push_back({"III forces", forces.empty() ? "none" : forces, [this] { compute_forces(); }});
   // --profile splits stage III by contributor: which law dominates a scene.
   force_parts_.clear();
-  for (std::size_t l = 0; l < scene_.bonds.size(); ++l)
+  for (std::size_t l = 0; l < scene_.bonds().size(); ++l)
     force_parts_.push_back({"bonds " + bond_names_[l], "family " + world_.bonds[l].family + ", with its gather", {}});
-  if (contact_) force_parts_.push_back({"contacts " + scene_.contacts[0].type, "with its gather", {}});
+  if (contact_) force_parts_.push_back({"contacts " + scene_.contacts()[0].type, "with its gather", {}});
   force_parts_.push_back({"walls, gravity, loadings, damping", "", {}});
   corrector_stage_ = stages_.size();
-  stages_.push_back({"IV corrector", lib(scene_.integrator), [this] { integrator_->correct(world_); }});
+  stages_.push_back({"IV corrector", lib(scene_.integrator()), [this] { integrator_->correct(world_); }});
   std::string history;
   for (std::size_t l = 0; l < bond_laws_.size(); ++l)
-    if (bond_laws_[l]->has_history()) history += (history.empty() ? "" : ", ") + lib(scene_.bonds[l]);
+    if (bond_laws_[l]->has_history()) history += (history.empty() ? "" : ", ") + lib(scene_.bonds()[l]);
   if (!history.empty()) stages_.push_back({"V bond history", history, [this] { commit_bond_history(); }});
   if (!fracture_.empty()) {
     std::string d;
-    for (auto& b : scene_.fracture) d += (d.empty() ? "" : ", ") + lib(b);
+    for (auto& b : scene_.fracture()) d += (d.empty() ? "" : ", ") + lib(b);
     stages_.push_back({"V fracture criterion", d, [this] { check_fracture(); }});
   }
 
@@ -452,7 +446,7 @@ std::string Simulation::describe_mode(const char* what) const {
   const std::size_t p = mode_.particle;
   std::ostringstream os;
   os << what << " " << critical_dt() << " = " << integrator_->stability_limit() << " / omega_max ("
-     << scene_.integrator.type << "), omega_max = " << mode_.omega_max << " rad/s, a mode largest at particle " << p
+     << scene_.integrator().type << "), omega_max = " << mode_.omega_max << " rad/s, a mode largest at particle " << p
      << (mode_.rotation ? " (rotation)" : "") << " at (" << mode_.x << ", " << mode_.y << ")";
   return os.str();
 }
@@ -473,9 +467,9 @@ void Simulation::check_time_step() {
     // settled pile): the step grows to dt_max there and the run oscillates at
     // the stability limit instead of coming to rest.
     std::ostringstream os;
-    const Location& at = scene_.integrator.where;
+    const Location& at = scene_.integrator().where;
     os << at.file << ":" << at.line << ":" << at.column << ": warning: the largest step " << integrator_->max_dt()
-       << " of " << scene_.integrator.type << " gives omega_max dt = " << wmax << ", beyond its stability limit "
+       << " of " << scene_.integrator().type << " gives omega_max dt = " << wmax << ", beyond its stability limit "
        << limit << ": near equilibrium, where the error estimate is small, the step grows past it and the motion "
        << "never comes to rest. " << describe_mode("Critical time step")
        << ". Set integrator.dt_max below the critical step.";
@@ -483,13 +477,13 @@ void Simulation::check_time_step() {
   }
   if (wdt <= std::min(1.0, 0.9 * limit)) return;
   std::ostringstream os;
-  const Location& at = scene_.integrator.where;
+  const Location& at = scene_.integrator().where;
   os << at.file << ":" << at.line << ":" << at.column << ": warning: integrator.dt = " << world_.dt
      << " gives omega_max dt = " << wdt;
   if (wdt > limit)
-    os << ", beyond the stability limit " << limit << " of " << scene_.integrator.type << ": the run will blow up. ";
+    os << ", beyond the stability limit " << limit << " of " << scene_.integrator().type << ": the run will blow up. ";
   else if (wdt > 0.9 * limit)
-    os << ", within 10 % of the stability limit " << limit << " of " << scene_.integrator.type
+    os << ", within 10 % of the stability limit " << limit << " of " << scene_.integrator().type
        << ": the run may blow up as contacts stiffen. ";
   else
     os << " > 1: the fastest mode is resolved by fewer than 6 steps per period. ";
@@ -735,15 +729,23 @@ std::string Simulation::describe_pipeline() const {
   std::size_t bonds = 0;
   for (auto& t : world_.bonds) bonds += t.size();
   os << "scene: " << scene_.file << "\n";
-  os << "model: " << scene_.model.type << " (" << scene_.model.plugin->library << "): " << P.n << " particles, "
+  os << "model: " << scene_.model().type << " (" << scene_.model().plugin->library << "): " << P.n << " particles, "
      << bonds << " bonds\n";
   for (std::size_t l = 0; l < world_.bonds.size(); ++l)
     os << "  bond table " << l << ": " << bond_names_[l] << ", " << world_.bonds[l].size() << " bonds"
        << (world_.bonds[l].family.empty() ? "" : " (family " + world_.bonds[l].family + ")") << "\n";
   if (dropped_bonds_ > 0)
     os << "  " << dropped_bonds_ << " generated bonds not used: the scene has no bond law (loose particles)\n";
+  // Every family of the table, with the scene's blocks of it.
+  os << "plugins by family:\n";
+  for (const FamilyInfo& f : families()) {
+    std::string names;
+    for (const auto& e : plugins_)
+      if (e.family == &f) names += (names.empty() ? "" : ", ") + e.block->path + " " + e.block->type;
+    os << "  " << f.name << " (" << f.scene_key << "): " << (names.empty() ? "none" : names) << "\n";
+  }
   if (contact_)
-    os << "  contacts: " << scene_.contacts[0].type << ", " << world_.contacts.size()
+    os << "  contacts: " << scene_.contacts()[0].type << ", " << world_.contacts.size()
        << " candidate pairs at the first build\n";
   os << "pipeline (seed Table 1), one call per plugin per step:\n";
   for (auto& s : stages_) os << "  " << s.name << ": " << s.detail << "\n";
@@ -759,19 +761,19 @@ std::string Simulation::describe_pipeline() const {
        << (q.boolean("affine") ? ", affine increments" : "") << "\n";
   }
   for (std::size_t k = 0; k < analyses_.size(); ++k)
-    os << "  analysis: " << scene_.analyses[k].type << " (" << scene_.analyses[k].plugin->library << "): "
+    os << "  analysis: " << scene_.analyses()[k].type << " (" << scene_.analyses()[k].plugin->library << "): "
        << join(analysis_columns_[k]) << "\n";
   if (!outputs_.empty()) {
     os << "  VII observe:";
     for (std::size_t k = 0; k < outputs_.size(); ++k)
-      os << (k ? "," : "") << " " << scene_.output[k].type << " every " << outputs_[k]->every()
+      os << (k ? "," : "") << " " << scene_.output()[k].type << " every " << outputs_[k]->every()
          << (quasi_static_ ? " load steps" : "");
     os << "\n";
   } else {
     os << "  (no output stage: the scene asks for none)\n";
   }
   os << "not in the pipeline:";
-  if (scene_.contacts.empty()) os << " contact detection (no contact law);";
+  if (scene_.contacts().empty()) os << " contact detection (no contact law);";
   if (!gravity_) os << " gravity;";
   if (fracture_.empty()) os << " fracture criterion (no fracture law);";
   if (loadings_.empty()) os << " boundary conditions (no loading);";
@@ -783,7 +785,7 @@ std::string Simulation::describe_pipeline() const {
      << (P.has_rotations ? "integrated (a plugin needs them)" : "not integrated (no plugin needs them)") << "\n";
   os << "bond columns: i j id rest_length broken strain axial_force fxi fyi"
      << (P.has_rotations ? " phi_i phi_j ti tj shear_force" : "") << "\n";
-  os << "time step: " << world_.dt << " (" << scene_.integrator.type << ")";
+  os << "time step: " << world_.dt << " (" << scene_.integrator().type << ")";
   if (prepared_ && mode_.omega_max > 0)
     os << "; omega_max dt = " << mode_.omega_max * world_.dt << "; " << describe_mode("critical time step");
   else if (prepared_)
@@ -791,10 +793,10 @@ std::string Simulation::describe_pipeline() const {
   os << "\n";
   if (P.has_polygons) os << "polygon columns: vertex_offset vertex_x vertex_y (" << P.vertex_x.size() << " vertices)\n";
   if (strain_loading_ >= 0)
-    os << "strain: imposed by " << scene_.loading[strain_loading_].path << " (" << scene_.loading[strain_loading_].type
+    os << "strain: imposed by " << scene_.loading()[strain_loading_].path << " (" << scene_.loading()[strain_loading_].type
        << "); stress: its work-conjugate reaction over the volume " << world_.section_x * world_.section_y << "\n";
   else if (lo_load_ >= 0)
-    os << "strain: loading groups " << scene_.loading[lo_load_].path << " and " << scene_.loading[hi_load_].path
+    os << "strain: loading groups " << scene_.loading()[lo_load_].path << " and " << scene_.loading()[hi_load_].path
        << " along " << (axis_ ? "y" : "x") << ", gauge length " << gauge_length_ << "\n";
   else
     os << "strain and stress: not measured (needs two loading groups)\n";
@@ -817,15 +819,14 @@ std::string Simulation::run_json(const RunResult* r, double wall, const std::str
     os << ",\n  \"restarted_from\": " << json_string(restart_file_) << ",\n  \"restart_step\": " << restart_step_;
   if (last_checkpoint_ >= 0) os << ",\n  \"last_checkpoint_step\": " << last_checkpoint_;
   os << ",\n  \"plugins\": [";
-  std::vector<const Block*> blocks = {&scene_.model, &scene_.integrator};
-  for (auto* list : {&scene_.bonds, &scene_.fracture, &scene_.contacts, &scene_.walls, &scene_.loading, &scene_.output})
-    for (auto& b : *list) blocks.push_back(&b);
-  if (scene_.damping) blocks.push_back(&*scene_.damping);
-  for (std::size_t k = 0; k < blocks.size(); ++k) {
-    const auto* b = blocks[k];
-    os << (k ? ",\n" : "\n") << "    {\"family\": " << json_string(b->family) << ", \"name\": " << json_string(b->type)
+  bool first = true;
+  for (const auto& e : plugins_) {
+    if (!e.family->in_run_json) continue;
+    const Block* b = e.block;
+    os << (first ? "\n" : ",\n") << "    {\"family\": " << json_string(b->family) << ", \"name\": " << json_string(b->type)
        << ", \"version\": " << json_string(b->plugin->descriptor->version)
        << ", \"library\": " << json_string(b->plugin->library) << "}";
+    first = false;
   }
   os << "\n  ],\n  \"scene\": " << yaml_to_json(scene_.resolved, 2) << "\n}\n";
   return os.str();
@@ -836,61 +837,12 @@ RunResult Simulation::run(const RunOptions& opts) {
   RunResult result;
   const auto t0 = Clock::now();
   const bool write = !opts.out_dir.empty();
-  if (write) {
-    fs::create_directories(opts.out_dir);
-    // A restarted run continues the files of the run it restarts (the outputs
-    // cut them back to the checkpoint in their restore()).
-    if (!restarted_) remove_previous_output(opts.out_dir);
-    checkpoint_dir_ = opts.out_dir + "/checkpoints";
-    if (scene_.checkpoint) {
-      checkpoint_every_ = scene_.checkpoint->integer("every");
-      checkpoint_keep_ = scene_.checkpoint->integer("keep");
-    }
-    write_file_atomic(opts.out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
-    write_file_atomic(opts.out_dir + "/run.json", run_json(nullptr, 0, "running"));
-  }
-  Observables obs;
-  OutputContext octx{world_, obs, opts.out_dir, bond_names_};
-  std::size_t opened = 0, analyses_opened = 0;
-  auto close_all = [&] {
-    for (std::size_t k = 0; k < opened; ++k) outputs_[k]->close(octx);
-    for (std::size_t k = 0; k < analyses_opened; ++k) analyses_[k]->close();
-  };
-  // Outputs are due every `every` steps, or every `every` load steps in a
-  // quasi-static run (whose rows are its relaxed load steps).
-  // Each output remembers the step it last wrote, so the forced write at the end
-  // completes every output (a VTK frame not due on the last load step) without
-  // writing a row twice; the analyses record once per written step.
-  if (!restarted_) written_.assign(outputs_.size(), -1), recorded_ = -1;
-  auto counter = [&] { return quasi_static_ ? load_step_ : world_.step; };
-  auto due = [&](std::size_t k, bool force) {
-    return written_[k] != world_.step && (force || counter() % outputs_[k]->every() == 0);
-  };
-  auto any_due = [&](bool force) {
-    bool any = false;
-    for (std::size_t k = 0; k < outputs_.size(); ++k) any |= due(k, force);
-    return any;
-  };
-  auto emit = [&](bool force) {
-    for (std::size_t k = 0; k < outputs_.size(); ++k)
-      if (due(k, force)) outputs_[k]->write(octx), written_[k] = world_.step;
-    if (recorded_ != world_.step) {
-      for (auto& a : analyses_) a->record(world_, obs);
-      recorded_ = world_.step;
-    }
-  };
-  auto write_outputs = [&](bool force) {
-    if (outputs_.empty() || !write || !any_due(force)) return;
-    obs = observe();
-    emit(force);
-  };
+  if (write) open_folder(opts.out_dir);
+  if (!restarted_) reset_output_schedule();
   // Quasi-static: every load step is observed (its stop conditions need the
   // analyses); the outputs that are due write it.
-  auto record_load_step = [&](bool force) -> const Observables& {
-    obs = observe();
-    if (!outputs_.empty() && write && any_due(force)) emit(force);
-    return obs;
-  };
+  auto record_load_step = [&](bool force) -> const Observables& { return record(force, true); };
+  auto write_outputs = [&](bool force) { record(force, false); };
 
   const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
   const double max_time = scene_.stop.has("max_time") ? scene_.stop.number("max_time") : -1;
@@ -906,16 +858,7 @@ RunResult Simulation::run(const RunOptions& opts) {
   updates_stage_ = Stage{"VI updates", "", {}};
 
   try {
-    if (write) {
-      for (auto& o : outputs_) {
-        o->open(octx);
-        ++opened;
-      }
-      for (auto& a : analyses_) {
-        a->open(opts.out_dir);
-        ++analyses_opened;
-      }
-    }
+    if (write) open_outputs();
     prepare();
     check_finite();
     // The first state is recorded once: a restarted run has it already.
@@ -965,8 +908,7 @@ RunResult Simulation::run(const RunOptions& opts) {
     if (world_.step % finite_every != 0) check_finite();
     if (quasi_static_) record_load_step(true);
     else write_outputs(true);
-    close_all();
-    opened = analyses_opened = 0;
+    close_outputs();
   } catch (const std::exception& e) {
     result.status = RunStatus::Failed;
     result.stop_reason = e.what();
@@ -976,16 +918,12 @@ RunResult Simulation::run(const RunOptions& opts) {
       else write_outputs(true);
     } catch (...) {
     }
-    close_all();
+    close_outputs();
   }
   result.steps = world_.step;
   result.wall_seconds = seconds_since(t0);
   progress.finish();
-  if (write) {
-    const char* st = result.status == RunStatus::Completed ? "completed"
-                     : result.status == RunStatus::Interrupted ? "interrupted" : "failed";
-    write_file_atomic(opts.out_dir + "/run.json", run_json(&result, result.wall_seconds, st));
-  }
+  if (write) finish_folder(result);
   if (opts.profile) print_profile(stages_, force_parts_, {&updates_stage_, &observe_stage_}, world_.step, result.wall_seconds);
   return result;
 }

@@ -9,40 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "fracdem/errors.hpp"
 #include "fracdem/plugin.hpp"
+#include "fracdem/session.hpp"
 #include "broad_phase.hpp"
 #include "scene.hpp"
 #include "stability.hpp"
 
 namespace fracdem {
 
-class BuildError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A run that cannot go on (non-finite state): names the step and the particle.
-class InstabilityError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-struct RunOptions {
-  std::string out_dir;      // empty: write nothing
-  int threads = 1;
-  bool quiet = false;       // no progress line
-  bool profile = false;     // time per stage at the end
-  const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler
-};
-
-enum class RunStatus { Completed, Interrupted, Failed };
-
-struct RunResult {
-  RunStatus status = RunStatus::Completed;
-  std::string stop_reason;  // which stop condition ended the run, or the error
-  std::int64_t steps = 0;
-  double wall_seconds = 0;
-};
+// The run's settings and result are the public API's (fracdem/session.hpp).
+using RunOptions = RunSettings;
 
 struct Stage {
   std::string name;    // Table 1 stage, e.g. "III forces"
@@ -65,6 +42,10 @@ class Simulation {
   // Applies boundary conditions at t = 0, evaluates the initial forces and
   // starts the integrator. run() and step() call it if nobody has.
   void prepare();
+  bool prepared() const { return prepared_; }
+  // The guards of a run on the current state (non-finite values, energy
+  // blow-up, runaway): throws InstabilityError naming the step and the particle.
+  void check_health() const { check_finite(); }
   void step();  // one pass through the pipeline
   void compute_forces();
   std::size_t check_fracture();  // stage V alone; returns the number of new breaks
@@ -86,6 +67,21 @@ class Simulation {
   bool broken_in_two() const;
 
   RunResult run(const RunOptions& opts);
+
+  // The run recorder (run_recorder.cpp): the output folder with
+  // scene.resolved.yaml and run.json ("running"), the outputs and the
+  // analyses' own files opened, the schedule that says which output writes at
+  // which step, and run.json's final word.
+  void open_folder(const std::string& out_dir);
+  void reset_output_schedule();  // nothing written yet (a run from the start)
+  void open_outputs();
+  // Writes the outputs due at this step (every one with force) and the
+  // analyses' record of it; observes only then, or always with always_observe.
+  // Returns the last observation.
+  const Observables& record(bool force, bool always_observe);
+  void close_outputs() noexcept;
+  void finish_folder(const RunResult& result);
+  const Observables& last_observation() const { return recorded_obs_; }
 
   // Checkpoint and restart (checkpoint.cpp, docs/reliability.md). checkpoint()
   // is the whole state between two steps; restore() puts it back into this
@@ -122,6 +118,7 @@ class Simulation {
   std::string run_json(const RunResult* result, double wall, const std::string& status) const;
 
  private:
+  bool output_due(std::size_t k, bool force) const;
   void step(bool timed);  // timed: add each stage's wall time to Stage::seconds
   // Quasi-static driver (quasi_static.cpp).
   struct QsSettings;
@@ -148,17 +145,25 @@ class Simulation {
   const Scene& scene_;
   PluginCatalog& catalog_;
   World world_;
-  std::unique_ptr<Generator> generator_;
-  std::vector<std::unique_ptr<BondLaw>> bond_laws_;
+  // Every plugin of the scene, in the family table's order (fracdem/families.hpp),
+  // and typed views of them for the stages that call one family.
+  struct Instance {
+    const Block* block;
+    const FamilyInfo* family;
+    std::unique_ptr<Plugin> plugin;
+  };
+  std::vector<Instance> plugins_;
+  Generator* generator_ = nullptr;
+  std::vector<BondLaw*> bond_laws_;
   std::vector<std::string> bond_names_;
-  std::vector<std::unique_ptr<FractureLaw>> fracture_;
-  std::unique_ptr<Integrator> integrator_;
-  std::vector<std::unique_ptr<Loading>> loadings_;
-  std::unique_ptr<ForceField> damping_;
-  std::unique_ptr<ContactLaw> contact_;
-  std::vector<std::unique_ptr<Wall>> walls_;
+  std::vector<FractureLaw*> fracture_;
+  Integrator* integrator_ = nullptr;
+  std::vector<Loading*> loadings_;
+  ForceField* damping_ = nullptr;
+  ContactLaw* contact_ = nullptr;
+  std::vector<Wall*> walls_;
   std::unique_ptr<BroadPhase> broad_phase_;
-  std::vector<std::unique_ptr<Analysis>> analyses_;
+  std::vector<Analysis*> analyses_;
   std::vector<std::vector<std::string>> analysis_columns_;
   mutable std::vector<double> analysis_values_;
   int strain_loading_ = -1;  // a loading that imposes the strain (stretch), or -1
@@ -172,7 +177,12 @@ class Simulation {
   std::vector<std::vector<double>> until_history_;
   bool gravity_ = false;
   Vec2 g_{0, 0};
-  std::vector<std::unique_ptr<Output>> outputs_;
+  std::vector<Output*> outputs_;
+  // The run recorder's state (run_recorder.cpp).
+  std::string out_dir_;
+  Observables recorded_obs_;
+  std::unique_ptr<OutputContext> output_context_;  // while a folder is open
+  std::size_t outputs_opened_ = 0, analyses_opened_ = 0;
   std::vector<Stage> stages_;
   Stage updates_stage_, observe_stage_;  // run-loop work, timed for --profile
   std::vector<Stage> force_parts_;        // stage III by contributor (--profile)

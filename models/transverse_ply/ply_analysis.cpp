@@ -205,9 +205,12 @@ class PlyAnalysis final : public fracdem::Analysis {
   void record(const fracdem::World& w, const fracdem::Observables& all) override {
     if (!file_) return;
     const auto& cr = tracker_.cracks();
+    // A dynamic run has no load steps: its load_step field stays empty.
+    char load_step[24] = "";
+    if (const double* ls = all.find("load_step")) std::snprintf(load_step, sizeof load_step, "%lld", static_cast<long long>(*ls));
     for (std::size_t k = 0; k < cr.size() && k < roots_.size(); ++k)
-      std::fprintf(file_, "%lld,%lld,%.12g,%zu,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n",
-                   static_cast<long long>(w.step), static_cast<long long>(all.get("load_step")), all.get("strain"), k,
+      std::fprintf(file_, "%lld,%s,%.12g,%zu,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n",
+                   static_cast<long long>(w.step), load_step, all.get("strain"), k,
                    cr[k].x, cr[k].x_bottom, cr[k].x_top, roots_[k].bottom.d1, roots_[k].bottom.d2, roots_[k].top.d1,
                    roots_[k].top.d2);
     std::fflush(file_);

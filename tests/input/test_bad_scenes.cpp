@@ -159,7 +159,8 @@ TEST(InputBadSceneFolder, ManyErrorsReportsAllEightTogether) {
     EXPECT_EQ(d.where.file, f.string());
     lines.push_back(d.where.line);
   }
-  EXPECT_EQ(lines, (std::vector<int>{48, 12, 17, 33, 25, 24, 43, 46}));
+  // The blocks come in the family table's order, which is this file's.
+  EXPECT_EQ(lines, (std::vector<int>{48, 12, 17, 25, 24, 33, 43, 46}));
   EXPECT_EQ(count_lines(l.diag.format()), 8u);
 }
 
@@ -280,9 +281,9 @@ TEST(InputSetOverride, ErrorsOfFileAndOverridesComeTogether) {
   ASSERT_EQ(l.diag.size(), 4u) << l.diag.format();
   const std::string text = l.diag.format();
   EXPECT_EQ(missing_in_order(text, {"--set nonsense: error: expected key.path=value, found 'nonsense'",
-                                    "--set integrator.dt=fast: error: integrator.dt: expected a number > 0 (s)",
                                     "unknown_key.yaml:20:5: error: bonds[0].kk: unknown key 'kk'",
-                                    "unknown_key.yaml:19:5: error: bonds[0]: expected exactly one of k, E"}),
+                                    "unknown_key.yaml:19:5: error: bonds[0]: expected exactly one of k, E",
+                                    "--set integrator.dt=fast: error: integrator.dt: expected a number > 0 (s)"}),
             "")
       << text;
 }
@@ -293,11 +294,11 @@ TEST(InputSetOverride, GoodOverridesChangeTheResolvedScene) {
   opts.seed = 7;
   auto l = load_file(kValidSmall, opts);
   ASSERT_TRUE(l.diag.empty()) << l.diag.format();
-  EXPECT_EQ(l.scene.integrator.params.number("dt"), 0.05);
-  ASSERT_TRUE(l.scene.damping.has_value());
-  EXPECT_EQ(l.scene.damping->type, "viscous");
-  EXPECT_EQ(l.scene.damping->params.number("gamma"), 0.25);
-  EXPECT_EQ(l.scene.bonds.at(0).params.number("k"), 2.5);
+  EXPECT_EQ(l.scene.integrator().params.number("dt"), 0.05);
+  ASSERT_NE(l.scene.damping(), nullptr);
+  EXPECT_EQ(l.scene.damping()->type, "viscous");
+  EXPECT_EQ(l.scene.damping()->params.number("gamma"), 0.25);
+  EXPECT_EQ(l.scene.bonds().at(0).params.number("k"), 2.5);
   EXPECT_EQ(l.scene.seed, 7u);
   EXPECT_EQ(l.scene.resolved["seed"].as<std::uint64_t>(), 7u);
   EXPECT_EQ(l.scene.resolved["integrator"]["dt"].as<double>(), 0.05);
@@ -376,10 +377,10 @@ TEST(InputRoundTrip, ResolvedLatticeTensionReloadsUnchanged) {
   ASSERT_TRUE(diag.empty()) << diag.format() << "resolved scene:\n" << text;
   EXPECT_EQ(emit_yaml(again.resolved), text);
   EXPECT_EQ(again.seed, first.scene.seed);
-  EXPECT_EQ(again.bonds.size(), first.scene.bonds.size());
-  EXPECT_EQ(again.loading.size(), raw["loading"].size());
-  EXPECT_EQ(again.output.size(), raw["output"].size());
-  EXPECT_EQ(again.integrator.params.number("dt"), raw["integrator"]["dt"].as<double>());
+  EXPECT_EQ(again.bonds().size(), first.scene.bonds().size());
+  EXPECT_EQ(again.loading().size(), raw["loading"].size());
+  EXPECT_EQ(again.output().size(), raw["output"].size());
+  EXPECT_EQ(again.integrator().params.number("dt"), raw["integrator"]["dt"].as<double>());
 }
 
 TEST(InputRoundTrip, ResolvedSmallSceneWithOverridesReloads) {
@@ -393,8 +394,8 @@ TEST(InputRoundTrip, ResolvedSmallSceneWithOverridesReloads) {
   Scene again = load_scene_text(text, "resolved.yaml", {}, catalog, diag);
   ASSERT_TRUE(diag.empty()) << diag.format() << text;
   EXPECT_EQ(emit_yaml(again.resolved), text);
-  EXPECT_EQ(again.integrator.type, "gear5");
-  EXPECT_TRUE(again.integrator.params.has("c0"));  // gear5's default filled in
+  EXPECT_EQ(again.integrator().type, "gear5");
+  EXPECT_TRUE(again.integrator().params.has("c0"));  // gear5's default filled in
 }
 
 // ---------------------------------------------------------------------------
@@ -422,7 +423,7 @@ TEST(InputRoundTrip, ResolvedMaterialsListReloadsUnchanged) {
   Diagnostics diag;
   Scene first = load_scene_text(kMaterialsScene, "materials.yaml", {}, catalog, diag);
   ASSERT_TRUE(diag.empty()) << diag.format();
-  const auto& m = first.contacts.at(0).params.list("materials");
+  const auto& m = first.contacts().at(0).params.list("materials");
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m[0].where(), "contacts[0].materials[0]");
   EXPECT_EQ(m[0].number("E"), 2.0e11);
@@ -440,7 +441,7 @@ TEST(InputRoundTrip, ResolvedMaterialsListReloadsUnchanged) {
   none.erase(none.find("    materials:"), none.find("integrator:") - none.find("    materials:"));
   Scene plain = load_scene_text(none, "plain.yaml", {}, catalog, d2);
   ASSERT_TRUE(d2.empty()) << d2.format();
-  EXPECT_TRUE(plain.contacts.at(0).params.list("materials").empty());
+  EXPECT_TRUE(plain.contacts().at(0).params.list("materials").empty());
   EXPECT_TRUE(plain.resolved["contacts"][0]["materials"].IsSequence());
   EXPECT_EQ(plain.resolved["contacts"][0]["materials"].size(), 0u);
 }
@@ -457,5 +458,5 @@ TEST(InputSetOverride, ReachesIntoAListEntry) {
   opts.set = {"contacts.0.materials.1.E=3e10"};
   Scene s = load_scene_text(kMaterialsScene, "materials.yaml", opts, catalog, ok);
   ASSERT_TRUE(ok.empty()) << ok.format();
-  EXPECT_EQ(s.contacts.at(0).params.list("materials").at(1).number("E"), 3e10);
+  EXPECT_EQ(s.contacts().at(0).params.list("materials").at(1).number("E"), 3e10);
 }

@@ -16,6 +16,7 @@
 #include <set>
 
 #include "harness.hpp"
+#include "fracdem/families.hpp"
 #include "plugin_catalog.hpp"
 #include "reference_replay.hpp"
 
@@ -24,23 +25,16 @@ namespace {
 
 using Replay = std::vector<Frame> (*)(const Case&, int);
 
-struct Family {
-  const char* name;
-  Replay replay;
-};
-
-// Which replay records what a family's plugins decide.
-const Family kFamilies[] = {
-    {"bond", replay_dynamics},     {"contact", replay_dynamics},  {"wall", replay_dynamics},
-    {"fracture", replay_dynamics}, {"integrator", replay_dynamics}, {"loading", replay_dynamics},
-    {"damping", replay_dynamics},  {"analysis", replay_dynamics}, {"generator", replay_generator},
-    {"output", replay_output},
-};
-
+// Which replay records what a family's plugins decide (the family table's `produces`).
 Replay replay_of(const std::string& family) {
-  for (const auto& f : kFamilies)
-    if (family == f.name) return f.replay;
-  throw std::runtime_error("no replay for family '" + family + "'");
+  const FamilyInfo* f = find_family(family);
+  if (!f) throw std::runtime_error("no family '" + family + "' in the family table");
+  switch (f->produces) {
+    case Produces::model: return replay_generator;
+    case Produces::files: return replay_output;
+    case Produces::dynamics: break;
+  }
+  return replay_dynamics;
 }
 
 class ReferenceCase : public ::testing::TestWithParam<std::filesystem::path> {};
@@ -91,7 +85,7 @@ TEST(ReferenceCoverage, EveryShippedPluginHasACase) {
   const auto all = catalog.load_all(errors);
   EXPECT_TRUE(errors.empty()) << errors.front();
   std::set<std::pair<std::string, std::string>> covered;
-  for (const auto& f : kFamilies)
+  for (const FamilyInfo& f : families())
     for (const auto& p : case_files(f.name)) covered.insert({f.name, load_case(p).plugin});
   int checked = 0;
   for (const PluginInfo* info : all) {

@@ -13,3 +13,4 @@ fracdem_add_test(test_vtk_polygons SOURCES test_vtk_polygons.cpp
 
 fracdem_add_test(test_quasi_static SOURCES test_quasi_static.cpp)
 fracdem_add_test(test_pin_loading SOURCES test_pin_loading.cpp)
+fracdem_add_test(test_family_table SOURCES test_family_table.cpp)

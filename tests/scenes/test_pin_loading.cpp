@@ -253,7 +253,7 @@ TEST(Pin, ApplyIsIdempotentWithinAStep) {
                  "stop: {max_steps: 1}\n");
   fracdem::World w = b.world();
   auto& P = w.particles;
-  auto pin = instance(b.scene->loading[0]);
+  auto pin = instance(b.scene->loading()[0]);
   pin->init(w);
   w.dt = 0.1;
   pin->apply(w, 0.0);  // step 0: no advance
@@ -301,7 +301,7 @@ TEST(Pin, ApplyIsIdempotentWithinAStep) {
   w.time += w.dt;
   pin->apply(w, w.time);
   fracdem::World w2 = b.world();
-  auto fresh = instance(b.scene->loading[0]);
+  auto fresh = instance(b.scene->loading()[0]);
   fresh->init(w2);
   w2.dt = 0.04;
   fresh->apply(w2, 0.0);

@@ -216,10 +216,19 @@ class Loading : public Plugin {
 struct Observables {
   std::vector<std::string> names;
   std::vector<double> values;
-  double get(const std::string& name) const {
+  // The value of a column, or nullptr when this run has no such column (a
+  // quasi-static column in a dynamic run).
+  const double* find(const std::string& name) const {
     for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name) return values[k];
-    return 0.0;
+      if (names[k] == name) return &values[k];
+    return nullptr;
+  }
+  // The value of a column; an unknown name is an error naming it and the columns there are.
+  double get(const std::string& name) const {
+    if (const double* v = find(name)) return *v;
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw std::out_of_range("no observable '" + name + "'; this run has: " + known);
   }
 };
 

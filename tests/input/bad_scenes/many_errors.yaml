@@ -3,9 +3,9 @@
 # expect: many_errors.yaml:48:1: error: dampng: unknown top-level key 'dampng' (did you mean 'damping'?)
 # expect: many_errors.yaml:12:10: error: fracdem: value out of range: expected a whole number in [1, 1], found 2
 # expect: many_errors.yaml:17:7: error: model.nx: value out of range: expected a whole number in [2, 1e+08], found 1
-# expect: many_errors.yaml:33:7: error: integrator.dt: expected a number > 0 (s), found 'fast'
 # expect: many_errors.yaml:25:5: error: bonds[0].kk: unknown key 'kk' for bond plugin 'central_spring' (did you mean 'k'?)
 # expect: many_errors.yaml:24:5: error: bonds[0]: expected exactly one of k, E for bond plugin 'central_spring', found none
+# expect: many_errors.yaml:33:7: error: integrator.dt: expected a number > 0 (s), found 'fast'
 # expect: many_errors.yaml:43:11: error: loading[1].dofs: expected one of xy, x, y, xyt, xt, yt, t, found 'z' (did you mean 'x'?)
 # expect: many_errors.yaml:46:3: error: stop: expected max_steps or max_time (or both), found neither: a run needs an end
 # errors: 8

@@ -1,7 +1,7 @@
 # A misspelt top-level block: reported with the nearest block name and the
 # list of valid ones.
 # expect: unknown_top_key.yaml:42:1: error: dampng: unknown top-level key 'dampng' (did you mean 'damping'?)
-# expect: ; valid keys: fracdem, seed, plugin_path, model, bonds, fracture, contacts, walls, integrator, loading, damping, gravity, output, analyses, quasi_static, neighbors, stop, measure
+# expect: ; valid keys: fracdem, seed, plugin_path, model, bonds, fracture, contacts, walls, integrator, loading, damping, output, analyses, gravity, quasi_static, neighbors, stop, measure
 # errors: 1
 fracdem: 1
 seed: 42
