@@ -29,6 +29,7 @@ add_library(fracdem_kernel SHARED
   src/builtin/viscous_damping.cpp
   src/builtin/walls.cpp)
 add_library(fracdem::kernel ALIAS fracdem_kernel)
+add_library(fracdem::fracdem ALIAS fracdem_kernel)  # the name programs on fracdem/session.hpp link
 set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem EXPORT_NAME kernel)
 target_include_directories(fracdem_kernel
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -75,6 +75,7 @@ std::uint32_t uf_find(std::vector<std::uint32_t>& parent, std::uint32_t a) {
 Simulation::Simulation(const Scene& scene, PluginCatalog& catalog) : scene_(scene), catalog_(catalog) {
   build_world();
   build_pipeline();
+  reset_output_schedule();  // a session stepped by hand checkpoints the schedule too
 }
 
 Simulation::~Simulation() = default;

@@ -9,3 +9,5 @@ fracdem_add_test(test_wood_cells SOURCES test_wood_cells.cpp)
 target_include_directories(test_wood_cells PRIVATE ${PROJECT_SOURCE_DIR}/models)
 fracdem_add_test(test_random_lattice SOURCES test_random_lattice.cpp LIBRARIES fracdem_random_lattice)
 target_include_directories(test_random_lattice PRIVATE ${PROJECT_SOURCE_DIR}/models)
+# The public driver API from a caller's side (public headers only).
+fracdem_add_test(test_session_api SOURCES test_session_api.cpp)

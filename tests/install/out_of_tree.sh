@@ -34,3 +34,13 @@ FRACDEM_PLUGIN_PATH="$work/example" OMP_NUM_THREADS=1 "$work/prefix/bin/fracdem"
 grep -q '"stop_reason": "broken in two"' "$work/run/run.json" || { cat "$work/run/run.json"; exit 1; }
 grep -q ',softening_spring,' "$work/run/breaks.csv"
 log "the installed runner ran the scene with the plugin; the lattice broke in two"
+
+# A program on the public driver API (docs/examples/session_driver), built
+# against the installed package: it loads a scene, steps it, reads a column and
+# an observable, writes a checkpoint and continues a fresh session from it bit
+# for bit (its exit status says so).
+cmake -S "$src/docs/examples/session_driver" -B "$work/driver" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release > "$work/driver-configure.log" || { cat "$work/driver-configure.log"; exit 1; }
+cmake --build "$work/driver" > "$work/driver-build.log" || { cat "$work/driver-build.log"; exit 1; }
+OMP_NUM_THREADS=1 "$work/driver/session_driver" "$src/tests/scenes/small_tension.yaml" 1500 "$work/driver.fdc"
+log "a program on the installed public API stepped, checkpointed and continued bit-identically"
