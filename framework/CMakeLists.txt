@@ -1,5 +1,6 @@
 # The kernel library (libfracdem.so) and the fracdem runner.
 add_library(fracdem_kernel SHARED
+  src/assembly.cpp
   src/atomic_file.cpp
   src/broad_phase.cpp
   src/catalog.cpp
@@ -8,23 +9,31 @@ add_library(fracdem_kernel SHARED
   src/convex_overlap.cpp
   src/describe.cpp
   src/diagnostics.cpp
+  src/dry_run.cpp
+  src/dynamic_driver.cpp
   src/families.cpp
+  src/forces.cpp
   src/groups.cpp
+  src/health.cpp
   src/json.cpp
+  src/measurement.cpp
   src/param_parse.cpp
   src/parallel.cpp
-  src/quasi_static.cpp
-  src/resources.cpp
-  src/reference_pages.cpp
+  src/pipeline.cpp
   src/plugin_catalog.cpp
+  src/plugin_set.cpp
+  src/quasi_static.cpp
+  src/reference_pages.cpp
+  src/resources.cpp
   src/run_recorder.cpp
   src/run_report.cpp
   src/scene.cpp
   src/scene_value.cpp
-  src/session.cpp
   src/schema.cpp
+  src/session.cpp
   src/simulation.cpp
   src/stability.cpp
+  src/stop_conditions.cpp
   src/builtin/loadings.cpp
   src/builtin/viscous_damping.cpp
   src/builtin/walls.cpp)

@@ -120,16 +120,9 @@ void put_if(CheckpointWriter& w, const std::string& name, const std::vector<T>& 
 
 }  // namespace
 
-std::vector<std::pair<std::string, Plugin*>> Simulation::checkpointed_plugins() const {
-  std::vector<std::pair<std::string, Plugin*>> out;
-  for (const auto& e : plugins_)
-    if (e.family->checkpointed) out.emplace_back(e.block->path + "/" + e.block->type + "/", e.plugin.get());
-  return out;
-}
-
 std::vector<CheckpointSection> Simulation::checkpoint() const {
   CheckpointWriter w;
-  const auto plugins = checkpointed_plugins();
+  const auto plugins = plugins_.checkpointed();
   w.put_text("meta/fracdem", kVersion);
   w.put("meta/abi", static_cast<std::int64_t>(kAbiVersion));
   w.put_text("meta/plugins", plugin_list(scene_));
@@ -164,9 +157,9 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
   w.put("contacts/j", C.j);
   w.put("contacts/dt", C.dt);
   for (auto [name, col] : contact_columns(C)) put_if(w, std::string("contacts/") + name, *col);
-  if (broad_phase_) {
+  if (const BroadPhase* bp = assembly_.broad_phase.get()) {
     w.prefix = "broad_phase/";
-    broad_phase_->save(w);
+    bp->save(w);
     w.prefix.clear();
   }
 
@@ -188,30 +181,35 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
   w.put("breaks/y", by);
   w.put("breaks/cause", bcause);
 
-  w.put("run/load_time", load_time_);
-  w.put("run/load_step", load_step_);
-  w.put("run/relax_steps", relax_steps_);
-  w.put("run/relaxed", relaxed_);
-  w.put("run/unrelaxed_steps", unrelaxed_steps_);
-  w.put("run/in_relax", in_relax_);
-  w.put("run/relax_breaks", static_cast<std::uint64_t>(relax_breaks_));
-  w.put("run/relax_since_break", relax_since_break_);
-  w.put("run/breaks_seen", static_cast<std::uint64_t>(breaks_seen_));
-  w.put("run/next_check", next_check_);
-  w.put("run/residual", residual_);
-  w.put("run/rejected_steps", rejected_steps_);
-  w.put("run/written", written_);
-  w.put("run/recorded", recorded_);
+  // A dynamic run writes the quasi-static driver's fields at their defaults:
+  // one layout for every checkpoint.
+  static const QuasiStaticDriver::State kNoLoadSteps{};
+  const QuasiStaticDriver::State& qs = qs_ ? qs_->state : kNoLoadSteps;
+  const ModeEstimate& mode = health_.mode();
+  w.put("run/load_time", clock_.load_time);
+  w.put("run/load_step", qs.load_step);
+  w.put("run/relax_steps", qs.relax_steps);
+  w.put("run/relaxed", qs.relaxed);
+  w.put("run/unrelaxed_steps", qs.unrelaxed_steps);
+  w.put("run/in_relax", qs.in_relax);
+  w.put("run/relax_breaks", static_cast<std::uint64_t>(qs.relax_breaks));
+  w.put("run/relax_since_break", qs.relax_since_break);
+  w.put("run/breaks_seen", static_cast<std::uint64_t>(stops_.state.breaks_seen));
+  w.put("run/next_check", stops_.state.next_check);
+  w.put("run/residual", forces_.residual());
+  w.put("run/rejected_steps", pipeline_.rejected_steps());
+  w.put("run/written", recorder_.state.written);
+  w.put("run/recorded", recorder_.state.recorded);
   std::vector<double> until;
   std::vector<std::uint64_t> until_sizes;
-  for (const auto& h : until_history_) until_sizes.push_back(h.size()), until.insert(until.end(), h.begin(), h.end());
+  for (const auto& h : qs.until_history) until_sizes.push_back(h.size()), until.insert(until.end(), h.begin(), h.end());
   w.put("run/until_sizes", until_sizes);
   w.put("run/until", until);
-  w.put("run/mode_omega_max", mode_.omega_max);
-  w.put("run/mode_particle", static_cast<std::uint64_t>(mode_.particle));
-  w.put("run/mode_rotation", mode_.rotation);
-  w.put("run/mode_x", mode_.x);
-  w.put("run/mode_y", mode_.y);
+  w.put("run/mode_omega_max", mode.omega_max);
+  w.put("run/mode_particle", static_cast<std::uint64_t>(mode.particle));
+  w.put("run/mode_rotation", mode.rotation);
+  w.put("run/mode_x", mode.x);
+  w.put("run/mode_y", mode.y);
 
   for (const auto& [prefix, plugin] : plugins) {
     w.prefix = "plugin/" + prefix;
@@ -222,7 +220,7 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
 
 void Simulation::restore(const std::vector<CheckpointSection>& sections, const std::string& file, bool allow_changes) {
   CheckpointReader r(sections, file);
-  const auto plugins = checkpointed_plugins();
+  const auto plugins = plugins_.checkpointed();
   const auto abi = r.scalar<std::int64_t>("meta/abi");
   if (abi != kAbiVersion)
     throw CheckpointError(file + ": written by fracdem " + r.text("meta/fracdem") + " (kernel ABI " +
@@ -252,7 +250,7 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
            "continued run is then not the run that wrote the checkpoint)";
     throw CheckpointError(msg);
   }
-  for (const auto& d : differs) warnings_.push_back(file + ": restarting despite a change: " + d);
+  for (const auto& d : differs) health_.warnings().push_back(file + ": restarting despite a change: " + d);
 
   auto& P = world_.particles;
   const auto n = r.scalar<std::uint64_t>("particles/n");
@@ -302,9 +300,9 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   const long long mc = static_cast<long long>(C.size());
   for (auto [name, col] : contact_columns(C))
     if (!col->empty()) r.get(std::string("contacts/") + name, *col, mc);  // sized by finalize()
-  if (broad_phase_) {
+  if (BroadPhase* bp = assembly_.broad_phase.get()) {
     r.prefix = "broad_phase/";
-    broad_phase_->restore(r, world_);
+    bp->restore(r, world_);
     r.prefix.clear();
   }
 
@@ -336,39 +334,42 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   world_.step = r.scalar<std::int64_t>("meta/step");
   world_.time = r.scalar<double>("meta/time");
   world_.dt = r.scalar<double>("meta/dt");
-  load_time_ = r.scalar<double>("run/load_time");
-  load_step_ = r.scalar<std::int64_t>("run/load_step");
-  relax_steps_ = r.scalar<std::int64_t>("run/relax_steps");
-  relaxed_ = r.scalar<bool>("run/relaxed");
-  unrelaxed_steps_ = r.scalar<std::int64_t>("run/unrelaxed_steps");
-  in_relax_ = r.scalar<bool>("run/in_relax");
-  relax_breaks_ = r.scalar<std::uint64_t>("run/relax_breaks");
-  relax_since_break_ = r.scalar<std::int64_t>("run/relax_since_break");
-  breaks_seen_ = r.scalar<std::uint64_t>("run/breaks_seen");
-  next_check_ = r.scalar<std::int64_t>("run/next_check");
-  residual_ = r.scalar<double>("run/residual");
-  rejected_steps_ = r.scalar<std::int64_t>("run/rejected_steps");
-  r.get("run/written", written_, static_cast<long long>(outputs_.size()));
-  recorded_ = r.scalar<std::int64_t>("run/recorded");
+  QuasiStaticDriver::State none;
+  QuasiStaticDriver::State& qs = qs_ ? qs_->state : none;
+  clock_.load_time = r.scalar<double>("run/load_time");
+  qs.load_step = r.scalar<std::int64_t>("run/load_step");
+  qs.relax_steps = r.scalar<std::int64_t>("run/relax_steps");
+  qs.relaxed = r.scalar<bool>("run/relaxed");
+  qs.unrelaxed_steps = r.scalar<std::int64_t>("run/unrelaxed_steps");
+  qs.in_relax = r.scalar<bool>("run/in_relax");
+  qs.relax_breaks = r.scalar<std::uint64_t>("run/relax_breaks");
+  qs.relax_since_break = r.scalar<std::int64_t>("run/relax_since_break");
+  stops_.state.breaks_seen = r.scalar<std::uint64_t>("run/breaks_seen");
+  stops_.state.next_check = r.scalar<std::int64_t>("run/next_check");
+  forces_.set_residual(r.scalar<double>("run/residual"));
+  pipeline_.set_rejected_steps(r.scalar<std::int64_t>("run/rejected_steps"));
+  r.get("run/written", recorder_.state.written, static_cast<long long>(plugins_.outputs.size()));
+  recorder_.state.recorded = r.scalar<std::int64_t>("run/recorded");
   std::vector<double> until;
   std::vector<std::uint64_t> until_sizes;
   r.get("run/until_sizes", until_sizes);
   r.get("run/until", until);
-  until_history_.clear();
+  qs.until_history.clear();
   std::size_t at = 0;
   for (auto s : until_sizes) {
     if (s > until.size() - at) throw CheckpointError(file + ": corrupted run/until history");
-    until_history_.emplace_back(until.begin() + static_cast<long>(at), until.begin() + static_cast<long>(at + s));
+    qs.until_history.emplace_back(until.begin() + static_cast<long>(at), until.begin() + static_cast<long>(at + s));
     at += s;
   }
-  mode_.omega_max = r.scalar<double>("run/mode_omega_max");
-  mode_.particle = r.scalar<std::uint64_t>("run/mode_particle");
-  mode_.rotation = r.scalar<bool>("run/mode_rotation");
-  mode_.x = r.scalar<double>("run/mode_x");
-  mode_.y = r.scalar<double>("run/mode_y");
+  ModeEstimate& mode = health_.mode();
+  mode.omega_max = r.scalar<double>("run/mode_omega_max");
+  mode.particle = r.scalar<std::uint64_t>("run/mode_particle");
+  mode.rotation = r.scalar<bool>("run/mode_rotation");
+  mode.x = r.scalar<double>("run/mode_x");
+  mode.y = r.scalar<double>("run/mode_y");
 
   // The integrator sizes its buffers in init(); its restore() then fills them.
-  integrator_->init(world_);
+  plugins_.integrator->init(world_);
   for (const auto& [prefix, plugin] : plugins) {
     r.prefix = "plugin/" + prefix;
     plugin->restore(r);
@@ -378,24 +379,6 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   restarted_ = true;
   restart_file_ = file;
   restart_step_ = world_.step;
-}
-
-void Simulation::write_checkpoint() {
-  if (checkpoint_dir_.empty() || last_checkpoint_ == world_.step) return;
-  fs::create_directories(checkpoint_dir_);
-  char name[64];
-  std::snprintf(name, sizeof name, "step_%012lld.fdc", static_cast<long long>(world_.step));
-  write_checkpoint_file(checkpoint_dir_ + "/" + name, checkpoint());
-  last_checkpoint_ = world_.step;
-  // Keep the newest `keep`: names sort by step.
-  std::vector<fs::path> all;
-  std::error_code ec;
-  for (fs::directory_iterator it(checkpoint_dir_, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string f = it->path().filename().string();
-    if (f.rfind("step_", 0) == 0 && it->path().extension() == ".fdc") all.push_back(it->path());
-  }
-  std::sort(all.begin(), all.end());
-  for (std::size_t k = 0; k + static_cast<std::size_t>(checkpoint_keep_) < all.size(); ++k) fs::remove(all[k], ec);
 }
 
 }  // namespace fracdem

@@ -1,22 +1,20 @@
-// Quasi-static loading driver (docs/scene-format.md "quasi_static"): apply a
-// strain increment, relax with the scene's damping until the kinetic energy is
-// a small fraction of the potential energy and nothing broke for quiet_steps,
-// record, repeat; stop at max_strain or at an `until` condition (saturation,
-// full delamination). The loadings and walls see a load clock that advances by
-// one increment per load step and stands still while the system relaxes; the
-// prescribed components are held at rest meanwhile, so the kinetic energy that
-// decides relaxation is the free particles' own.
+// The quasi-static driver (quasi_static.hpp): set-up checks, load steps,
+// relaxation, the until conditions.
+
+#include "quasi_static.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
-#include "run_report.hpp"
-#include "simulation.hpp"
+#include "build_error.hpp"
 
 namespace fracdem {
+
+QuasiStaticDriver::QuasiStaticDriver(const Scene& scene, World& world, PluginSet& plugins, const Measurement& measure,
+                                     const ForceEvaluator& forces, LoadClock& clock)
+    : scene_(scene), world_(world), plugins_(plugins), measure_(measure), forces_(forces), clock_(clock) {}
 
 namespace {
 [[noreturn]] void fail_at(const Scene& s, const std::string& key, const std::string& msg) {
@@ -24,26 +22,24 @@ namespace {
 }
 }  // namespace
 
-void Simulation::setup_quasi_static() {
-  quasi_static_ = true;
+void QuasiStaticDriver::setup(const std::vector<std::string>& names) {
   const Params& q = *scene_.quasi_static;
-  for (std::size_t k = 0; k < walls_.size(); ++k)
-    if (walls_[k]->moving())
+  for (std::size_t k = 0; k < plugins_.walls.size(); ++k)
+    if (plugins_.walls[k]->moving())
       fail_at(scene_, "", scene_.walls()[k].path + " moves at a prescribed velocity; a quasi-static run cannot hold a "
                           "moving wall yet (its contact damping would act on that velocity while it stands): give it "
                           "velocity [0, 0] and load through a loading");
-  for (std::size_t k = 0; k < loadings_.size(); ++k) {
-    const double s = loadings_[k]->steady_from();
+  for (std::size_t k = 0; k < plugins_.loadings.size(); ++k) {
+    const double s = plugins_.loadings[k]->steady_from();
     if (s > 0 && std::isfinite(s))
       fail_at(scene_, "", scene_.loading()[k].path + " (" + scene_.loading()[k].type +
                               ") ramps to a final value; the load steps advance every loading at a constant rate: "
                               "use velocity, stretch or force without ramp_time");
   }
-  if (strain_loading_ < 0 && lo_load_ < 0)
+  if (measure_.strain_loading() < 0 && measure_.low_group() < 0)
     fail_at(scene_, "", "no strain to step: the scene needs a stretch loading or two loading groups along measure.axis");
   load_time_per_step_ = q.number("strain_step") / strain_per_load_time();
   // The until conditions name observables: check them now, before any step.
-  const auto names = observe().names;
   const auto& until = q.list("until");
   for (std::size_t k = 0; k < until.size(); ++k) {
     const std::string name = until[k].string("observable");
@@ -54,27 +50,27 @@ void Simulation::setup_quasi_static() {
     fail_at(scene_, ".until[" + std::to_string(k) + "].observable",
             "no observable '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                 "; the observables are: " + all +
-                (analyses_.empty() ? " (model observables come from an analyses block)" : ""));
+                (plugins_.analyses.empty() ? " (model observables come from an analyses block)" : ""));
   }
 }
 
 // dε/dτ of the loadings, all of which move at constant rates (setup checks).
-double Simulation::strain_per_load_time() {
+double QuasiStaticDriver::strain_per_load_time() {
   double rate = 0;
-  if (strain_loading_ >= 0) {
-    const Loading& l = *loadings_[strain_loading_];
+  if (measure_.strain_loading() >= 0) {
+    const Loading& l = *plugins_.loadings[measure_.strain_loading()];
     rate = l.imposed_strain(1.0) - l.imposed_strain(0.0);
   } else {
     // Probe: the groups where they would be at τ = 1, measured, then back at 0.
     auto& P = world_.particles;
     const auto x = P.x, y = P.y;
-    load_time_ = 1.0;
-    for (auto& l : loadings_)
+    clock_.load_time = 1.0;
+    for (auto& l : plugins_.loadings)
       if (l->prescribes_motion()) l->apply(world_, 1.0);
-    rate = current_strain();
-    load_time_ = 0.0;
+    rate = measure_.strain();
+    clock_.load_time = 0.0;
     P.x = x, P.y = y;
-    for (auto& l : loadings_)
+    for (auto& l : plugins_.loadings)
       if (l->prescribes_motion()) l->apply(world_, 0.0);
   }
   if (!(std::fabs(rate) > 0) || !std::isfinite(rate))
@@ -84,9 +80,9 @@ double Simulation::strain_per_load_time() {
 }
 
 // Only the members of prescribing loadings can have a prescribed component.
-void Simulation::hold_prescribed() {
+void QuasiStaticDriver::hold_prescribed() {
   auto& P = world_.particles;
-  for (auto& l : loadings_) {
+  for (auto& l : plugins_.loadings) {
     if (!l->prescribes_motion()) continue;
     for (auto p : l->members()) {
       if (P.inv_mass_x[p] == 0.0) P.vx[p] = 0.0;
@@ -101,85 +97,76 @@ void Simulation::hold_prescribed() {
 // interpolating between the groups' own increments (they may move at
 // different rates). The prescribed particles are put at the new load time here
 // too (the step's boundary stage would do the same).
-void Simulation::affine_increment(double from, double to) {
+void QuasiStaticDriver::affine_increment(double from, double to) {
   auto& P = world_.particles;
-  if (strain_loading_ >= 0) {
-    const int axis = loadings_[strain_loading_]->strain_axis();
-    const double c = loadings_[strain_loading_]->strain_center(), f = (1.0 + to) / (1.0 + from);
+  if (measure_.strain_loading() >= 0) {
+    const int axis = plugins_.loadings[measure_.strain_loading()]->strain_axis();
+    const double c = plugins_.loadings[measure_.strain_loading()]->strain_center(), f = (1.0 + to) / (1.0 + from);
     auto& pos = axis ? P.y : P.x;
     const auto& im = axis ? P.inv_mass_y : P.inv_mass_x;
     for (std::size_t p = 0; p < P.n; ++p)
       if (im[p] != 0.0) pos[p] = c + f * (pos[p] - c);
     return;
   }
-  auto& pos = axis_ ? P.y : P.x;
-  const auto& im = axis_ ? P.inv_mass_y : P.inv_mass_x;
+  auto& pos = measure_.axis() ? P.y : P.x;
+  const auto& im = measure_.axis() ? P.inv_mass_y : P.inv_mass_x;
   auto mean = [&](const Loading& l) {
     double m = 0;
     for (auto p : l.members()) m += pos[p];
     return m / l.members().size();
   };
-  const double lo0 = mean(*loadings_[lo_load_]), hi0 = mean(*loadings_[hi_load_]);
-  for (auto& l : loadings_)
-    if (l->prescribes_motion()) l->apply(world_, load_clock());
+  const double lo0 = mean(*plugins_.loadings[measure_.low_group()]), hi0 = mean(*plugins_.loadings[measure_.high_group()]);
+  for (auto& l : plugins_.loadings)
+    if (l->prescribes_motion()) l->apply(world_, clock_.now());
   hold_prescribed();
-  const double dlo = mean(*loadings_[lo_load_]) - lo0, dhi = mean(*loadings_[hi_load_]) - hi0;
+  const double dlo = mean(*plugins_.loadings[measure_.low_group()]) - lo0, dhi = mean(*plugins_.loadings[measure_.high_group()]) - hi0;
   const double slope = (dhi - dlo) / (hi0 - lo0);
   for (std::size_t p = 0; p < P.n; ++p)
     if (im[p] != 0.0) pos[p] += dlo + slope * (pos[p] - lo0);
 }
 
 // Steps until the load step is relaxed; false when the run must stop (result says why).
-bool Simulation::relax(const RunOptions& opts, RunResult& result, ProgressLine& progress) {
+bool QuasiStaticDriver::relax(DriverContext& c) {
   const Params& q = *scene_.quasi_static;
   const double ratio = q.number("kinetic_energy_ratio");
   const std::int64_t quiet = q.integer("quiet_steps"), max_relax = q.integer("max_relax_steps"),
                      every = q.integer("check_every");
-  const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
-  const double max_time = scene_.stop.has("max_time") ? scene_.stop.number("max_time") : -1;
   // A relaxation resumed from a checkpoint goes on with its counters.
-  if (!in_relax_) {
-    relax_breaks_ = world_.broken_count();
-    relax_since_break_ = 0;
-    relax_steps_ = 0;
-    relaxed_ = false;
-    in_relax_ = true;
+  if (!state.in_relax) {
+    state.relax_breaks = world_.broken_count();
+    state.relax_since_break = 0;
+    state.relax_steps = 0;
+    state.relaxed = false;
+    state.in_relax = true;
   }
-  std::size_t& breaks = relax_breaks_;
-  std::int64_t& since_break = relax_since_break_;
+  std::size_t& breaks = state.relax_breaks;
+  std::int64_t& since_break = state.relax_since_break;
   for (;;) {
-    if (max_steps >= 0 && world_.step >= max_steps) { result.stop_reason = "max_steps reached"; return false; }
-    if (max_time > 0 && world_.time >= max_time - 0.5 * world_.dt) { result.stop_reason = "max_time reached"; return false; }
-    if (opts.interrupt && opts.interrupt->load()) {
-      write_checkpoint();  // mid-relaxation: the restart resumes it
-      result.status = RunStatus::Interrupted;
-      result.stop_reason = "interrupted by a signal";
-      return false;
-    }
-    step(opts.profile);
+    if (!c.may_step()) return false;  // an interrupt mid-relaxation: the restart resumes it
+    c.pipeline.step(c.opts.profile);
     const auto tu = std::chrono::steady_clock::now();
-    ++relax_steps_;
-    if (world_.step % 16 == 0) check_finite();
+    ++state.relax_steps;
+    c.stops.after_step();
     if (world_.broken_count() != breaks) breaks = world_.broken_count(), since_break = 0;
     else ++since_break;
     bool done = false;
-    if (relax_steps_ >= quiet && since_break >= quiet && relax_steps_ % every == 0) {
-      const double ke = kinetic_energy(), ep = potential_energy();
-      done = relaxed_ = ke <= ratio * ep || ke == 0.0;
+    if (state.relax_steps >= quiet && since_break >= quiet && state.relax_steps % every == 0) {
+      const double ke = measure_.kinetic_energy(), ep = forces_.potential_energy();
+      done = state.relaxed = ke <= ratio * ep || ke == 0.0;
     }
-    done = done || relax_steps_ >= max_relax;  // then recorded as not relaxed
-    updates_stage_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
+    done = done || state.relax_steps >= max_relax;  // then recorded as not relaxed
+    c.pipeline.updates().seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
     if (done) {
-      in_relax_ = false;
+      state.in_relax = false;
       return true;
     }
-    progress.update(world_, [this] { return current_strain(); });
+    c.progress.update(world_, [this] { return measure_.strain(); });
   }
 }
 
-std::string Simulation::until_reached(const Observables& o) {
+std::string QuasiStaticDriver::until_reached(const Observables& o) {
   const auto& until = scene_.quasi_static->list("until");
-  if (until_history_.size() != until.size()) until_history_.assign(until.size(), {});
+  if (state.until_history.size() != until.size()) state.until_history.assign(until.size(), {});
   for (std::size_t k = 0; k < until.size(); ++k) {
     const Params& u = until[k];
     const std::string name = u.string("observable");
@@ -195,7 +182,7 @@ std::string Simulation::until_reached(const Observables& o) {
       continue;
     }
     // unchanged_for N load steps, once nonzero: the last N + 1 values agree.
-    auto& h = until_history_[k];
+    auto& h = state.until_history[k];
     const std::size_t n = static_cast<std::size_t>(u.integer("unchanged_for"));
     h.push_back(v);
     if (h.size() > n + 1) h.erase(h.begin());
@@ -209,45 +196,53 @@ std::string Simulation::until_reached(const Observables& o) {
   return "";
 }
 
-void Simulation::run_quasi_static(const RunOptions& opts, RunResult& result, ProgressLine& progress,
-                                  const std::function<const Observables&(bool)>& record) {
+void QuasiStaticDriver::run(DriverContext& c) {
   const Params& q = *scene_.quasi_static;
   const double step_strain = q.number("strain_step"), max_strain = q.number("max_strain");
   const bool affine = q.boolean("affine");
-  const bool stop_in_two = scene_.stop.boolean("broken_in_two");
   for (;;) {
     // A run restarted in the middle of a load step resumes its relaxation.
-    if (!in_relax_) {
-      const double from = step_strain * static_cast<double>(load_step_);
-      const double to = step_strain * static_cast<double>(load_step_ + 1);
-      if (to > max_strain * (1 + 1e-12)) { result.stop_reason = "max_strain reached"; return; }
-      const double t_from = load_time_;
-      ++load_step_;
-      load_time_ = load_time_per_step_ * static_cast<double>(load_step_);
-      if (affine && strain_loading_ >= 0) {
+    if (!state.in_relax) {
+      const double from = step_strain * static_cast<double>(state.load_step);
+      const double to = step_strain * static_cast<double>(state.load_step + 1);
+      if (to > max_strain * (1 + 1e-12)) {
+        c.result.stop_reason = "max_strain reached";
+        return;
+      }
+      const double t_from = clock_.load_time;
+      ++state.load_step;
+      clock_.load_time = load_time_per_step_ * static_cast<double>(state.load_step);
+      if (affine && measure_.strain_loading() >= 0) {
         // The imposed strains themselves: negative for a compressive stretch.
-        const Loading& l = *loadings_[strain_loading_];
-        affine_increment(l.imposed_strain(t_from), l.imposed_strain(load_time_));
+        const Loading& l = *plugins_.loadings[measure_.strain_loading()];
+        affine_increment(l.imposed_strain(t_from), l.imposed_strain(clock_.load_time));
       } else if (affine) {
         affine_increment(from, to);  // interpolates the groups' own increments; from/to unused
       }
     }
-    if (!relax(opts, result, progress)) return;
-    if (!relaxed_) {
-      ++unrelaxed_steps_;
-      if (unrelaxed_steps_ == 1)
+    if (!relax(c)) return;
+    if (!state.relaxed) {
+      ++state.unrelaxed_steps;
+      if (state.unrelaxed_steps == 1)
         std::fprintf(stderr, "%s: warning: quasi_static: load step %lld did not relax within max_relax_steps = %lld "
                              "(recorded with relaxed = 0); raise max_relax_steps or the damping\n",
-                     scene_.file.c_str(), static_cast<long long>(load_step_),
+                     scene_.file.c_str(), static_cast<long long>(state.load_step),
                      static_cast<long long>(q.integer("max_relax_steps")));
     }
     const auto t_obs = std::chrono::steady_clock::now();
-    const Observables& o = record(false);
-    observe_stage_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
-    if (stop_in_two && broken_in_two()) { result.stop_reason = "broken in two"; return; }
-    const std::string why = until_reached(o);
-    if (!why.empty()) { result.stop_reason = why; return; }
-    if (checkpoint_every_ > 0 && load_step_ % checkpoint_every_ == 0) write_checkpoint();
+    // Every load step is observed (its stop conditions need the analyses); the
+    // outputs that are due write it.
+    const Observables& o = c.recorder.record(false, true);
+    c.pipeline.observe().seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
+    if (c.stops.stops_when_broken_in_two() && measure_.broken_in_two()) {
+      c.result.stop_reason = "broken in two";
+      return;
+    }
+    if (const std::string why = until_reached(o); !why.empty()) {
+      c.result.stop_reason = why;
+      return;
+    }
+    if (c.recorder.checkpoint_due(state.load_step)) c.write_checkpoint();
   }
 }
 

@@ -1,12 +1,12 @@
-// The run recorder of a Simulation: the output folder, the output schedule
-// (which output writes at which step), the analyses' own files and run.json.
-// Used by the dynamic and quasi-static drivers and by a Session stepped by hand.
+#include "run_recorder.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <regex>
 
+#include "checkpoint_file.hpp"
 #include "fracdem/atomic_file.hpp"
-#include "simulation.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,33 +26,41 @@ void remove_previous_output(const std::string& dir) {
 
 }  // namespace
 
-void Simulation::open_folder(const std::string& out_dir) {
+RunRecorder::RunRecorder(const Scene& scene, World& world, PluginSet& plugins, const Measurement& measure,
+                         const std::int64_t* load_step)
+    : scene_(scene), world_(world), plugins_(plugins), measure_(measure), load_step_(load_step) {
+  reset_schedule();  // a session stepped by hand checkpoints the schedule too
+}
+
+void RunRecorder::open_folder(const std::string& out_dir, bool restarted, const std::string& run_json) {
   out_dir_ = out_dir;
   fs::create_directories(out_dir);
   // A restarted run continues the files of the run it restarts (the outputs
   // cut them back to the checkpoint in their restore()).
-  if (!restarted_) remove_previous_output(out_dir);
+  if (!restarted) remove_previous_output(out_dir);
   checkpoint_dir_ = out_dir + "/checkpoints";
   if (scene_.checkpoint) {
     checkpoint_every_ = scene_.checkpoint->integer("every");
     checkpoint_keep_ = scene_.checkpoint->integer("keep");
   }
   write_file_atomic(out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
-  write_file_atomic(out_dir + "/run.json", run_json(nullptr, 0, "running"));
-  output_context_ = std::make_unique<OutputContext>(OutputContext{world_, recorded_obs_, out_dir, bond_names_});
+  write_run_json(run_json);
+  context_ = std::make_unique<OutputContext>(OutputContext{world_, last_, out_dir, plugins_.bond_names});
 }
 
-void Simulation::reset_output_schedule() {
-  written_.assign(outputs_.size(), -1);
-  recorded_ = -1;
+void RunRecorder::write_run_json(const std::string& text) { write_file_atomic(out_dir_ + "/run.json", text); }
+
+void RunRecorder::reset_schedule() {
+  state.written.assign(plugins_.outputs.size(), -1);
+  state.recorded = -1;
 }
 
-void Simulation::open_outputs() {
-  for (auto* o : outputs_) {
-    o->open(*output_context_);
+void RunRecorder::open_outputs() {
+  for (auto* o : plugins_.outputs) {
+    o->open(*context_);
     ++outputs_opened_;
   }
-  for (auto* a : analyses_) {
+  for (auto* a : plugins_.analyses) {
     a->open(out_dir_);
     ++analyses_opened_;
   }
@@ -63,37 +71,49 @@ void Simulation::open_outputs() {
 // remembers the step it last wrote, so the forced write at the end completes
 // every output (a VTK frame not due on the last load step) without writing a
 // row twice; the analyses record once per written step.
-bool Simulation::output_due(std::size_t k, bool force) const {
-  const std::int64_t counter = quasi_static_ ? load_step_ : world_.step;
-  return written_[k] != world_.step && (force || counter % outputs_[k]->every() == 0);
+bool RunRecorder::due(std::size_t k, bool force) const {
+  const std::int64_t counter = load_step_ ? *load_step_ : world_.step;
+  return state.written[k] != world_.step && (force || counter % plugins_.outputs[k]->every() == 0);
 }
 
-const Observables& Simulation::record(bool force, bool always_observe) {
-  bool due = false;
-  if (output_context_ && !outputs_.empty())
-    for (std::size_t k = 0; k < outputs_.size(); ++k) due |= output_due(k, force);
-  if (always_observe || due) recorded_obs_ = observe();
-  if (!due) return recorded_obs_;
-  for (std::size_t k = 0; k < outputs_.size(); ++k)
-    if (output_due(k, force)) outputs_[k]->write(*output_context_), written_[k] = world_.step;
-  if (recorded_ != world_.step) {
-    for (auto* a : analyses_) a->record(world_, recorded_obs_);
-    recorded_ = world_.step;
+const Observables& RunRecorder::record(bool force, bool always_observe) {
+  const auto& outputs = plugins_.outputs;
+  bool any = false;
+  if (context_)
+    for (std::size_t k = 0; k < outputs.size(); ++k) any |= due(k, force);
+  if (always_observe || any) last_ = measure_.observe();
+  if (!any) return last_;
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    if (due(k, force)) outputs[k]->write(*context_), state.written[k] = world_.step;
+  if (state.recorded != world_.step) {
+    for (auto* a : plugins_.analyses) a->record(world_, last_);
+    state.recorded = world_.step;
   }
-  return recorded_obs_;
+  return last_;
 }
 
-void Simulation::close_outputs() noexcept {
-  for (std::size_t k = 0; k < outputs_opened_; ++k) outputs_[k]->close(*output_context_);
-  for (std::size_t k = 0; k < analyses_opened_; ++k) analyses_[k]->close();
+void RunRecorder::close_outputs() noexcept {
+  for (std::size_t k = 0; k < outputs_opened_; ++k) plugins_.outputs[k]->close(*context_);
+  for (std::size_t k = 0; k < analyses_opened_; ++k) plugins_.analyses[k]->close();
   outputs_opened_ = analyses_opened_ = 0;
 }
 
-void Simulation::finish_folder(const RunResult& result) {
-  const char* st = result.status == RunStatus::Completed     ? "completed"
-                   : result.status == RunStatus::Interrupted ? "interrupted"
-                                                             : "failed";
-  write_file_atomic(out_dir_ + "/run.json", run_json(&result, result.wall_seconds, st));
+void RunRecorder::write_checkpoint(const std::function<std::vector<CheckpointSection>()>& state_now) {
+  if (checkpoint_dir_.empty() || last_checkpoint_ == world_.step) return;
+  fs::create_directories(checkpoint_dir_);
+  char name[64];
+  std::snprintf(name, sizeof name, "step_%012lld.fdc", static_cast<long long>(world_.step));
+  write_checkpoint_file(checkpoint_dir_ + "/" + name, state_now());
+  last_checkpoint_ = world_.step;
+  // Keep the newest `keep`: names sort by step.
+  std::vector<fs::path> all;
+  std::error_code ec;
+  for (fs::directory_iterator it(checkpoint_dir_, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f.rfind("step_", 0) == 0 && it->path().extension() == ".fdc") all.push_back(it->path());
+  }
+  std::sort(all.begin(), all.end());
+  for (std::size_t k = 0; k + static_cast<std::size_t>(checkpoint_keep_) < all.size(); ++k) fs::remove(all[k], ec);
 }
 
 }  // namespace fracdem

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "simulation.hpp"
+#include "stage.hpp"
 
 namespace fracdem {
 
@@ -51,8 +51,8 @@ void ProgressLine::finish() {
   if (printed_ && tty_) std::fprintf(stderr, "\n");
 }
 
-void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& force_parts,
-                   const std::vector<const Stage*>& extra, std::int64_t steps, double wall) {
+void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& force_parts, std::int64_t steps,
+                   double wall) {
   std::fprintf(stderr, "profile (%lld steps, %.3f s wall):\n", static_cast<long long>(steps), wall);
   auto line = [&](const Stage& s) {
     std::fprintf(stderr, "  %-28s %9.3f s  %5.1f %%  %s\n", s.name.c_str(), s.seconds,
@@ -65,7 +65,6 @@ void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& f
       std::fprintf(stderr, "    %-26s %9.3f s  %5.1f %%  %s\n", part.name.c_str(), part.seconds,
                    100.0 * part.seconds / std::max(wall, 1e-12), part.detail.c_str());
   }
-  for (auto* s : extra) line(*s);
 }
 
 }  // namespace fracdem

@@ -39,8 +39,9 @@ class ProgressLine {
   Clock::time_point start_, last_;
 };
 
-// The stages in order, stage III followed by its parts (indented), then `extra`.
-void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& force_parts,
-                   const std::vector<const Stage*>& extra, std::int64_t steps, double wall_seconds);
+// The stages in order (VI and VII, which the drivers run, included), stage III
+// followed by its parts (indented).
+void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& force_parts, std::int64_t steps,
+                   double wall_seconds);
 
 }  // namespace fracdem

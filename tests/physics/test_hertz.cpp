@@ -179,7 +179,8 @@ TEST(Hertz, ContactStagesOnlyInScenesWithAContactLaw) {
   auto b = build(pair(1.0, "", "integrator: {type: velocity_verlet, dt: 1e-4}\nstop: {max_steps: 1}\n"));
   std::vector<std::string> names;
   for (auto& s : b.sim->stages()) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"II predictor", "II.5 neighbors", "III forces", "IV corrector"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"II predictor", "II.5 neighbors", "III forces", "IV corrector",
+                                             "VI updates", "VII observe"}));
   EXPECT_NE(b.sim->stages()[2].detail.find("hertz_disk"), std::string::npos);
   EXPECT_FALSE(b.world().particles.has_rotations) << "no friction: no rotations";
   ASSERT_NE(b.sim->broad_phase(), nullptr);

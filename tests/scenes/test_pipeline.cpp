@@ -39,7 +39,8 @@ TEST(Pipeline, PluginsTheSceneDoesNotNameAreNeverLoaded) {
 
   std::vector<std::string> names;
   for (auto& s : b.sim->stages()) names.push_back(s.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"II predictor", "III forces", "IV corrector"}));
+  // VI and VII are in every pipeline: the drivers run them between steps.
+  EXPECT_EQ(names, (std::vector<std::string>{"II predictor", "III forces", "IV corrector", "VI updates", "VII observe"}));
   EXPECT_FALSE(b.world().particles.has_rotations);
   EXPECT_TRUE(b.world().particles.theta.empty());
   EXPECT_TRUE(b.world().bonds[0].phi_i.empty());
@@ -53,7 +54,7 @@ TEST(Pipeline, StagesAppearWhenTheirPluginsDo) {
   std::vector<std::string> names;
   for (auto& s : b.sim->stages()) names.push_back(s.name);
   EXPECT_EQ(names, (std::vector<std::string>{"II predictor", "II.4 boundary conditions", "III forces",
-                                             "IV corrector", "V fracture criterion"}));
+                                             "IV corrector", "V fracture criterion", "VI updates", "VII observe"}));
   EXPECT_TRUE(mapped("libfracdem_fracture_strain_rotation.so"));
 }
 
