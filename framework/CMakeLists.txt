@@ -82,3 +82,4 @@ include(GNUInstallDirs)
 install(TARGETS fracdem_kernel EXPORT fracdemTargets LIBRARY DESTINATION lib)
 install(DIRECTORY include/fracdem DESTINATION include)
 install(TARGETS fracdem RUNTIME DESTINATION bin)
+add_subdirectory(testing)  # the test kit for plugin authors, fracdem::testing

@@ -1,5 +1,7 @@
 // The reference-test harness's driver: one test suite per plugin family, one
-// test per case file of tests/reference/<family>/. Each case is replayed
+// test per case file of tests/reference/<family>/. Each case is replayed by the
+// test kit (fracdem::testing, framework/testing/: the same code a plugin
+// author's tests use)
 //   - plain (one thread), and compared with its reference within its tolerance;
 //   - on two threads with the parallel grain at 1, so even a few dozen
 //     particles split across the team, and compared bit for bit with the plain
@@ -12,59 +14,27 @@
 // a case. How to add a case: docs/writing-plugins.md, "Reference tests".
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <filesystem>
 #include <set>
 
-#include "harness.hpp"
 #include "fracdem/families.hpp"
+#include "fracdem/testing.hpp"
 #include "plugin_catalog.hpp"
-#include "reference_replay.hpp"
 
-namespace fracdem::reference {
+namespace fracdem::testing {
 namespace {
 
-using Replay = std::vector<Frame> (*)(const Case&, int);
+std::string reference_dir() { return std::string(FRACDEM_SOURCE_DIR) + "/tests/reference"; }
+std::vector<std::string> family_cases(const char* family) { return case_files(reference_dir() + "/" + family); }
 
-// Which replay records what a family's plugins decide (the family table's `produces`).
-Replay replay_of(const std::string& family) {
-  const FamilyInfo* f = find_family(family);
-  if (!f) throw std::runtime_error("no family '" + family + "' in the family table");
-  switch (f->produces) {
-    case Produces::model: return replay_generator;
-    case Produces::files: return replay_output;
-    case Produces::dynamics: break;
-  }
-  return replay_dynamics;
-}
+class ReferenceCase : public ::testing::TestWithParam<std::string> {};
 
-class ReferenceCase : public ::testing::TestWithParam<std::filesystem::path> {};
+TEST_P(ReferenceCase, ReplaysPlainOnTwoThreadsAndRestarted) { expect_reference_case(GetParam()); }
 
-TEST_P(ReferenceCase, ReplaysPlainOnTwoThreadsAndRestarted) {
-  const Case c = load_case(GetParam());
-  // The case must exercise the plugin it is about.
-  ASSERT_NE(c.scene.find("type: " + c.plugin), std::string::npos)
-      << c.path.string() << ": the scene does not use '" << c.plugin << "'";
-  const Replay replay = replay_of(c.family);
-  const auto plain = replay(c, 1);
-  check_or_generate(c, plain);
-  expect_identical(plain, replay(c, 2), c.name + ": one thread against two");
-  // After a checkpoint: the dynamics families, whose state evolves.
-  if (replay == replay_dynamics && c.steps >= 2) {
-    const auto restarted = replay_dynamics_restarted(c);
-    expect_identical({plain.back()}, restarted, c.name + ": plain against restarted from a checkpoint at step " +
-                                                   std::to_string(c.steps / 2));
-  }
-}
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return case_test_name(info.param); }
 
-std::string test_name(const ::testing::TestParamInfo<std::filesystem::path>& info) {
-  std::string n = info.param.stem().string();
-  for (char& ch : n)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return n;
-}
-
-#define FRACDEM_REFERENCE_FAMILY(FAMILY)                                                              \
-  INSTANTIATE_TEST_SUITE_P(FAMILY, ReferenceCase, ::testing::ValuesIn(case_files(#FAMILY)), test_name)
+#define FRACDEM_REFERENCE_FAMILY(FAMILY) \
+  INSTANTIATE_TEST_SUITE_P(FAMILY, ReferenceCase, ::testing::ValuesIn(family_cases(#FAMILY)), test_name)
 
 FRACDEM_REFERENCE_FAMILY(bond);
 FRACDEM_REFERENCE_FAMILY(contact);
@@ -86,7 +56,7 @@ TEST(ReferenceCoverage, EveryShippedPluginHasACase) {
   EXPECT_TRUE(errors.empty()) << errors.front();
   std::set<std::pair<std::string, std::string>> covered;
   for (const FamilyInfo& f : families())
-    for (const auto& p : case_files(f.name)) covered.insert({f.name, load_case(p).plugin});
+    for (const auto& p : family_cases(f.name)) covered.insert({f.name, load_case(p).plugin});
   int checked = 0;
   for (const PluginInfo* info : all) {
     ++checked;
@@ -97,9 +67,9 @@ TEST(ReferenceCoverage, EveryShippedPluginHasACase) {
   EXPECT_GT(checked, 20);  // the catalog did find the build's plugins
   for (const auto& e : std::filesystem::directory_iterator(reference_dir())) {
     if (!e.is_directory()) continue;
-    EXPECT_NO_THROW(replay_of(e.path().filename().string())) << e.path().string();
+    EXPECT_NE(find_family(e.path().filename().string()), nullptr) << e.path().string();
   }
 }
 
 }  // namespace
-}  // namespace fracdem::reference
+}  // namespace fracdem::testing

@@ -8,7 +8,13 @@
 //
 // The history follows the kernel's contract (fracdem/plugin.hpp): compute() reads
 // the committed largest strain and never changes it; commit(), after each
-// accepted step, updates it and ends the springs that failed.
+// accepted step, updates it and ends the springs that failed; save() and
+// restore() carry it through a checkpoint. Without them a run restarted from a
+// checkpoint starts again from undamaged springs: scene.yaml, which breaks in
+// two at step 7879, restarted from a checkpoint at step 6000 breaks at 7875
+// (from step 3000: at 7883). test_softening_spring.cpp shows the kit's restart
+// check catching that (the source built with SOFTENING_SPRING_WITHOUT_CHECKPOINT,
+// the version without save() and restore()) and passing with them.
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +72,15 @@ class SofteningSpring final : public fracdem::BondLaw {
     return ended;
   }
 
+#ifndef SOFTENING_SPRING_WITHOUT_CHECKPOINT
+  // Checkpoints: the largest strain is the one thing this law changes during a
+  // run. init() has sized it for the freshly built scene, restore() refills it.
+  void save(fracdem::CheckpointWriter& out) const override { out.put("max_strain", max_strain_); }
+  void restore(const fracdem::CheckpointReader& in) override {
+    in.get("max_strain", max_strain_, static_cast<long long>(max_strain_.size()));
+  }
+#endif
+
   double energy(const fracdem::ParticleState&, const fracdem::BondTable& t) const override {
     double e = 0;
     for (std::size_t b = 0; b < t.size(); ++b)
@@ -88,5 +103,10 @@ class SofteningSpring final : public fracdem::BondLaw {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::bond, "softening_spring", "1.0.0", SofteningSpring,
+#ifndef SOFTENING_SPRING_WITHOUT_CHECKPOINT
+FRACDEM_PLUGIN(fracdem::family::bond, "softening_spring", "1.1.0", SofteningSpring,
                "bilinear softening spring with irreversible damage (out-of-tree example)")
+#else
+FRACDEM_PLUGIN(fracdem::family::bond, "softening_spring_without_checkpoint", "1.0.0", SofteningSpring,
+               "the softening spring without save() and restore(): a restart loses its damage")
+#endif

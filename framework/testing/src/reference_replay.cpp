@@ -1,6 +1,6 @@
-#include "reference_replay.hpp"
-
-#include <omp.h>
+// Replays of a reference case through the public driver API
+// (fracdem/testing/reference.hpp): build the scene with the loader and plugins
+// a run uses, perturb it, step it, record what the reference compares.
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -14,65 +14,27 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <stdexcept>
 
-#include "checkpoint_file.hpp"
-#include "fracdem/parallel.hpp"
-#include "harness.hpp"
+#include "fracdem/testing/reference.hpp"
 
-namespace fracdem::reference {
+namespace fracdem::testing {
 
 namespace fs = std::filesystem;
-using fracdem::test::Built;
 
 namespace {
-
-// Threads for one replay; restores one thread and the default grain after.
-struct ThreadScope {
-  explicit ThreadScope(int threads) {
-    omp_set_num_threads(threads);
-    fracdem::set_parallel_grain(threads > 1 ? 1 : -1);
-  }
-  ~ThreadScope() {
-    omp_set_num_threads(1);
-    fracdem::set_parallel_grain(-1);
-  }
-};
-
-// splitmix64: the perturbation is a function of the case's seed alone.
-struct Draw {
-  std::uint64_t s;
-  double operator()() {  // uniform in [-1, 1)
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
-  }
-};
-
-// Moves every free component (one a loading does not prescribe).
-void perturb(World& w, const Perturbation& pt) {
-  auto& P = w.particles;
-  Draw d{pt.seed};
-  for (std::size_t p = 0; p < P.n; ++p) {
-    const double dx = d(), dy = d(), dvx = d(), dvy = d(), dt = d(), dw = d();
-    if (P.inv_mass_x[p] != 0) P.x[p] += pt.position * dx, P.vx[p] += pt.velocity * dvx;
-    if (P.inv_mass_y[p] != 0) P.y[p] += pt.position * dy, P.vy[p] += pt.velocity * dvy;
-    if (P.has_rotations && P.inv_inertia[p] != 0) P.theta[p] += pt.rotation * dt, P.omega[p] += pt.angular_velocity * dw;
-  }
-}
 
 template <class T>
 std::vector<double> as_doubles(const std::vector<T>& v) {
   return std::vector<double>(v.begin(), v.end());
 }
 
-void record_forces(Frame& f, Built& b) {
-  const World& w = b.world();
+void record_forces(Frame& f, const Session& s) {
+  const World& w = s.world();
   const auto& P = w.particles;
-  f.add("E_pot", b.sim->potential_energy());
-  f.add("E_kin", b.sim->kinetic_energy());
+  const Observables o = s.observables();
+  f.add("E_pot", o.get("potential_energy"));
+  f.add("E_kin", o.get("kinetic_energy"));
   f.add("fx", P.fx);
   f.add("fy", P.fy);
   if (P.has_rotations) f.add("torque", P.torque);
@@ -99,12 +61,11 @@ void record_forces(Frame& f, Built& b) {
   f.add("contacts.j", cj);
   f.add("contacts.overlap", overlap);
   f.add("contacts.normal_force", fn);
-  const Observables o = b.sim->observe();
   for (std::size_t k = 0; k < o.names.size(); ++k) f.add("obs." + o.names[k], o.values[k]);
 }
 
-Frame record_state(const std::string& name, Built& b, bool with_motion) {
-  const World& w = b.world();
+Frame record_state(const std::string& name, const Session& s, bool with_motion) {
+  const World& w = s.world();
   const auto& P = w.particles;
   Frame f{name, {}};
   f.add("step", static_cast<double>(w.step));
@@ -124,7 +85,7 @@ Frame record_state(const std::string& name, Built& b, bool with_motion) {
     f.add("breaks.cause", cause);
     f.add("breaks.step", step);
   }
-  record_forces(f, b);
+  record_forces(f, s);
   return f;
 }
 
@@ -207,39 +168,41 @@ void record_pvd(Frame& f, const fs::path& file, const std::string& label) {
 }  // namespace
 
 std::vector<Frame> replay_dynamics(const Case& c, int threads) {
-  ThreadScope scope(threads);
-  Built b = fracdem::test::build(c.scene);
-  perturb(b.world(), c.perturb);
-  b.sim->prepare();
+  Threads scope(threads);
+  Session s = session(c.scene);
+  perturb(s, c.perturb);
+  s.prepare();
   std::vector<Frame> frames;
-  frames.push_back(record_state("step0", b, false));
-  for (int s = 0; s < c.steps; ++s) b.sim->step();
-  frames.push_back(record_state("after", b, true));
+  frames.push_back(record_state("step0", s, false));
+  s.step(c.steps);
+  frames.push_back(record_state("after", s, true));
   return frames;
 }
 
 std::vector<Frame> replay_dynamics_restarted(const Case& c) {
-  ThreadScope scope(1);
+  Threads scope(1);
   const int first = c.steps / 2;
-  std::string bytes;
+  const CheckedScene scene = load(c.scene);
+  TemporaryFolder folder("fracdem_reference_" + c.name);
+  const std::string file = folder / "checkpoint.fdc";
   {
-    Built a = fracdem::test::build(c.scene);
-    perturb(a.world(), c.perturb);
-    a.sim->prepare();
-    for (int s = 0; s < first; ++s) a.sim->step();
-    bytes = fracdem::serialize_checkpoint(a.sim->checkpoint());
+    Session a(scene);
+    perturb(a, c.perturb);
+    a.prepare();
+    a.step(first);
+    a.write_checkpoint(file);
   }
-  // A fresh build of the scene, unperturbed: the checkpoint alone must carry the state.
-  Built b = fracdem::test::build(c.scene);
-  b.sim->restore(fracdem::parse_checkpoint(bytes, c.name + " checkpoint"), c.name + " checkpoint", false);
-  for (int s = first; s < c.steps; ++s) b.sim->step();
+  // A fresh session of the scene, unperturbed: the checkpoint alone must carry the state.
+  Session b(scene);
+  b.restore(read_checkpoint(file));
+  b.step(c.steps - first);
   return {record_state("after", b, true)};
 }
 
 std::vector<Frame> replay_generator(const Case& c, int threads) {
-  ThreadScope scope(threads);
-  Built b = fracdem::test::build(c.scene);
-  const World& w = b.world();
+  Threads scope(threads);
+  const Session s = session(c.scene);
+  const World& w = s.world();
   const auto& P = w.particles;
   Frame f{"built", {}};
   f.add("x", P.x);
@@ -269,13 +232,17 @@ std::vector<Frame> replay_generator(const Case& c, int threads) {
 }
 
 std::vector<Frame> replay_output(const Case& c, int threads) {
-  ThreadScope scope(threads);
-  Built b = fracdem::test::build(c.scene);
-  const fs::path dir = fs::temp_directory_path() /
-                       ("fracdem_reference_" + c.name + "_" + std::to_string(threads) + "_" + std::to_string(::getpid()));
-  fracdem::test::run_quiet(b, dir.string());
+  Threads scope(threads);
+  Session s = session(c.scene);
+  TemporaryFolder folder("fracdem_reference_" + c.name);
+  RunSettings settings;
+  settings.out_dir = folder.path();
+  settings.threads = threads;
+  settings.quiet = true;
+  const RunResult r = s.run(settings);
+  if (r.status == RunStatus::Failed) throw std::runtime_error("the run failed: " + r.stop_reason);
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(folder.path())) files.push_back(e.path());
   std::sort(files.begin(), files.end());
   Frame f{"files", {}};
   for (const auto& file : files) {
@@ -285,8 +252,16 @@ std::vector<Frame> replay_output(const Case& c, int threads) {
     else if (ext == ".pvd") record_pvd(f, file, label);
     // run.json and the like carry wall times and paths: not physics, not compared.
   }
-  fs::remove_all(dir);
   return {f};
 }
 
-}  // namespace fracdem::reference
+std::vector<Frame> replay(const Case& c, int threads) {
+  switch (c.kind) {
+    case ReplayKind::generator: return replay_generator(c, threads);
+    case ReplayKind::output: return replay_output(c, threads);
+    case ReplayKind::dynamics: break;
+  }
+  return replay_dynamics(c, threads);
+}
+
+}  // namespace fracdem::testing
