@@ -1,6 +1,7 @@
 fracdem_add_plugin(central_spring bond SOURCES bond/central_spring/central_spring.cpp)
 fracdem_add_plugin(strain_rotation fracture SOURCES fracture/strain_rotation/strain_rotation.cpp)
 fracdem_add_plugin(wood_peeling_wall fracture SOURCES fracture/wood_peeling_wall/wood_peeling_wall.cpp)
+fracdem_add_plugin(energy_threshold fracture SOURCES fracture/energy_threshold/energy_threshold.cpp)
 fracdem_add_plugin(velocity_verlet integrator SOURCES integrator/velocity_verlet/velocity_verlet.cpp)
 fracdem_add_plugin(gear5 integrator SOURCES integrator/gear5/gear5.cpp)
 fracdem_add_plugin(leapfrog integrator SOURCES integrator/leapfrog/leapfrog.cpp)

@@ -173,6 +173,21 @@ void init_plugins(const Scene& scene, PluginSet& ps, World& world, Assembly& a) 
   for (std::size_t k = 0; k < ps.analyses.size(); ++k) located(scene.analyses()[k], [&] { ps.analyses[k]->init(world); });
 }
 
+// Needs beyond rotations: bond energies, which every bond law must give.
+bool need_bond_energies(const Scene& scene, const PluginSet& ps, World& world) {
+  std::string who;
+  for (const auto& e : ps.all())
+    if (e.plugin->needs().bond_energies) who += (who.empty() ? "" : ", ") + e.block->path + " (" + e.block->type + ")";
+  if (who.empty()) return false;
+  for (std::size_t l = 0; l < ps.bond_laws.size(); ++l) {
+    if (!ps.bond_laws[l]->gives_bond_energies())
+      fail(scene.bonds()[l], "", "bond law '" + scene.bonds()[l].type + "' gives no energy per bond, but " + who +
+                                     " needs bond energies (BondLaw::gives_bond_energies)");
+    world.bonds[l].energy.assign(world.bonds[l].size(), 0.0);
+  }
+  return true;
+}
+
 }  // namespace
 
 Assembly assemble(const Scene& scene, PluginSet& ps, World& world) {
@@ -182,6 +197,7 @@ Assembly assemble(const Scene& scene, PluginSet& ps, World& world) {
   a.rotations = generate(scene, ps, world, model);
   complete_particles(scene, world, model, a.rotations);
   a.dropped_bonds = assign_bonds(scene, ps, world, model, a.rotations);
+  a.bond_energies = need_bond_energies(scene, ps, world);
   init_plugins(scene, ps, world, a);
   return a;
 }

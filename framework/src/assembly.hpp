@@ -13,6 +13,7 @@ namespace fracdem {
 struct Assembly {
   bool rotations = false;          // rotational degrees of freedom integrated (a plugin needs them)
   std::size_t dropped_bonds = 0;   // generated bonds no law takes (a scene without bond laws)
+  bool bond_energies = false;      // a plugin needs BondTable::energy (Needs::bond_energies)
   std::unique_ptr<BroadPhase> broad_phase;  // contact detection, for a scene with a contact law
 };
 

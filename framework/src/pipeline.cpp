@@ -5,7 +5,8 @@
 namespace fracdem {
 
 Pipeline::Pipeline(const Scene& scene, World& world, PluginSet& plugins, ForceEvaluator& forces,
-                   BroadPhase* broad_phase, const LoadClock& clock, std::function<void()> after_boundary)
+                   BroadPhase* broad_phase, const LoadClock& clock, std::function<void()> after_boundary,
+                   bool bond_energies)
     : world_(world),
       plugins_(plugins),
       forces_(forces),
@@ -34,6 +35,11 @@ Pipeline::Pipeline(const Scene& scene, World& world, PluginSet& plugins, ForceEv
   for (std::size_t l = 0; l < plugins_.bond_laws.size(); ++l)
     if (plugins_.bond_laws[l]->has_history()) history += (history.empty() ? "" : ", ") + plugin_label(scene.bonds()[l]);
   if (!history.empty()) stages_.push_back({"V bond history", history, [this] { commit_bond_history(); }});
+  if (bond_energies) {
+    std::string laws;
+    for (auto& b : scene.bonds()) laws += (laws.empty() ? "" : ", ") + plugin_label(b);
+    stages_.push_back({"V bond energies", laws, [this] { evaluate_bond_energies(); }});
+  }
   if (!plugins_.fracture.empty()) {
     std::string d;
     for (auto& b : scene.fracture()) d += (d.empty() ? "" : ", ") + plugin_label(b);
@@ -63,6 +69,14 @@ std::size_t Pipeline::commit_bond_history() {
   for (std::size_t l = 0; l < laws.size(); ++l)
     if (laws[l]->has_history()) n += laws[l]->commit(world_, static_cast<std::uint32_t>(l));
   return n;
+}
+
+void Pipeline::evaluate_bond_energies() {
+  const auto& laws = plugins_.bond_laws;
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    BondTable& t = world_.bonds[l];
+    laws[l]->bond_energies(world_.particles, t, t.energy.data());
+  }
 }
 
 std::size_t Pipeline::check_fracture() {

@@ -2,7 +2,8 @@
 // The step pipeline of seed Table 1, derived from what the scene's plugins
 // declare: II predictor, II.4 boundary conditions (loadings that prescribe
 // motion), II.5 neighbours (a contact law), III forces, IV corrector, V bond
-// history (laws with history), V fracture criterion (fracture laws), and the
+// history (laws with history), V bond energies (a plugin needs them), V
+// fracture criterion (fracture laws), and the
 // stages the drivers run between steps, VI updates and VII observe. One list:
 // step() runs the stages that have a body, --dry-run prints all of them,
 // --profile times all of them.
@@ -28,14 +29,16 @@ class Pipeline {
  public:
   // after_boundary: what follows the loadings' boundary conditions (the
   // quasi-static driver holds the prescribed components at rest); may be empty.
+  // bond_energies: a plugin needs BondTable::energy (stage "V bond energies" before the fracture criterion).
   Pipeline(const Scene& scene, World& world, PluginSet& plugins, ForceEvaluator& forces, BroadPhase* broad_phase,
-           const LoadClock& clock, std::function<void()> after_boundary);
+           const LoadClock& clock, std::function<void()> after_boundary, bool bond_energies);
 
   void step(bool timed);  // timed: add each stage's wall time to Stage::seconds
   // Stage VI.2: refreshes the contact candidates if the skin or a break asks for it.
   void update_neighbors(bool force);
   std::size_t check_fracture();       // stage V alone; the number of new breaks
   std::size_t commit_bond_history();  // stage "V bond history" alone; the bonds it ended
+  void evaluate_bond_energies();      // stage "V bond energies" alone
   void apply_boundary_conditions();   // stage II.4 alone (prepare)
 
   const std::vector<Stage>& stages() const { return stages_; }

@@ -21,20 +21,6 @@ const char* to_string(ParamType t) {
   return "?";
 }
 
-const char* to_string(BreakCause c) {
-  switch (c) {
-    case BreakCause::Strain: return "strain";
-    case BreakCause::Rotation: return "rotation";
-    case BreakCause::Both: return "both";
-    case BreakCause::Other: return "other";
-    case BreakCause::Peeling: return "peeling";
-    case BreakCause::WallTension: return "wall_tension";
-    case BreakCause::WallBending: return "wall_bending";
-    case BreakCause::PullOut: return "pullout";
-    case BreakCause::FiberRupture: return "fiber_rupture";
-  }
-  return "?";
-}
 
 double Distribution::mean() const {
   if (kind == Constant) return value;

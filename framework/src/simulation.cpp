@@ -25,7 +25,8 @@ Simulation::Simulation(const Scene& scene, PluginCatalog& catalog)
       qs_(scene.quasi_static ? std::make_unique<QuasiStaticDriver>(scene, world_, plugins_, measure_, forces_, clock_)
                              : nullptr),
       pipeline_(scene, world_, plugins_, forces_, assembly_.broad_phase.get(), clock_,
-                qs_ ? std::function<void()>([this] { qs_->hold_prescribed(); }) : std::function<void()>()),
+                qs_ ? std::function<void()>([this] { qs_->hold_prescribed(); }) : std::function<void()>(),
+                assembly_.bond_energies),
       stops_(scene, world_, measure_, health_, forces_, plugins_),
       recorder_(scene, world_, plugins_, measure_, qs_ ? &qs_->state.load_step : nullptr) {
   register_observables();

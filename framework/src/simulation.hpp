@@ -59,6 +59,7 @@ class Simulation {
   void compute_forces() { forces_.compute(); }
   std::size_t check_fracture() { return pipeline_.check_fracture(); }
   std::size_t commit_bond_history() { return pipeline_.commit_bond_history(); }
+  void evaluate_bond_energies() { pipeline_.evaluate_bond_energies(); }  // stage "V bond energies" alone
   void update_neighbors(bool force = false) { pipeline_.update_neighbors(force); }
   const BroadPhase* broad_phase() const { return assembly_.broad_phase.get(); }
   Observables observe() const { return measure_.observe(); }

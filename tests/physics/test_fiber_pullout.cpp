@@ -123,7 +123,7 @@ TEST(FiberPullout, AlignedFibreTracesTheThreePhasesAndPullsOut) {
   EXPECT_EQ(cause(b), code(BreakCause::PullOut));
   ASSERT_EQ(b.world().breaks.size(), 1u);
   EXPECT_EQ(b.world().breaks[0].cause, BreakCause::PullOut);
-  EXPECT_STREQ(fracdem::to_string(b.world().breaks[0].cause), "pullout");
+  EXPECT_EQ(b.world().break_causes.name(b.world().breaks[0].cause), "pullout");
   // A pulled-out fibre carries nothing, in tension or compression, and is not ended twice.
   EXPECT_EQ(at(b, 0.5 * le), 0.0);
   EXPECT_EQ(at(b, -0.3), 0.0);
@@ -332,7 +332,7 @@ TEST(FiberPullout, RuptureJustPastTheForceAlongTheFibreBreaksJustShortDoesNot) {
     EXPECT_NEAR(f, rup * c * kUp, kEps);
     EXPECT_EQ(cause(above), code(BreakCause::FiberRupture)) << deg;
     ASSERT_EQ(above.world().breaks.size(), 1u);
-    EXPECT_STREQ(fracdem::to_string(above.world().breaks[0].cause), "fiber_rupture");
+    EXPECT_EQ(above.world().break_causes.name(above.world().breaks[0].cause), "fiber_rupture");
     EXPECT_EQ(at(above, 0.5), 0.0);
   }
   // A rupture force above F1 is never reached: the fibre pulls out instead.

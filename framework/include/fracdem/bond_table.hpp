@@ -38,6 +38,9 @@ struct BondTable {
   // End rotations relative to the chord, end moments and the shear force on j
   // along t = (−n_y, n_x); empty unless the scene has rotations (beams).
   std::vector<double> phi_i, phi_j, ti, tj, shear_force;
+  // Elastic energy of each bond, filled before stage V when a plugin needs it
+  // (Needs::bond_energies); empty otherwise.
+  std::vector<double> energy;
 
   // Gather lists: for particle p, adj[adj_offset[p] .. adj_offset[p+1]) holds
   // (bond << 1) | end, end 0 for i and 1 for j, in increasing bond order.

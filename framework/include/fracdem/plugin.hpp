@@ -17,9 +17,14 @@
 
 namespace fracdem {
 
-// What a plugin asks of the kernel; the pipeline is derived from these.
+// What a plugin asks of the kernel; the pipeline is derived from these. A need
+// nobody can meet is a BuildError naming the plugin that has it and the one
+// that cannot serve it.
 struct Needs {
-  bool rotations = false;  // rotational degrees of freedom (θ, ω, torque, inertia)
+  bool rotations = false;      // rotational degrees of freedom (θ, ω, torque, inertia)
+  // BondTable::energy of every bond table, filled before stage V (an energy
+  // fracture criterion); every bond law of the scene must give it (BondLaw::bond_energies).
+  bool bond_energies = false;
 };
 
 class Plugin {
@@ -46,6 +51,14 @@ class BondLaw : public Plugin {
   virtual void compute(const ParticleState& p, BondTable& table) = 0;
   // Elastic energy stored in the intact bonds (called on observation steps only).
   virtual double energy(const ParticleState& p, const BondTable& table) const = 0;
+  // The elastic energy of each bond (0 for a broken one) into out[0 .. size):
+  // a law that can give it says so with gives_bond_energies(). The kernel calls
+  // it before stage V when a plugin needs bond energies (Needs::bond_energies),
+  // with the forces of the step just evaluated; it must agree with energy().
+  virtual bool gives_bond_energies() const { return false; }
+  virtual void bond_energies(const ParticleState& p, const BondTable& table, double* out) const {
+    (void)p, (void)table, (void)out;
+  }
   // History (irreversible slip, plasticity): a law with has_history() true gets
   // commit() once after every accepted step, the forces of that step just
   // evaluated, before the fracture laws. It updates its history there and never

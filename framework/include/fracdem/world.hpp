@@ -8,22 +8,12 @@
 #include <vector>
 
 #include "fracdem/bond_table.hpp"
+#include "fracdem/break_causes.hpp"
 #include "fracdem/contact_table.hpp"
+#include "fracdem/random_streams.hpp"
 #include "fracdem/state.hpp"
 
 namespace fracdem {
-
-// Why a bond broke; the code is BondTable::broken and the VTK field break_cause.
-// 1–3: the strain/rotation rule (seed Eq. 10); 5–7: the wood mechanisms (seed
-// Fig. 13, PHYSICS.md §4.2): peeling at a node, cell-wall fracture in tension
-// and in bending; 8–9: the end of a fibre (PHYSICS.md §1.5): pulled out of the
-// matrix (slip reached the embedded length, or the sudden pull-out cut-off) or
-// ruptured.
-enum class BreakCause : std::uint8_t {
-  Strain = 1, Rotation = 2, Both = 3, Other = 4, Peeling = 5, WallTension = 6, WallBending = 7, PullOut = 8,
-  FiberRupture = 9
-};
-const char* to_string(BreakCause c);
 
 struct BreakEvent {
   std::int64_t step;
@@ -48,6 +38,10 @@ struct World {
   // Every break, in the order found. Reserved to the total bond count when the
   // scene is built, so recording a break never allocates in the step loop.
   std::vector<BreakEvent> breaks;
+  // Why bonds break: the declared causes, their names and colours (fracdem/break_causes.hpp).
+  BreakCauses break_causes;
+  // The random-number streams the scene's plugins claimed (fracdem/random.hpp).
+  RandomStreams random_streams;
 
   // Extent of the represented material perpendicular to x and to y (plane
   // model, unit thickness): the cross-sections that turn forces into stresses.

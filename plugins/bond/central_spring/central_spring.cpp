@@ -73,14 +73,21 @@ class CentralSpring final : public fracdem::BondLaw {
     // The quasi-static driver's relaxation checks call this every few steps: on
     // the team, in parallel_add's fixed blocks (the same sum for any thread count).
     return fracdem::parallel_add(static_cast<long>(t.size()), [&](long b, double& e) {
-      if (t.broken[b]) return;
-      const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
-      const double d = std::sqrt(dx * dx + dy * dy) - t.rest_length[b];
-      e += 0.5 * k_of_[b] * d * d;
+      if (!t.broken[b]) e += bond_energy(P, t, b);
     });
+  }
+  bool gives_bond_energies() const override { return true; }
+  void bond_energies(const fracdem::ParticleState& P, const fracdem::BondTable& t, double* out) const override {
+    fracdem::parallel_for(static_cast<long>(t.size()), [&](long b) { out[b] = t.broken[b] ? 0.0 : bond_energy(P, t, b); });
   }
 
  private:
+  // ½ k (l − l0)² (seed Eq. 1).
+  double bond_energy(const fracdem::ParticleState& P, const fracdem::BondTable& t, long b) const {
+    const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
+    const double d = std::sqrt(dx * dx + dy * dy) - t.rest_length[b];
+    return 0.5 * k_of_[b] * d * d;
+  }
   double k_ = 0, E_ = 0, width_ = 0;  // width_ = 0 with E: the model's per-bond widths
   std::string where_;
   std::vector<double> k_of_, inv_l0_;

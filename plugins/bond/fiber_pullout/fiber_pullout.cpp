@@ -82,10 +82,9 @@ using fracdem::BreakCause;
 using fracdem::Distribution;
 using fracdem::draw;
 
-// Random streams of the four drawn parameters, distinct from each other and from
-// those of the fracture laws (strain_rotation "STRAI"/"ROTA", wood_peeling_wall
-// "WALL"/"PEEL"), so the parameters of one fibre are independent of each other and
-// of any threshold drawn for the same element id.
+// Random streams of the four drawn parameters, so the parameters of one fibre
+// are independent of each other and of any threshold drawn for the same
+// element id; claimed in init() (World::random_streams), which refuses a clash.
 constexpr std::uint64_t kStreamDebond = 0x4445424fULL;   // "DEBO"
 constexpr std::uint64_t kStreamRatio = 0x46324631ULL;    // "F2F1"
 constexpr std::uint64_t kStreamHook = 0x484f4f4bULL;     // "HOOK"
@@ -157,6 +156,14 @@ class FiberPullout final : public fracdem::BondLaw {
   bool has_history() const override { return true; }
 
   void init(fracdem::World& world, fracdem::BondTable& t) override {
+    auto& streams = world.random_streams;
+    streams.claim_number(kStreamDebond, "fiber_pullout/debond_strain", "bond/fiber_pullout");
+    streams.claim_number(kStreamRatio, "fiber_pullout/force_ratio", "bond/fiber_pullout");
+    streams.claim_number(kStreamHook, "fiber_pullout/hook_slip", "bond/fiber_pullout");
+    streams.claim_number(kStreamRupture, "fiber_pullout/rupture_force", "bond/fiber_pullout");
+    // The ends of a fibre (docs/physics.md "Fibre pull-out").
+    world.break_causes.declare("pullout", {140, 86, 75}, "bond/fiber_pullout");
+    world.break_causes.declare("fiber_rupture", {0, 0, 0}, "bond/fiber_pullout");
     // No fibres (a fibre content of 0): the model's width column is empty, and
     // there is no section to ask for.
     const bool own = !t.width.empty() || t.size() == 0;

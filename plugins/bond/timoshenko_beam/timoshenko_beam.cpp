@@ -130,18 +130,26 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
     // The quasi-static driver's relaxation checks call this every few steps: on
     // the team, in parallel_add's fixed blocks (the same sum for any thread count).
     return fracdem::parallel_add(static_cast<long>(t.size()), [&](long b, double& e) {
-      if (t.broken[b]) return;
-      const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
-      const double l = std::sqrt(dx * dx + dy * dy);
-      const double chord = wrap(std::atan2(dy, dx) - psi0_[b]);
-      const double pi = wrap(P.theta[t.i[b]] - P.theta0[t.i[b]] - chord);
-      const double pj = wrap(P.theta[t.j[b]] - P.theta0[t.j[b]] - chord);
-      const double dl = l - t.rest_length[b];
-      e += 0.5 * ka_[b] * dl * dl + 0.5 * (kd_[b] * (pi * pi + pj * pj) + 2.0 * ko_[b] * pi * pj);
+      if (!t.broken[b]) e += bond_energy(P, t, b);
     });
+  }
+  bool gives_bond_energies() const override { return true; }
+  void bond_energies(const fracdem::ParticleState& P, const fracdem::BondTable& t, double* out) const override {
+    fracdem::parallel_for(static_cast<long>(t.size()), [&](long b) { out[b] = t.broken[b] ? 0.0 : bond_energy(P, t, b); });
   }
 
  private:
+  // ½ k_a Δl² + ½ (k_d (φ_i² + φ_j²) + 2 k_o φ_i φ_j): the quadratic form of
+  // the element's stiffness in its corotational coordinates (seed Eqs. 2–3).
+  double bond_energy(const fracdem::ParticleState& P, const fracdem::BondTable& t, long b) const {
+    const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const double chord = wrap(std::atan2(dy, dx) - psi0_[b]);
+    const double pi = wrap(P.theta[t.i[b]] - P.theta0[t.i[b]] - chord);
+    const double pj = wrap(P.theta[t.j[b]] - P.theta0[t.j[b]] - chord);
+    const double dl = l - t.rest_length[b];
+    return 0.5 * ka_[b] * dl * dl + 0.5 * (kd_[b] * (pi * pi + pj * pj) + 2.0 * ko_[b] * pi * pj);
+  }
   double E_, G_, A_ = 0, I_ = 0;  // A_ = 0: the model's per-bond widths
   std::string where_;
   std::vector<double> psi0_, ka_, kd_, ko_;

@@ -18,7 +18,8 @@ namespace {
 using fracdem::Distribution;
 using fracdem::draw;
 
-// Random streams, so ε_max and θ_max of one element are independent.
+// Random streams, so ε_max and θ_max of one element are independent; claimed
+// in init() (World::random_streams), which refuses a clash with another plugin.
 constexpr std::uint64_t kStreamStrain = 0x5354524149ULL;    // "STRAI"
 constexpr std::uint64_t kStreamRotation = 0x524f5441ULL;    // "ROTA"
 
@@ -42,6 +43,8 @@ class StrainRotation final : public fracdem::FractureLaw {
   }
 
   void init(fracdem::World& w) override {
+    w.random_streams.claim_number(kStreamStrain, "strain_rotation/eps_max", "fracture/strain_rotation");
+    w.random_streams.claim_number(kStreamRotation, "strain_rotation/theta_max", "fracture/strain_rotation");
     tables_.assign(w.bonds.size(), {});
     std::size_t taken = 0;
     for (std::size_t t = 0; t < w.bonds.size(); ++t) {

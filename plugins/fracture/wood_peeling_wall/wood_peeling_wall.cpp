@@ -71,7 +71,8 @@ using fracdem::BreakCause;
 using fracdem::Distribution;
 using fracdem::draw;
 
-// Random streams, so p1 of node n and p2 of bond n are independent.
+// Random streams, so p1 of node n and p2 of bond n are independent; claimed in
+// init() (World::random_streams), which refuses a clash with another plugin.
 constexpr std::uint64_t kStreamWall = 0x57414c4cULL;  // "WALL"
 constexpr std::uint64_t kStreamPeel = 0x5045454cULL;  // "PEEL"
 
@@ -121,6 +122,12 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
   fracdem::Needs needs() const override { return {}; }
 
   void init(fracdem::World& w) override {
+    w.random_streams.claim_number(kStreamWall, "wood_peeling_wall/p2", "fracture/wood_peeling_wall");
+    w.random_streams.claim_number(kStreamPeel, "wood_peeling_wall/p1", "fracture/wood_peeling_wall");
+    // The wood mechanisms of seed Fig. 13 (docs/physics.md "Wood fracture").
+    peeling_ = w.break_causes.declare("peeling", {255, 127, 14}, "fracture/wood_peeling_wall");
+    wall_tension_ = w.break_causes.declare("wall_tension", {44, 160, 44}, "fracture/wood_peeling_wall");
+    wall_bending_ = w.break_causes.declare("wall_bending", {23, 190, 207}, "fracture/wood_peeling_wall");
     if (has_p2_) init_walls(w);
     if (has_p1_) init_peeling(w);
   }
@@ -138,11 +145,12 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
       const double* width = wt.width.data();
       const double* p2 = wt.p2.data();
       std::uint8_t* flag = wt.flag.data();
+      const auto tension = static_cast<std::uint8_t>(wall_tension_), bending = static_cast<std::uint8_t>(wall_bending_);
       long count;
       if (tab.ti.empty()) {
         count = fracdem::parallel_count(m, [=](long b) {
           const std::uint8_t f = (broken[b] == 0) & (axial[b] / width[b] >= p2[b]);
-          flag[b] = f ? static_cast<std::uint8_t>(BreakCause::WallTension) : 0;
+          flag[b] = f ? tension : 0;
           return static_cast<long>(f);
         });
       } else {
@@ -155,7 +163,7 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
           std::uint8_t f = 0;
           // Same p2 for both: the larger ratio is the larger stress; tension on a tie.
           if (broken[b] == 0 && (st >= p2[b] || sb >= p2[b]))
-            f = static_cast<std::uint8_t>(sb > st ? BreakCause::WallBending : BreakCause::WallTension);
+            f = sb > st ? bending : tension;
           flag[b] = f;
           return static_cast<long>(f != 0);
         });
@@ -211,7 +219,7 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
       for (std::size_t n = 0; n < node_.size(); ++n) {
         if (!node_flag_[n]) continue;
         for (std::uint32_t e = peel_offset_[n]; e < peel_offset_[n + 1]; ++e)
-          w.break_bond(peel_table_, peel_bond_[e], BreakCause::Peeling);  // skips bonds already broken
+          w.break_bond(peel_table_, peel_bond_[e], peeling_);  // skips bonds already broken
       }
     return w.breaks.size() - before;
   }
@@ -341,6 +349,9 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
   bool has_p1_ = false, has_p2_ = false;
   std::string peel_family_, wall_family_, where_;
   double width_ = 0;  // 0: not given
+  // The causes this law declared (init); their codes are the historic 5, 6, 7.
+  BreakCause peeling_ = BreakCause::Peeling, wall_tension_ = BreakCause::WallTension,
+             wall_bending_ = BreakCause::WallBending;
   std::vector<WallTable> walls_;
 
   // Peeling nodes, flat: node n is particle node_[n]; the bonds pulling on it (every

@@ -144,7 +144,7 @@ class CsvOutput final : public fracdem::Output {
       const std::string& fam = ctx.world.bonds[e.table].family;
       std::snprintf(buf, sizeof buf, "%lld,%.12g,%llu,%s,%s,%u,%.12g,%.12g,%s\n", static_cast<long long>(e.step), e.time,
                     static_cast<unsigned long long>(e.element), ctx.bond_law_names[e.table].c_str(),
-                    fam.empty() ? "-" : fam.c_str(), e.bond, e.x, e.y, fracdem::to_string(e.cause));
+                    fam.empty() ? "-" : fam.c_str(), e.bond, e.x, e.y, ctx.world.break_causes.name(e.cause).c_str());
       row_ += buf;
     }
     brk_.append(row_);

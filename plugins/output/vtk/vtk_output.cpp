@@ -16,6 +16,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -24,6 +25,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnsignedIntArray.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -47,6 +49,26 @@ std::string frame_name(const char* stem, std::int64_t step) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%s_%06lld.vtp", stem, static_cast<long long>(step));
   return buf;
+}
+
+// The legend of break_cause: the name and colour of every code, indexed by
+// code (entry 0 and codes nobody declared are empty), as field data of the
+// bond frame, so a frame opened alone says what its codes mean.
+void add_break_cause_legend(const fracdem::World& w, vtkPolyData* bonds) {
+  const auto& table = w.break_causes.table();
+  vtkNew<vtkStringArray> names;
+  names->SetName("break_cause_names");
+  names->SetNumberOfValues(static_cast<vtkIdType>(table.size()));
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("break_cause_colors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(static_cast<vtkIdType>(table.size()));
+  for (std::size_t c = 0; c < table.size(); ++c) {
+    names->SetValue(static_cast<vtkIdType>(c), table[c].name);
+    for (int k = 0; k < 3; ++k) colors->SetTypedComponent(static_cast<vtkIdType>(c), k, table[c].color[k]);
+  }
+  bonds->GetFieldData()->AddArray(names);
+  bonds->GetFieldData()->AddArray(colors);
 }
 
 vtkNew<vtkDoubleArray> vec3(const char* name, std::size_t n) {
@@ -201,7 +223,7 @@ class VtkOutput final : public fracdem::Output {
       broken->SetName("broken");
       broken->SetNumberOfTuples(static_cast<vtkIdType>(m));
       auto strain = scalar("strain", m), axial = scalar("force", m);
-      vtkNew<vtkUnsignedCharArray> cause;  // 0 intact, else the BreakCause code (world.hpp)
+      vtkNew<vtkUnsignedCharArray> cause;  // 0 intact, else the cause's code (fracdem/break_causes.hpp)
       cause->SetName("break_cause");
       cause->SetNumberOfTuples(static_cast<vtkIdType>(m));
       // Beam fields (zero for bonds without rotations): shear on j, end moments and rotations.
@@ -236,6 +258,7 @@ class VtkOutput final : public fracdem::Output {
       if (P.has_rotations)
         for (auto* a : {shear.GetPointer(), mi.GetPointer(), mj.GetPointer(), phii.GetPointer(), phij.GetPointer()})
           cd->AddArray(a);
+      add_break_cause_legend(w, bonds);
       bfile = frame_name("bonds", w.step);
       write_polydata(bonds, ctx.out_dir + "/" + bfile);
     }
