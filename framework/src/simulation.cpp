@@ -78,9 +78,28 @@ void Simulation::prepare() {
   if (qs_) qs_->hold_prescribed();
   pipeline_.update_neighbors(true);
   health_.check_time_step([this] { forces_.compute(); });
+  warn_unsaved_history();
   forces_.compute();
   plugins_.integrator->init(world_);
   prepared_ = true;
+}
+
+// A bond law that keeps history (has_history) but saves nothing would restart
+// from a checkpoint without it, and the continued run would silently differ
+// from the uninterrupted one: said before the run, from a trial save.
+void Simulation::warn_unsaved_history() {
+  for (std::size_t l = 0; l < plugins_.bond_laws.size(); ++l) {
+    const BondLaw* law = plugins_.bond_laws[l];
+    if (!law->has_history()) continue;
+    CheckpointWriter trial;
+    law->save(trial);
+    if (!trial.sections.empty()) continue;
+    const Block& b = scene_.bonds()[l];
+    health_.warnings().push_back(b.where.file + ":" + std::to_string(b.where.line) + ":" +
+                                 std::to_string(b.where.column) + ": warning: " + b.path + ": bond law '" + b.type +
+                                 "' keeps history (has_history) but saves nothing in a checkpoint (BondLaw::save): "
+                                 "a restarted run will not continue the uninterrupted one");
+  }
 }
 
 void Simulation::write_checkpoint() {

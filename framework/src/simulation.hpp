@@ -111,6 +111,7 @@ class Simulation {
 
  private:
   void register_observables();
+  void warn_unsaved_history();
   void write_checkpoint();
 
   const Scene& scene_;

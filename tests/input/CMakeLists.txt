@@ -40,6 +40,8 @@ fracdem_input_fixture(input_fixture_a_misnamed a bond misnamed fixtures/misnamed
 fracdem_input_fixture(input_fixture_a_translation a integrator translation_only fixtures/translation_only.cpp)
 fracdem_input_fixture(input_fixture_c_width_chain c generator width_chain fixtures/width_chain.cpp LINK_KERNEL)
 fracdem_input_fixture(input_fixture_c_fiber_pairs c generator fiber_pairs fixtures/fiber_pairs.cpp LINK_KERNEL)
+fracdem_input_fixture(input_fixture_d_fuse d fracture fuse fixtures/fuse.cpp LINK_KERNEL)
+fracdem_input_fixture(input_fixture_d_forgetful d bond forgetful fixtures/forgetful.cpp LINK_KERNEL)
 
 fracdem_add_test(test_bad_scenes test_bad_scenes.cpp)
 
@@ -53,3 +55,11 @@ add_dependencies(test_plugin_loader ${input_fixtures})
 fracdem_add_test(test_bond_widths test_bond_widths.cpp)
 target_compile_definitions(test_bond_widths PRIVATE FIXTURE_DIR_C="${FIXTURE_ROOT}/c")
 add_dependencies(test_bond_widths ${input_fixtures})
+
+# Plugins from outside plugins/: a fracture law with a break cause of its own, a bond law
+# with history that saves nothing.
+find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+fracdem_add_test(test_plugin_declarations SOURCES test_plugin_declarations.cpp
+  LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(test_plugin_declarations PRIVATE FIXTURE_DIR_D="${FIXTURE_ROOT}/d")
+add_dependencies(test_plugin_declarations ${input_fixtures})
