@@ -1,9 +1,10 @@
 #!/bin/sh
 # Installs this build of fracdem into a temporary prefix, checks that the installed
-# public headers compile alone, builds the out-of-tree example plugin
-# (docs/examples/softening_spring) against the installed package, and runs its
-# scene with the installed runner: the plugin must load and the lattice break in
-# two through it.
+# public headers compile alone, builds every example of docs/examples (a plugin of
+# each family a plugin author writes, and a program on the public driver API)
+# against the installed package in one CMake project, runs each example's scene
+# with the installed runner, and runs the examples' tests, which use the installed
+# test kit (fracdem::testing).
 # Usage: out_of_tree.sh BUILD_DIR SOURCE_DIR
 set -eu
 build="$1"
@@ -11,36 +12,76 @@ src="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 log() { echo "out_of_tree: $*"; }
+started=$(date +%s)
 
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log" || { cat "$work/install.log"; exit 1; }
 log "installed into a temporary prefix"
 
-# Every public header, and nothing else, in one translation unit.
-for h in "$work/prefix/include/fracdem/"*.hpp; do echo "#include \"fracdem/$(basename "$h")\""; done > "$work/all_headers.cpp"
+# Every public header, and nothing else, in one translation unit (the test kit's
+# fracdem/testing.hpp needs GoogleTest's headers, which the system has).
+for h in "$work/prefix/include/fracdem/"*.hpp "$work/prefix/include/fracdem/testing/"*.hpp; do
+  echo "#include \"${h#"$work/prefix/include/"}\""
+done > "$work/all_headers.cpp"
 ${CXX:-c++} -std=c++20 -fsyntax-only -fopenmp -I "$work/prefix/include" "$work/all_headers.cpp"
 if grep -rq '"\(simulation\|scene\|plugin_catalog\|broad_phase\)\.hpp"' "$work/prefix/include"; then
   log "an installed header includes a private kernel header"; exit 1
 fi
-log "the installed headers compile alone"
+test -f "$work/prefix/lib/cmake/fracdem/fracdemTestingTargets.cmake" || { log "the test kit is not in the package"; exit 1; }
+log "the installed headers compile alone; the package has the test kit"
 
-cmake -S "$src/docs/examples/softening_spring" -B "$work/example" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
-cmake --build "$work/example" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
-log "built the example plugin against the installed package"
+# All examples in one build, warnings as errors: seven plugins (and the softening
+# spring without its save/restore), their test programs, the session driver.
+ex="$work/examples"
+cmake -S "$src/docs/examples" -B "$ex" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release \
+  "-DCMAKE_CXX_FLAGS=-Wall -Wextra" -DCMAKE_COMPILE_WARNING_AS_ERROR=ON > "$work/configure.log" 2>&1 ||
+  { cat "$work/configure.log"; exit 1; }
+cmake --build "$ex" --parallel 2 > "$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+log "built the examples against the installed package ($(( $(date +%s) - started )) s so far)"
 
-FRACDEM_PLUGIN_PATH="$work/example" OMP_NUM_THREADS=1 "$work/prefix/bin/fracdem" plugins | grep -q softening_spring
-FRACDEM_PLUGIN_PATH="$work/example" OMP_NUM_THREADS=1 "$work/prefix/bin/fracdem" run \
-  "$src/docs/examples/softening_spring/scene.yaml" --quiet --out "$work/run"
-grep -q '"stop_reason": "broken in two"' "$work/run/run.json" || { cat "$work/run/run.json"; exit 1; }
-grep -q ',softening_spring,' "$work/run/breaks.csv"
-log "the installed runner ran the scene with the plugin; the lattice broke in two"
+FRACDEM_PLUGIN_PATH=""
+for d in softening_spring linear_dashpot delayed_rupture symplectic_euler harmonic_shaking bond_damage energy_table; do
+  FRACDEM_PLUGIN_PATH="$FRACDEM_PLUGIN_PATH${FRACDEM_PLUGIN_PATH:+:}$ex/$d"
+done
+export FRACDEM_PLUGIN_PATH OMP_NUM_THREADS=1
+plugins=$("$work/prefix/bin/fracdem" plugins)
+for p in bond/softening_spring contact/linear_dashpot fracture/delayed_rupture integrator/symplectic_euler \
+         loading/harmonic_shaking analysis/bond_damage output/energy_table; do
+  echo "$plugins" | grep -q "${p#*/}" || { echo "$plugins"; log "the runner does not list $p"; exit 1; }
+done
+log "the installed runner lists the seven example plugins"
 
-# A program on the public driver API (docs/examples/session_driver), built
-# against the installed package: it loads a scene, steps it, reads a column and
-# an observable, writes a checkpoint and continues a fresh session from it bit
-# for bit (its exit status says so).
-cmake -S "$src/docs/examples/session_driver" -B "$work/driver" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release > "$work/driver-configure.log" || { cat "$work/driver-configure.log"; exit 1; }
-cmake --build "$work/driver" > "$work/driver-build.log" || { cat "$work/driver-build.log"; exit 1; }
-OMP_NUM_THREADS=1 "$work/driver/session_driver" "$src/tests/scenes/small_tension.yaml" 1500 "$work/driver.fdc"
+# Each example's scene with the installed runner: run EXAMPLE STOP_REASON (its start)
+run() {
+  out="$work/run-$1"
+  "$work/prefix/bin/fracdem" run "$src/docs/examples/$1/scene.yaml" --quiet --out "$out" > "$out.log" 2>&1 \
+    || { cat "$out.log"; log "fracdem run $1/scene.yaml failed"; exit 1; }
+  grep -q "\"stop_reason\": \"$2" "$out/run.json" || { cat "$out/run.json"; log "$1: expected stop '$2'"; exit 1; }
+}
+run softening_spring "broken in two"
+grep -q ',softening_spring,' "$work/run-softening_spring/breaks.csv"
+run linear_dashpot "max_time reached"
+run delayed_rupture "broken in two"
+grep -q ',central_spring,' "$work/run-delayed_rupture/breaks.csv"
+run symplectic_euler "static equilibrium"
+run harmonic_shaking "max_steps reached"
+run bond_damage "broken in two"
+head -1 "$work/run-bond_damage/observables.csv" | grep -q 'bond_damage,bond_max_strain'
+run energy_table "max_steps reached"
+test "$(wc -l < "$work/run-energy_table/energies.csv")" -eq 52
+log "the installed runner ran every example's scene with its plugin ($(( $(date +%s) - started )) s so far)"
+
+# The examples' tests, on the installed kit: physics against analytic results,
+# one thread against two, restarts from checkpoints, reference cases.
+# Waiting threads sleep instead of spinning: the two-thread checks split a few
+# dozen particles, and on a machine busy with other work a spinning team waits
+# for a descheduled partner at every barrier (19 s instead of 6 s here).
+(cd "$ex" && OMP_WAIT_POLICY=PASSIVE ctest --output-on-failure --parallel 2 > "$work/ctest.log" 2>&1) ||
+  { cat "$work/ctest.log"; exit 1; }
+log "the examples' tests pass on the installed test kit: $(grep -o '[0-9]* tests passed\|100% tests passed.*' "$work/ctest.log" | head -1)"
+
+# A program on the public driver API (docs/examples/session_driver): it loads a
+# scene, steps it, reads a column and an observable, writes a checkpoint and
+# continues a fresh session from it bit for bit (its exit status says so).
+"$ex/session_driver/session_driver" "$src/tests/scenes/small_tension.yaml" 1500 "$work/driver.fdc"
 log "a program on the installed public API stepped, checkpointed and continued bit-identically"
+log "done in $(( $(date +%s) - started )) s"

@@ -1,0 +1,10 @@
+# An analysis built outside the fracdem tree: the damage of the bond network.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<fracdem prefix> && cmake --build build && (cd build && ctest)
+cmake_minimum_required(VERSION 3.25)
+project(bond_damage LANGUAGES CXX)
+find_package(fracdem 0.1 REQUIRED OPTIONAL_COMPONENTS testing)
+fracdem_add_plugin(bond_damage analysis SOURCES bond_damage.cpp)
+if(TARGET fracdem::testing)
+  enable_testing()
+  fracdem_add_plugin_test(test_bond_damage SOURCES test_bond_damage.cpp PLUGINS fracdem_analysis_bond_damage)
+endif()

@@ -1,0 +1,10 @@
+# A fracture rule built outside the fracdem tree: delayed (creep) rupture.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<fracdem prefix> && cmake --build build && (cd build && ctest)
+cmake_minimum_required(VERSION 3.25)
+project(delayed_rupture LANGUAGES CXX)
+find_package(fracdem 0.1 REQUIRED OPTIONAL_COMPONENTS testing)
+fracdem_add_plugin(delayed_rupture fracture SOURCES delayed_rupture.cpp)
+if(TARGET fracdem::testing)
+  enable_testing()
+  fracdem_add_plugin_test(test_delayed_rupture SOURCES test_delayed_rupture.cpp PLUGINS fracdem_fracture_delayed_rupture)
+endif()

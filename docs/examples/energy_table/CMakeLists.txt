@@ -1,0 +1,10 @@
+# An output built outside the fracdem tree: the energy table energies.csv.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<fracdem prefix> && cmake --build build && (cd build && ctest)
+cmake_minimum_required(VERSION 3.25)
+project(energy_table LANGUAGES CXX)
+find_package(fracdem 0.1 REQUIRED OPTIONAL_COMPONENTS testing)
+fracdem_add_plugin(energy_table output SOURCES energy_table.cpp)
+if(TARGET fracdem::testing)
+  enable_testing()
+  fracdem_add_plugin_test(test_energy_table SOURCES test_energy_table.cpp PLUGINS fracdem_output_energy_table)
+endif()

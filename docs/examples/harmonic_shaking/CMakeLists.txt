@@ -1,0 +1,10 @@
+# A loading built outside the fracdem tree: harmonic shaking of a group.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<fracdem prefix> && cmake --build build && (cd build && ctest)
+cmake_minimum_required(VERSION 3.25)
+project(harmonic_shaking LANGUAGES CXX)
+find_package(fracdem 0.1 REQUIRED OPTIONAL_COMPONENTS testing)
+fracdem_add_plugin(harmonic_shaking loading SOURCES harmonic_shaking.cpp)
+if(TARGET fracdem::testing)
+  enable_testing()
+  fracdem_add_plugin_test(test_harmonic_shaking SOURCES test_harmonic_shaking.cpp PLUGINS fracdem_loading_harmonic_shaking)
+endif()

@@ -1,0 +1,10 @@
+# A contact law built outside the fracdem tree: the linear spring-dashpot of disks.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<fracdem prefix> && cmake --build build && (cd build && ctest)
+cmake_minimum_required(VERSION 3.25)
+project(linear_dashpot LANGUAGES CXX)
+find_package(fracdem 0.1 REQUIRED OPTIONAL_COMPONENTS testing)
+fracdem_add_plugin(linear_dashpot contact SOURCES linear_dashpot.cpp)
+if(TARGET fracdem::testing)
+  enable_testing()
+  fracdem_add_plugin_test(test_linear_dashpot SOURCES test_linear_dashpot.cpp PLUGINS fracdem_contact_linear_dashpot)
+endif()

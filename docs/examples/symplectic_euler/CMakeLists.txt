@@ -1,0 +1,10 @@
+# An integrator built outside the fracdem tree: symplectic Euler.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<fracdem prefix> && cmake --build build && (cd build && ctest)
+cmake_minimum_required(VERSION 3.25)
+project(symplectic_euler LANGUAGES CXX)
+find_package(fracdem 0.1 REQUIRED OPTIONAL_COMPONENTS testing)
+fracdem_add_plugin(symplectic_euler integrator SOURCES symplectic_euler.cpp)
+if(TARGET fracdem::testing)
+  enable_testing()
+  fracdem_add_plugin_test(test_symplectic_euler SOURCES test_symplectic_euler.cpp PLUGINS fracdem_integrator_symplectic_euler)
+endif()
