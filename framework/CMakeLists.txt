@@ -28,6 +28,8 @@ add_library(fracdem_kernel SHARED
   src/run_recorder.cpp
   src/run_report.cpp
   src/scene.cpp
+  src/scene_overrides.cpp
+  src/scene_schemas.cpp
   src/scene_value.cpp
   src/schema.cpp
   src/session.cpp

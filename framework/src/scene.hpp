@@ -91,4 +91,8 @@ void describe_quasi_static(Schema& s);
 
 std::string emit_yaml(const YAML::Node& n);
 
+// Applies one --set key.path=value to the scene tree; "" or the message why not.
+// `out` gets the text and the canonical path it reached (scene_overrides.cpp).
+std::string apply_override(YAML::Node& root, const std::string& text, Override& out);
+
 }  // namespace fracdem

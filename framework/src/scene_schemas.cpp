@@ -1,0 +1,71 @@
+// The schemas of the kernel's own scene blocks (stop, measure, neighbors,
+// gravity, checkpoint, quasi_static): validation, `fracdem plugins --describe`
+// and the parameter reference come from these.
+
+#include "scene.hpp"
+
+namespace fracdem {
+
+void describe_stop(Schema& s) {
+  s.integer("max_steps").min(1).doc("stop after this many steps");
+  s.number("max_time").unit("s").positive().doc("stop when the simulated time reaches this");
+  s.boolean("broken_in_two").fallback(false).doc(
+      "stop once no path of intact bonds joins the lowest and highest loading groups");
+  s.number("residual_force").unit("N").positive().doc(
+      "stop at static equilibrium: when the largest force or moment on a free component (damping "
+      "excluded) falls to this (damped dynamic relaxation)");
+  s.number("max_kinetic_energy").unit("J").positive().doc(
+      "guard against an energy blow-up: the run stops with an error naming the step and the most energetic "
+      "particle once the kinetic energy exceeds this (checked every 16 steps)");
+  s.integer("check_every").fallback(std::int64_t{100}).min(1).doc(
+      "steps between connectivity checks for broken_in_two (only steps after a break are checked)");
+}
+
+void describe_neighbors(Schema& s) {
+  s.number("skin").unit("m").positive().doc(
+      "Verlet skin of the contact broad phase: pairs closer than r_i + r_j + skin are candidates; the list "
+      "is rebuilt when a particle has moved skin/2. Default: 0.2 times the largest radius");
+}
+
+void describe_gravity(Schema& s) {
+  s.vec2("g").unit("m/s^2").required().doc("gravitational acceleration [gx, gy]: body force m g on every free particle");
+}
+
+void describe_checkpoint(Schema& s) {
+  s.integer("every").min(1).required().doc(
+      "steps between checkpoints (load steps in a quasi-static run), written to OUT/checkpoints/; "
+      "restart with fracdem run SCENE --restart OUT/checkpoints");
+  s.integer("keep").min(1).fallback(std::int64_t{2}).doc("newest checkpoints kept; older ones are removed");
+}
+
+void describe_measure(Schema& s) {
+  s.string("axis").fallback(std::string("x")).choices({"x", "y"}).doc(
+      "load axis: strain is the relative displacement of the two outermost loading groups along it, "
+      "stress the force on the upper group over the section");
+}
+
+void describe_quasi_static(Schema& s) {
+  s.number("strain_step").unit("1").positive().required().doc(
+      "strain increment of each load step: the loadings advance by the load time that raises the measured strain by this");
+  s.number("max_strain").unit("1").positive().required().doc("stop once the strain of the next load step would pass this");
+  s.number("kinetic_energy_ratio").unit("1").positive().fallback(1e-9).doc(
+      "a load step is relaxed when the kinetic energy is at most this times the potential energy (and quiet_steps passed)");
+  s.integer("quiet_steps").min(1).fallback(std::int64_t{100}).doc(
+      "a load step is relaxed only after this many steps without a new break (and at least this many steps)");
+  s.integer("max_relax_steps").min(1).fallback(std::int64_t{200000}).doc(
+      "steps after which a load step is recorded even if not relaxed (its 'relaxed' column is 0, with a warning)");
+  s.integer("check_every").min(1).fallback(std::int64_t{10}).doc("steps between two checks of the relaxation criterion");
+  s.boolean("affine").fallback(false).doc(
+      "also move every free particle by the homogeneous strain increment along the axis at the start of a load step, "
+      "so relaxation starts near equilibrium (for uniform stretching; not for bending)");
+  s.list("until", [](Schema& u) {
+     u.string("observable").required().doc("an observable column (kernel or analysis), e.g. segmentation_cracks");
+     u.number("at_least").unit("").doc("stop once the observable reaches this value");
+     u.integer("unchanged_for").min(1).doc("stop once the observable is nonzero and has not changed for this many load steps");
+     u.exactly_one_of({"at_least", "unchanged_for"});
+   })
+      .fallback(ParamList{})
+      .doc("further stop conditions, checked after every load step (saturation, full delamination)");
+}
+
+}  // namespace fracdem
