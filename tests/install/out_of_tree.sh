@@ -61,7 +61,7 @@ run softening_spring "broken in two"
 grep -q ',softening_spring,' "$work/run-softening_spring/breaks.csv"
 run linear_dashpot "max_time reached"
 run delayed_rupture "broken in two"
-grep -q ',central_spring,' "$work/run-delayed_rupture/breaks.csv"
+grep -q ',central_spring,.*,creep$' "$work/run-delayed_rupture/breaks.csv"  # its own cause
 run symplectic_euler "static equilibrium"
 run harmonic_shaking "max_steps reached"
 run bond_damage "broken in two"

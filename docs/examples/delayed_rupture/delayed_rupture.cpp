@@ -8,8 +8,11 @@
 // glass fibres, creep rupture of wood). D is integrated explicitly with the
 // step, D ← D + Δt (ε/ε_c − 1)/τ, after each accepted step. ε_c is a constant
 // or Weibull distributed per bond (a fibre-bundle creep model), drawn in init()
-// keyed on (seed, bond id, stream): the same on any thread count and when a
-// restart rebuilds the scene, so the thresholds need not be saved.
+// keyed on (seed, bond id, stream), the stream claimed by name from the
+// scene's registry (fracdem/random_streams.hpp): the same on any thread count
+// and when a restart rebuilds the scene, so the thresholds need not be saved.
+// Its breaks have their own cause, "creep" (fracdem/break_causes.hpp), which
+// breaks.csv and the VTK frames name.
 //
 // The contract (fracdem/plugin.hpp, FractureLaw): check() runs after every
 // accepted step (never for rejected steps of an adaptive integrator), reads the
@@ -29,8 +32,6 @@
 
 namespace {
 
-constexpr std::uint64_t kStream = 0x44454c41595255ULL;  // "DELAYRU": this rule's random stream
-
 class DelayedRupture final : public fracdem::FractureLaw {
  public:
   explicit DelayedRupture(const fracdem::Params& p)
@@ -47,6 +48,8 @@ class DelayedRupture final : public fracdem::FractureLaw {
   }
 
   void init(fracdem::World& w) override {
+    const std::uint64_t stream = w.random_streams.claim("delayed_rupture/eps_c", "fracture/delayed_rupture");
+    cause_ = w.break_causes.declare("creep", {200, 120, 40}, "fracture/delayed_rupture");
     damage_.assign(w.bonds.size(), {});
     inv_eps_c_.assign(w.bonds.size(), {});
     flag_.assign(w.bonds.size(), {});
@@ -58,7 +61,7 @@ class DelayedRupture final : public fracdem::FractureLaw {
       flag_[t].assign(tab.size(), 0);
       inv_eps_c_[t].resize(tab.size());
       for (std::size_t b = 0; b < tab.size(); ++b)
-        inv_eps_c_[t][b] = 1.0 / fracdem::draw(eps_c_, w.seed, tab.id[b], kStream);
+        inv_eps_c_[t][b] = 1.0 / fracdem::draw(eps_c_, w.seed, tab.id[b], stream);
       any = true;
     }
     if (!family_.empty() && !any)
@@ -84,7 +87,7 @@ class DelayedRupture final : public fracdem::FractureLaw {
       });
       if (count == 0) continue;
       for (std::size_t b = 0; b < tab.size(); ++b)
-        if (flag[b]) w.break_bond(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(b), fracdem::BreakCause::Other);
+        if (flag[b]) w.break_bond(static_cast<std::uint32_t>(t), static_cast<std::uint32_t>(b), cause_);
       total += static_cast<std::size_t>(count);
     }
     return total;
@@ -104,6 +107,7 @@ class DelayedRupture final : public fracdem::FractureLaw {
  private:
   fracdem::Distribution eps_c_;
   double tau_;
+  fracdem::BreakCause cause_{};
   std::string where_, family_;
   std::vector<std::vector<double>> damage_;     // per table, per bond; empty: not watched
   std::vector<std::vector<double>> inv_eps_c_;  // 1/ε_c per bond, drawn in init()

@@ -62,7 +62,8 @@ Frame snapshot(const Session& s, const std::string& name) {
     for (auto [n, col] : {std::pair{"rest_length", &T.rest_length}, std::pair{"strain", &T.strain},
                           std::pair{"axial_force", &T.axial_force}, std::pair{"fxi", &T.fxi},
                           std::pair{"fyi", &T.fyi}, std::pair{"phi_i", &T.phi_i}, std::pair{"phi_j", &T.phi_j},
-                          std::pair{"ti", &T.ti}, std::pair{"tj", &T.tj}, std::pair{"shear_force", &T.shear_force}})
+                          std::pair{"ti", &T.ti}, std::pair{"tj", &T.tj}, std::pair{"shear_force", &T.shear_force},
+                          std::pair{"energy", &T.energy}})
       if (!col->empty()) f.add(pre + n, *col);
   }
   const ContactTable& C = w.contacts;
