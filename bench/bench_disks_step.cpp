@@ -159,7 +159,7 @@ void disks(benchmark::State& st) {
   for (long k = 0; k < probe; ++k)
     for (std::size_t s = 0; s < stages.size(); ++s) {
       const auto t0 = std::chrono::steady_clock::now();
-      stages[s].run();
+      if (stages[s].run) stages[s].run();  // VI and VII run between steps, not here
       if (s == 0) w.time += w.dt, ++w.step;
       secs[s] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
