@@ -44,6 +44,13 @@ const std::string kSprings = pulled("{type: central_spring, k: 1.0}",
 const std::string kSoftening = pulled("{type: softening_spring, k: 1.0, eps_peak: 0.01, eps_fail: 0.03}");
 const std::string kForgetful = pulled("{type: softening_spring_without_checkpoint, k: 1.0, eps_peak: 0.01, eps_fail: 0.03}");
 
+// For the checks that must fail: no folders left behind.
+ft::CheckOptions discard() {
+  ft::CheckOptions o;
+  o.keep_failed = false;
+  return o;
+}
+
 }  // namespace
 
 // --- Scenes and sessions ------------------------------------------------------
@@ -94,16 +101,30 @@ TEST(KitThreads, PassesForTheKernelsPlugins) {
 }
 
 TEST(KitThreads, CatchesAForceThatDependsOnTheThread) {
-  const auto found = ft::thread_differences(pulled("{type: thread_dependent, k: 1.0}"), 20);
+  const auto found = ft::thread_differences(pulled("{type: thread_dependent, k: 1.0}"), 20, discard());
   ASSERT_FALSE(found.empty());
   EXPECT_TRUE(mentions(found, "one thread against 2: step 0")) << joined(found);  // already the initial forces
   EXPECT_TRUE(mentions(found, "particles.fx[")) << joined(found);
-  EXPECT_TRUE(mentions(found, "output folders are kept in")) << joined(found);
+  EXPECT_TRUE(mentions(found, "observables.csv differs")) << joined(found);
+  EXPECT_FALSE(mentions(found, "kept in")) << joined(found);
+}
+
+TEST(KitThreads, AFailedCheckKeepsTheFoldersAndSaysWhere) {
+  const auto found = ft::thread_differences(pulled("{type: thread_dependent, k: 1.0}"), 2);
+  ASSERT_FALSE(found.empty());
+  const std::string& last = found.back();
+  const auto at = last.find("kept in ");
+  ASSERT_NE(at, std::string::npos) << last;
+  const std::string folder = last.substr(at + 8);
+  EXPECT_TRUE(std::filesystem::exists(folder + "/1/observables.csv")) << folder;
+  EXPECT_TRUE(std::filesystem::exists(folder + "/2/observables.csv")) << folder;
+  std::filesystem::remove_all(folder);
 }
 
 // The GoogleTest form reports at the caller's line; failures_of() intercepts it.
 TEST(KitThreads, ExpectFormReportsEachDifferenceAsAFailure) {
-  const auto failures = ft::failures_of([] { ft::expect_thread_independent(pulled("{type: thread_dependent, k: 1.0}"), 5); });
+  const auto failures =
+      ft::failures_of([] { ft::expect_thread_independent(pulled("{type: thread_dependent, k: 1.0}"), 5, discard()); });
   EXPECT_GT(failures.size(), 3u);
   EXPECT_TRUE(ft::failures_of([] { ft::expect_thread_independent(kSprings, 5); }).empty());
 }
@@ -126,7 +147,7 @@ TEST(KitRestart, PassesForTheSofteningSpringWithItsSaveAndRestore) {
 // the current one): here by step 70. The states part from the first step after
 // the restart on, and the csv rows with them.
 TEST(KitRestart, CatchesALawThatDoesNotSaveItsHistory) {
-  const auto found = ft::restart_differences(kForgetful, 160, 90);
+  const auto found = ft::restart_differences(kForgetful, 160, 90, discard());
   ASSERT_FALSE(found.empty());
   EXPECT_TRUE(mentions(found, "uninterrupted against restarted at step 90: step 91.particles.")) << joined(found);
   EXPECT_TRUE(mentions(found, "observables.csv differs")) << joined(found);
@@ -134,7 +155,7 @@ TEST(KitRestart, CatchesALawThatDoesNotSaveItsHistory) {
 
 TEST(KitRestart, CatchesAnOutputThatForgetsItsPlaceInItsFile) {
   const std::string scene = pulled("{type: central_spring, k: 1.0}", "", "output: [{type: forgetful_rows, every: 5}]\n");
-  const auto found = ft::restart_differences(scene, 40, 20);
+  const auto found = ft::restart_differences(scene, 40, 20, discard());
   ASSERT_FALSE(found.empty());
   EXPECT_TRUE(mentions(found, "rows.txt differs from byte 0")) << joined(found);
   // The state itself continues: only the file is wrong.

@@ -67,10 +67,13 @@ TEST(SofteningSpring, RestartFromACheckpointIsSeamless) {
 }
 
 // The law without save() and restore() restarts from undamaged springs: the
-// kit's restart check must say so (and it does from the restored state on).
+// kit's restart check must say so (and it does from the first step after the
+// restart on). keep_failed = false: no folders left behind by a failure we want.
 TEST(SofteningSpring, WithoutSaveAndRestoreTheRestartCheckFails) {
+  ft::CheckOptions o;
+  o.keep_failed = false;
   const auto found = ft::failures_of(
-      [] { ft::expect_restart_identical(pulled("softening_spring_without_checkpoint"), 120, 50); });
+      [&] { ft::expect_restart_identical(pulled("softening_spring_without_checkpoint"), 120, 50, o); });
   ASSERT_FALSE(found.empty());
   EXPECT_NE(found.front().find("uninterrupted against restarted at step 50"), std::string::npos) << found.front();
 }

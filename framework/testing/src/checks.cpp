@@ -105,7 +105,7 @@ std::vector<std::string> thread_differences(const std::string& scene_text, std::
     const auto files = folder_differences(a, b, what + ", output files");
     out.insert(out.end(), files.begin(), files.end());
   }
-  if (!out.empty()) {
+  if (!out.empty() && o.keep_failed) {
     folder.keep();
     out.push_back(what + ": the runs' output folders are kept in " + folder.path());
   }
@@ -152,7 +152,7 @@ std::vector<std::string> restart_differences(const std::string& scene_text, std:
     const auto files = folder_differences(a, b, what + ", output files");
     out.insert(out.end(), files.begin(), files.end());
   }
-  if (!out.empty()) {
+  if (!out.empty() && o.keep_failed) {
     folder.keep();
     out.push_back(what + ": the runs' output folders are kept in " + folder.path());
   }

@@ -27,6 +27,9 @@ struct CheckOptions {
   // Open the scene's outputs (and the analyses' own files) into a temporary
   // folder, write them after every step as a run does, and compare the folders.
   bool outputs = true;
+  // Keep the runs' folders when they differ, for a look (the message says
+  // where); a test that expects the check to fail sets this false.
+  bool keep_failed = true;
 };
 
 // The scene stepped `steps` times on one thread and on options.threads.
