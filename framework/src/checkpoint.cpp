@@ -368,6 +368,8 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   mode.x = r.scalar<double>("run/mode_x");
   mode.y = r.scalar<double>("run/mode_y");
 
+  // Bond energies are a function of the restored positions: recomputed, not stored.
+  if (assembly_.bond_energies) pipeline_.evaluate_bond_energies();
   // The integrator sizes its buffers in init(); its restore() then fills them.
   plugins_.integrator->init(world_);
   for (const auto& [prefix, plugin] : plugins) {
