@@ -149,21 +149,7 @@ bool finish(const Ring& r, double xa, double ya, double xb, double yb, bool fixe
     o.p2x = cross[best_b].x(), o.p2y = cross[best_b].y();
     o.line_length = std::sqrt(best);
   }
-  if (fixed_normal) return true;
-
-  double nx, ny;
-  if (o.line_length > 0) {
-    nx = -(o.p2y - o.p1y) / o.line_length;
-    ny = (o.p2x - o.p1x) / o.line_length;
-    double s = nx * (xb - xa) + ny * (yb - ya);
-    if (s == 0) s = nx * (o.cx - xa) + ny * (o.cy - ya);
-    if (s < 0) nx = -nx, ny = -ny;
-  } else {
-    const double dx = xb - xa, dy = yb - ya, d = std::hypot(dx, dy);
-    if (d > 0) nx = dx / d, ny = dy / d;
-    else nx = 1, ny = 0;
-  }
-  o.nx = nx, o.ny = ny;
+  if (!fixed_normal) orient_contact_normal(o, xa, ya, xb, yb);
   return true;
 }
 

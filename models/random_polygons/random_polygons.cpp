@@ -68,8 +68,19 @@
 // (unit thickness), radius = circumradius about the centroid. The state has
 // has_polygons and has_rotations set. Group flags are 0.
 //
+// Disks (disk_fraction f, optional): cell p becomes a disk when stream 2 of
+// fracdem::uniform01(seed, p, ·) is below f, independently of the other cells
+// and of the polygons' shapes (streams 0 and 1 are the sites), so f = 0 and an
+// absent f give the same polygons. The disk is the largest one about the shrunk
+// cell's centroid inside the shrunk cell: radius = the centroid's distance to
+// the nearest edge line, so it lies inside its own cell and touches nobody at the
+// start (for shrink 1 it may touch the neighbours' edges). Mass = density · π r²,
+// moment of inertia = mass · r²/2, θ = 0, no vertices (a disk in the state).
+// Mixed scenes need a contact law for disks among polygons: polygon_overlap.
+//
 // Sections: section_x = ny s and section_y = nx s (the site rectangle).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -142,7 +153,8 @@ class RandomPolygons final : public fracdem::Generator {
  public:
   explicit RandomPolygons(const fracdem::Params& p)
       : nx_(p.integer("nx")), ny_(p.integer("ny")), s_(p.number("spacing")), density_(p.number("density")),
-        jitter_(p.number("jitter")), shrink_(p.number("shrink")), where_(p.where()) {}
+        jitter_(p.number("jitter")), shrink_(p.number("shrink")),
+        disk_fraction_(p.has("disk_fraction") ? p.number("disk_fraction") : 0.0), where_(p.where()) {}
 
   static void describe(fracdem::Schema& s) {
     s.integer("nx").min(1).max(1e8).required().doc("sites per row (one polygon per site)");
@@ -154,6 +166,9 @@ class RandomPolygons final : public fracdem::Generator {
         "sites uniform in a square of side jitter · spacing centred on each cell (0: square cells)");
     s.number("shrink").unit("1").min(0, true).max(1).fallback(0.9).doc(
         "each Voronoi cell is scaled by this factor about its centroid (< 1: no polygons touch at the start)");
+    s.number("disk_fraction").unit("1").min(0).max(1).doc(
+        "probability that a cell becomes a disk, the largest one about its centroid inside the shrunk cell "
+        "(a mixed scene of disks and polygons, for polygon_overlap); absent: polygons only");
   }
 
   void generate(std::uint64_t seed, fracdem::GeneratedModel& m) override {
@@ -208,6 +223,10 @@ class RandomPolygons final : public fracdem::Generator {
           world.push_back(Vec2{px + (g.cx + shrink_ * (v.x - g.cx)), py + (g.cy + shrink_ * (v.y - g.cy))});
         drop_straight(world);
         if (world.size() < 3) fail(p, i, j, "fewer than 3 vertices are left after removing collinear ones");
+        if (disk_fraction_ > 0 && fracdem::uniform01(seed, p, 2) < disk_fraction_) {
+          set_disk(P, p, world);
+          continue;
+        }
         if (P.vertex_x.size() + world.size() > std::numeric_limits<std::uint32_t>::max())
           throw std::runtime_error(where_ + ".nx: " + std::to_string(nx) + " × " + std::to_string(ny) +
                                    " polygons have more vertices than the state's 32-bit offsets hold");
@@ -220,6 +239,24 @@ class RandomPolygons final : public fracdem::Generator {
   }
 
  private:
+  // Particle p as the largest disk about the centroid of the convex polygon v.
+  void set_disk(fracdem::ParticleState& P, std::size_t p, const std::vector<Vec2>& v) const {
+    const fracdem::PolygonGeometry g = fracdem::polygon_geometry(v.data(), v.size());
+    double r = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const Vec2 a = v[k], b = v[(k + 1) % v.size()];
+      const double ex = b.x - a.x, ey = b.y - a.y;
+      r = std::min(r, std::fabs(ex * (g.cy - a.y) - ey * (g.cx - a.x)) / std::hypot(ex, ey));
+    }
+    if (!(r > 0)) throw std::runtime_error(where_ + ": the disk of cell " + std::to_string(p) + " has no radius");
+    P.x[p] = g.cx, P.y[p] = g.cy;
+    P.theta[p] = 0;
+    P.radius[p] = r;
+    P.mass[p] = density_ * kPi * r * r;
+    P.inertia[p] = 0.5 * P.mass[p] * r * r;
+    P.vertex_offset[p + 1] = P.vertex_offset[p];  // no vertices; set here, since a run of disks
+  }                                              // is more than set_polygon's carry-forward mends
+
   [[noreturn]] void fail(std::size_t p, std::int64_t i, std::int64_t j, const std::string& why) const {
     throw std::runtime_error(where_ + ": polygon " + std::to_string(p) + " (cell " + std::to_string(i) + ", " +
                              std::to_string(j) + "): " + why);
@@ -233,7 +270,8 @@ class RandomPolygons final : public fracdem::Generator {
 
  private:
   std::int64_t nx_, ny_;
-  double s_, density_, jitter_, shrink_;
+  static constexpr double kPi = 3.14159265358979323846;
+  double s_, density_, jitter_, shrink_, disk_fraction_;
   std::string where_;
 };
 

@@ -19,4 +19,7 @@ fracdem_add_test(test_wood_fracture SOURCES test_wood_fracture.cpp)
 add_dependencies(test_wood_fracture input_fixture_c_width_chain)  # width_chain, for the per-bond widths
 fracdem_add_test(test_fiber_pullout SOURCES test_fiber_pullout.cpp)
 add_dependencies(test_fiber_pullout input_fixture_c_fiber_pairs)  # fiber_pairs, for inclined fibres
+fracdem_add_test(test_contact_law SOURCES test_contact_law.cpp)
+fracdem_add_test(test_mixed_contacts SOURCES test_mixed_contacts.cpp)
+target_include_directories(test_mixed_contacts PRIVATE ${PROJECT_SOURCE_DIR}/plugins/contact/polygon_overlap)  # circle_overlap.hpp
 fracdem_add_test(test_energy_threshold SOURCES test_energy_threshold.cpp)

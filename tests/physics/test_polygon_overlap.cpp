@@ -334,22 +334,6 @@ TEST(PolygonOverlap, ForceIsContinuousAsOnePolygonSlidesAcrossAVertex) {
   EXPECT_NEAR(j1 / j2, 2.0, 0.3) << "largest force jump per sample " << j1 << " at h, " << j2 << " at h/2";
 }
 
-TEST(PolygonOverlap, RefusesDisks) {
-  fracdem::PluginCatalog catalog;
-  fracdem::Params p("contacts[0] (polygon_overlap)");
-  for (const char* k : {"E", "gamma_n", "mu", "gamma_t", "kt_ratio"}) p.set(k, 1.0);
-  std::unique_ptr<fracdem::ContactLaw> law(
-      dynamic_cast<fracdem::ContactLaw*>(catalog.get("contact", "polygon_overlap").descriptor->create(p)));
-  fracdem::World w;
-  w.particles.resize(3);
-  try {
-    law->init(w);
-    FAIL() << "disks accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("disks"), std::string::npos) << e.what();
-  }
-}
-
 TEST(ConvexOverlap, CollinearSidesCountAsOneCrossingAtTheirMidpoint) {
   // Two aligned squares, B pressed 0.1 into A from above: the shared vertical
   // sides give crossings at their midpoints, so the contact line is horizontal

@@ -25,6 +25,7 @@
 //     overlap centroid, else +.
 // Written for the step loop: no allocation, buffers on the stack.
 
+#include <cmath>
 #include <cstddef>
 
 namespace fracdem {
@@ -53,5 +54,26 @@ bool convex_overlap(const double* ax, const double* ay, std::size_t na, const do
 // half-plane (A) to B. Returns false when B does not reach behind the line.
 bool halfplane_overlap(const double* bx, const double* by, std::size_t nb, double qx, double qy, double mx,
                        double my, ConvexOverlap& out);
+
+// Sets o's normal from its contact line, as described above: ⟂ P2 − P1,
+// oriented from A to B (n · (x_B − x_A) > 0; on a tie towards the centroid);
+// without a line, along x_B − x_A, or (1, 0) when the reference points coincide.
+// convex_overlap uses it, and so can a contact law with regions of other shapes
+// (polygon_overlap's circles), so that every region gets the same normal rule.
+inline void orient_contact_normal(ConvexOverlap& o, double xa, double ya, double xb, double yb) {
+  double nx, ny;
+  if (o.line_length > 0) {
+    nx = -(o.p2y - o.p1y) / o.line_length;
+    ny = (o.p2x - o.p1x) / o.line_length;
+    double s = nx * (xb - xa) + ny * (yb - ya);
+    if (s == 0) s = nx * (o.cx - xa) + ny * (o.cy - ya);
+    if (s < 0) nx = -nx, ny = -ny;
+  } else {
+    const double dx = xb - xa, dy = yb - ya, d = std::hypot(dx, dy);
+    if (d > 0) nx = dx / d, ny = dy / d;
+    else nx = 1, ny = 0;
+  }
+  o.nx = nx, o.ny = ny;
+}
 
 }  // namespace fracdem

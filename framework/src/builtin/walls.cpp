@@ -11,6 +11,10 @@
 // overlap centroid, along the wall normal (half-plane) or the contact-line normal
 // (segment, PHYSICS.md §2.2), so polygons get moments.
 // Both: normal damping −γ_n m v_n and Coulomb friction as in the contact laws.
+// The laws themselves (the Hertz and overlap forces and stiffnesses, L_c, r_eq,
+// damping, friction, the tangential spring with its slip clamp, the energies)
+// are fracdem/contact_law.hpp, shared with hertz_disk and polygon_overlap; this
+// file has the walls' geometry and their per-particle history.
 // Each particle gets its own contribution (parallel), the wall's total is summed
 // serially in particle order, so it is the same for any thread count.
 
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "builtin.hpp"
+#include "fracdem/contact_law.hpp"
 #include "fracdem/convex_overlap.hpp"
 #include "fracdem/parallel.hpp"
 #include "fracdem/polygon.hpp"
@@ -26,12 +31,14 @@
 namespace fracdem {
 namespace {
 
+namespace contact = fracdem::contact;
+
 class RigidWall : public Wall {
  public:
   explicit RigidWall(const Params& p)
       : v_(p.vec2("velocity")), E_(p.number("E")), nu_(p.number("nu")), gn_(p.number("gamma_n")),
         mu_(p.number("mu")), gt_(p.number("gamma_t")), kt_(p.number("kt_ratio")) {
-    estar_ = E_ / (1.0 - nu_ * nu_);
+    estar_ = contact::hertz_modulus_rigid(E_, nu_);
   }
   static void describe_material(Schema& s) {
     s.vec2("velocity").unit("m/s").fallback(Vec2{0, 0}).doc("constant velocity of the wall");
@@ -60,7 +67,7 @@ class RigidWall : public Wall {
                                  " vertices; walls handle at most " + std::to_string(kMaxPolygonVertices));
       v.clear();
       for (std::size_t k = P.vertex_offset[p]; k < P.vertex_offset[p + 1]; ++k) v.push_back({P.vertex_x[k], P.vertex_y[k]});
-      req_[p] = std::sqrt(polygon_geometry(v.data(), v.size()).area / kPi);
+      req_[p] = contact::equivalent_radius(polygon_geometry(v.data(), v.size()).area);
     }
     check_polygons();
   }
@@ -78,7 +85,9 @@ class RigidWall : public Wall {
     // Tangential history grows with the time the kernel advanced since the last
     // evaluation (ContactTable::dt: Δt inside a step, 0 otherwise), as for contacts.
     (void)t;
-    const History h{w.contacts.dt, slip_.empty() ? nullptr : slip_.data()};
+    const bool spring = !slip_.empty();
+    const History h{contact::Law{gn_, gt_, P.has_rotations && mu_ > 0 && (gt_ > 0 || spring), spring, w.contacts.dt},
+                    spring ? slip_.data() : nullptr};
     parallel_for(n, [=](long p) {
       Push f = ps->vertex_count(p) ? self->polygon_push(*ps, p, t, h) : self->disk_push(*ps, p, t, h);
       cfx[p] = f.fx;
@@ -99,14 +108,14 @@ class RigidWall : public Wall {
       if (P.vertex_count(p)) {
         ConvexOverlap o;
         if (!polygon_region(P, p, t, o)) continue;
-        const double w_line = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
-        e += E_ * o.area * o.area / (2.0 * 2.0 * req_[p] * w_line);  // as polygon_overlap, L_c = 2 r_eq
+        e += contact::overlap_energy(E_, o.area, contact::overlap_length_rigid(req_[p]),
+                                     contact::contact_width(o.line_length, o.area));  // as polygon_overlap
         continue;
       }
       double nx, ny, dist;
       if (!closest(P.x[p], P.y[p], t, nx, ny, dist)) continue;
       const double d = P.radius[p] - dist;
-      if (d > 0) e += 8.0 / 15.0 * estar_ * std::sqrt(P.radius[p]) * d * d * std::sqrt(d);
+      if (d > 0) e += contact::hertz_energy(estar_, P.radius[p], d);  // R* = r
     }
     return e;
   }
@@ -123,43 +132,30 @@ class RigidWall : public Wall {
   Vec2 v_;
 
  private:
-  static constexpr double kPi = 3.14159265358979323846;
   struct Push {
     double fx = 0, fy = 0, moment = 0;
   };
   struct History {
-    double dt;    // time since the previous evaluation
-    double* slip; // per particle elastic tangential displacement; null without static friction
+    contact::Law law;  // damping, friction, and dt: the time since the previous evaluation
+    double* slip;      // per particle elastic tangential displacement; null without static friction
   };
 
   // Force (on the particle) of the normal magnitude f0 along n at the contact
   // point with lever arm (ax, ay) from the centre, plus damping and friction
   // from the contact point's velocity relative to the wall; kn = dF_n/dδ for the
-  // tangential spring (Cundall–Strack, as in the contact laws).
+  // tangential spring k_t = kt_ratio · kn (Cundall–Strack, as in the contact laws).
   Push push(const ParticleState& P, long p, double f0, double kn, double nx, double ny, double ax, double ay,
             const History& h) const {
-    double vrx = P.vx[p] - v_.x, vry = P.vy[p] - v_.y;
-    const bool rot = P.has_rotations;
-    if (rot) vrx += -P.omega[p] * ay, vry += P.omega[p] * ax;
-    const double vn = vrx * nx + vry * ny;  // > 0 moving away from the wall
-    const double m = P.mass[p];
-    const double f = std::max(f0 - gn_ * m * vn, 0.0);
-    double ft = 0.0;  // along t = (−n_y, n_x)
-    if (rot && mu_ > 0 && (gt_ > 0 || h.slip)) {
-      const double vt = -vrx * ny + vry * nx, cap = mu_ * f;
-      double spring = 0.0;
-      if (h.slip) {
-        const double k = kt_ * kn;
-        double xi = h.slip[p] + vt * h.dt;
-        if (k * std::fabs(xi) > cap) xi = k > 0 ? std::copysign(cap / k, xi) : 0.0;
-        h.slip[p] = xi;
-        spring = -k * xi;
-      }
-      ft = std::clamp(spring - m * gt_ * vt, -cap, cap);
-    }
+    contact::Velocity v = contact::relative_velocity(v_.x, v_.y, P.vx[p], P.vy[p]);
+    if (P.has_rotations) contact::add_spin(v, P.omega[p], ax, ay);
+    double xi = h.slip ? h.slip[p] : 0.0;
+    const double kt = kt_;
+    const contact::Response f =
+        contact::respond(h.law, mu_, f0, [&] { return kt * kn; }, P.mass[p], nx, ny, v.x, v.y, xi);
+    if (h.slip && h.law.friction) h.slip[p] = xi;
     Push r;
-    r.fx = f * nx - ft * ny, r.fy = f * ny + ft * nx;
-    r.moment = ax * r.fy - ay * r.fx;
+    r.fx = f.fx, r.fy = f.fy;
+    r.moment = contact::moment(ax, ay, r.fx, r.fy);
     return r;
   }
 
@@ -175,8 +171,8 @@ class RigidWall : public Wall {
     const double d = closest(P.x[p], P.y[p], t, nx, ny, dist) ? r - dist : 0.0;
     if (d <= 0) return released(p, h);
     const double arm = r - 0.5 * d;  // centre to contact point, along −n
-    const double sq = std::sqrt(r * d);
-    return push(P, p, 4.0 / 3.0 * estar_ * sq * d, 2.0 * estar_ * sq, nx, ny, -arm * nx, -arm * ny, h);
+    const contact::HertzContact c = contact::hertz_contact(estar_, r, d);  // R* = r against the rigid wall
+    return push(P, p, c.force, c.stiffness, nx, ny, -arm * nx, -arm * ny, h);
   }
 
   bool polygon_region(const ParticleState& P, long p, double t, ConvexOverlap& o) const {
@@ -196,9 +192,10 @@ class RigidWall : public Wall {
   Push polygon_push(const ParticleState& P, long p, double t, const History& h) const {
     ConvexOverlap o;
     if (!polygon_region(P, p, t, o)) return released(p, h);
-    const double w = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
-    const double lc = 2.0 * req_[p];
-    return push(P, p, E_ * o.area / lc, E_ * w / lc, o.nx, o.ny, o.cx - P.x[p], o.cy - P.y[p], h);
+    const double w = contact::contact_width(o.line_length, o.area);
+    const double lc = contact::overlap_length_rigid(req_[p]);
+    return push(P, p, contact::overlap_force(E_, o.area, lc), contact::overlap_stiffness(E_, w, lc), o.nx, o.ny,
+                o.cx - P.x[p], o.cy - P.y[p], h);
   }
 
   // The tangential spring of every particle against the wall (static

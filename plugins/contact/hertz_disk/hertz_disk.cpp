@@ -12,6 +12,9 @@
 // ξ ← ξ + v_t Δt, |ξ| ≤ μ F_n / k_t, F_t = clamp(−k_t ξ − γ_t m_eff v_t, ±μ F_n),
 // k_t = kt_ratio · dF_n/dδ = kt_ratio · 2 E* √(R* δ); ξ = 0 when the pair separates.
 // Without it (the seed's law) a loaded packing creeps at v = F_t / (m_eff γ_t).
+// The law itself (force, stiffness, damping, friction, slip clamp, energy) is
+// fracdem/contact_law.hpp, shared with polygon_overlap and the walls; this file
+// has the disk geometry (δ, n, the lever arms) and the materials.
 //
 // Materials: E, nu (and mu) of the block are material 0, that of every particle no
 // `materials` entry selects. Each entry {group, E, nu[, mu]} is a further material;
@@ -32,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "fracdem/contact_law.hpp"
 #include "fracdem/parallel.hpp"
 #include "fracdem/plugin.hpp"
 
@@ -49,15 +53,16 @@ class HertzDisk final : public fracdem::ContactLaw {
   explicit HertzDisk(const fracdem::Params& p)
       : E_(p.number("E")), nu_(p.number("nu")), gn_(p.number("gamma_n")), mu_(p.number("mu")),
         gt_(p.number("gamma_t")), kt_(p.number("kt_ratio")) {
-    estar_ = E_ / (2.0 * (1.0 - nu_ * nu_));
+    estar_ = fracdem::contact::hertz_modulus(E_, nu_);
     Material base;  // material 0: every particle no entry selects
-    base.compliance = (1.0 - nu_ * nu_) / E_;
+    base.compliance = fracdem::contact::hertz_compliance(E_, nu_);
     base.mu = mu_;
     base.where = p.where();
     materials_.push_back(std::move(base));
     for (const auto& m : p.list("materials")) {
       const double E = m.number("E"), nu = m.number("nu");
-      materials_.push_back(Material{(1.0 - nu * nu) / E, m.has("mu") ? m.number("mu") : mu_, m.group("group"), m.where()});
+      materials_.push_back(Material{fracdem::contact::hertz_compliance(E, nu), m.has("mu") ? m.number("mu") : mu_,
+                                    m.group("group"), m.where()});
     }
     if (materials_.size() > kMaxMaterials)
       throw std::runtime_error(p.where() + ".materials: " + std::to_string(materials_.size() - 1) +
@@ -117,12 +122,12 @@ class HertzDisk final : public fracdem::ContactLaw {
     return fracdem::parallel_add(static_cast<long>(t.size()), [&](long c, double& e) {
       const std::uint32_t i = t.i[c], j = t.j[c];
       const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-      const double reach = P.radius[i] + P.radius[j];
-      const double d = reach - std::sqrt(dx * dx + dy * dy);
+      const double d = P.radius[i] + P.radius[j] - std::sqrt(dx * dx + dy * dy);
       if (d <= 0) return;
-      const double rstar = P.radius[i] * P.radius[j] / reach;
-      const double es = mixed ? 1.0 / (compliance_[material_[i]] + compliance_[material_[j]]) : estar_;
-      e += 8.0 / 15.0 * es * std::sqrt(rstar) * d * d * std::sqrt(d);  // ∫ F_n dδ
+      const double rstar = fracdem::contact::hertz_radius(P.radius[i], P.radius[j]);
+      const double es =
+          mixed ? fracdem::contact::hertz_modulus_mixed(compliance_[material_[i]], compliance_[material_[j]]) : estar_;
+      e += fracdem::contact::hertz_energy(es, rstar, d);  // ∫ F_n dδ
     });
   }
 
@@ -145,11 +150,12 @@ class HertzDisk final : public fracdem::ContactLaw {
     const std::uint16_t* mat = Mixed ? material_.data() : nullptr;
     const double* comp = Mixed ? compliance_.data() : nullptr;
     const double* muk = Mixed ? mu_of_.data() : nullptr;
-    const double k4u = 4.0 / 3.0 * estar_, gn = gn_, mu_u = mu_, gt = gt_, kt = kt_, dt = t.dt;
+    const double k4u = fracdem::contact::hertz_prefactor(estar_), mu_u = mu_, kt = kt_;
     const bool spring = mu_max_ > 0 && kt > 0 && t.keep_slip;
-    const bool friction = mu_max_ > 0 && (gt > 0 || spring);
+    const fracdem::contact::Law law{gn_, gt_, mu_max_ > 0 && (gt_ > 0 || spring), spring, t.dt};
     double* slip = spring ? t.slip.data() : nullptr;
     fracdem::parallel_for(m, [=](long c) {
+      namespace contact = fracdem::contact;
       const std::uint32_t i = I[c], j = J[c];
       const double dx = x[j] - x[i], dy = y[j] - y[i];
       const double l2 = dx * dx + dy * dy;
@@ -164,48 +170,34 @@ class HertzDisk final : public fracdem::ContactLaw {
       double k4 = k4u, mu = mu_u;
       if constexpr (Mixed) {
         const std::uint16_t a = mat[i], b = mat[j];
-        k4 = (4.0 / 3.0) / (comp[a] + comp[b]);
+        k4 = contact::hertz_prefactor_mixed(comp[a], comp[b]);
         mu = std::min(muk[a], muk[b]);
       }
       const double l = std::sqrt(l2);
       const double d = reach - l;
       const double nx = dx / l, ny = dy / l;
-      const double rstar = r[i] * r[j] / reach;
-      const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
-      // Relative velocity of j with respect to i at the contact point.
-      const double ai = r[i] - 0.5 * d, aj = r[j] - 0.5 * d;  // lever arms along ±n
-      double vrx = vx[j] - vx[i], vry = vy[j] - vy[i];
-      if (rot) {  // ω × a with a_i = ai n, a_j = −aj n
-        vrx += -om[j] * (-aj * ny) - (-om[i] * (ai * ny));
-        vry += om[j] * (-aj * nx) - om[i] * (ai * nx);
-      }
-      const double vn = vrx * nx + vry * ny;  // > 0 separating
-      double f = k4 * std::sqrt(rstar) * d * std::sqrt(d) - gn * meff * vn;
-      f = std::max(f, 0.0);
-      double ft = 0.0;  // tangential force on j along t = (−n_y, n_x)
-      if (friction) {
-        const double vt = -vrx * ny + vry * nx;
-        const double cap = mu * f;
-        if (spring) {
-          const double k = kt * 1.5 * k4 * std::sqrt(rstar * d);  // kt_ratio · dF_n/dδ
-          double xi = slip[c] + vt * dt;
-          if (k * std::fabs(xi) > cap) xi = k > 0 ? std::copysign(cap / k, xi) : 0.0;  // sliding
-          slip[c] = xi;
-          ft = std::clamp(-k * xi - meff * gt * vt, -cap, cap);
-        } else {
-          ft = std::clamp(-meff * gt * vt, -cap, cap);
-        }
-      }
-      // Force on j: f n + ft t; on i the opposite.
-      const double fjx = f * nx - ft * ny, fjy = f * ny + ft * nx;
+      const double rstar = contact::hertz_radius(r[i], r[j]);
+      const double meff = contact::effective_mass(mass[i], mass[j]);
+      // Relative velocity of j with respect to i at the contact point, the
+      // lever arms a_i = ai n and a_j = −aj n.
+      const double ai = r[i] - 0.5 * d, aj = r[j] - 0.5 * d;
+      const contact::Velocity v =
+          rot ? contact::relative_velocity(vx[i], vy[i], om[i], ai * nx, ai * ny, vx[j], vy[j], om[j], -aj * nx, -aj * ny)
+              : contact::relative_velocity(vx[i], vy[i], vx[j], vy[j]);
+      double xi = spring ? slip[c] : 0.0;
+      const contact::Response f = contact::respond(
+          law, mu, contact::hertz_force(k4, rstar, d),
+          [&] { return contact::hertz_tangential_stiffness(kt, k4, rstar, d); }, meff, nx, ny, v.x, v.y, xi);
+      if (spring) slip[c] = xi;
       ov[c] = d;
-      fn[c] = f;
-      fxi[c] = -fjx;
-      fyi[c] = -fjy;
+      fn[c] = f.normal;
+      fxi[c] = -f.fx;  // j gets f, i the opposite
+      fyi[c] = -f.fy;
       if (rot) {
-        // Moments of the tangential force about the centres: (a × F), n × t = 1.
-        ti[c] = -ai * ft;
-        tj[c] = -aj * ft;
+        // Moments of the tangential force about the centres: a × F with a ∥ n
+        // and n × t = 1, so −ai F_t on i (which gets −F) and −aj F_t on j.
+        ti[c] = -ai * f.tangential;
+        tj[c] = -aj * f.tangential;
       }
     });
   }

@@ -26,6 +26,18 @@
 // potential for general shapes. Reported is A² E / (2 L_c w), w = |P2 − P1|, the
 // exact ∫F_n dδ for parallel flat faces (A = w δ); w = √A when the boundaries do
 // not cross.
+//
+// Disks among polygons (docs/physics.md "Disks among polygons"): a particle with
+// no vertices is a disk of its radius, and a pair with a disk gets the same law
+// with the overlap region of circle ∩ polygon, or the lens of two circles
+// (circle_overlap.hpp: exact area and centroid, the contact line through the
+// boundary crossings); r_eq of a disk is its radius. A scene whose particles
+// are all disks is refused: that is hertz_disk's case. Polygon-only scenes run
+// the polygon loop alone (run<false>), as before disks existed.
+//
+// The law (F_n, damping, friction, the tangential spring and its slip clamp,
+// L_c, r_eq, the energy) is fracdem/contact_law.hpp, shared with hertz_disk and
+// the walls; this file has the geometry.
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +45,8 @@
 #include <string>
 #include <vector>
 
+#include "circle_overlap.hpp"
+#include "fracdem/contact_law.hpp"
 #include "fracdem/convex_overlap.hpp"
 #include "fracdem/parallel.hpp"
 #include "fracdem/plugin.hpp"
@@ -40,7 +54,7 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+namespace contact = fracdem::contact;
 
 class PolygonOverlap final : public fracdem::ContactLaw {
  public:
@@ -67,12 +81,21 @@ class PolygonOverlap final : public fracdem::ContactLaw {
       throw std::runtime_error("polygon_overlap needs polygon particles, but the model's particles are disks; "
                                "use hertz_disk, or a generator that makes polygons (random_polygons)");
     req_.resize(P.n);
+    has_disks_ = false;
     std::vector<fracdem::Vec2> v;
     for (std::size_t p = 0; p < P.n; ++p) {
       const std::size_t nv = P.vertex_count(p);
+      if (nv == 0) {  // a disk: r_eq = r
+        if (!(P.radius[p] > 0))
+          throw std::runtime_error("polygon_overlap: particle " + std::to_string(p) +
+                                   " is a disk without a positive radius");
+        req_[p] = P.radius[p];
+        has_disks_ = true;
+        continue;
+      }
       if (nv < 3)
-        throw std::runtime_error("polygon_overlap: particle " + std::to_string(p) +
-                                 " is a disk; every particle of a polygon_overlap scene must be a polygon");
+        throw std::runtime_error("polygon_overlap: particle " + std::to_string(p) + " has " + std::to_string(nv) +
+                                 " vertices; a particle is a disk (none) or a polygon (at least 3)");
       if (nv > fracdem::kMaxPolygonVertices)
         throw std::runtime_error("polygon_overlap: particle " + std::to_string(p) + " has " + std::to_string(nv) +
                                  " vertices; at most " + std::to_string(fracdem::kMaxPolygonVertices) +
@@ -80,7 +103,7 @@ class PolygonOverlap final : public fracdem::ContactLaw {
       v.clear();
       for (std::size_t k = P.vertex_offset[p]; k < P.vertex_offset[p + 1]; ++k)
         v.push_back({P.vertex_x[k], P.vertex_y[k]});
-      req_[p] = std::sqrt(fracdem::polygon_geometry(v.data(), v.size()).area / kPi);
+      req_[p] = contact::equivalent_radius(fracdem::polygon_geometry(v.data(), v.size()).area);
     }
     wx_.resize(P.vertex_x.size());
     wy_.resize(P.vertex_y.size());
@@ -89,6 +112,20 @@ class PolygonOverlap final : public fracdem::ContactLaw {
 
   void compute(const fracdem::ParticleState& P, fracdem::ContactTable& t) override {
     place_vertices(P);
+    if (has_disks_) run<true>(P, t);
+    else run<false>(P, t);
+  }
+
+  double energy(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const override {
+    place_vertices(P);
+    return has_disks_ ? energy_of<true>(P, t) : energy_of<false>(P, t);
+  }
+
+ private:
+  // Mixed: the scene has disks, and each pair looks at its particles' vertex
+  // counts first; otherwise every pair is two polygons.
+  template <bool Mixed>
+  void run(const fracdem::ParticleState& P, fracdem::ContactTable& t) {
     const long m = static_cast<long>(t.size());
     const std::uint32_t *I = t.i.data(), *J = t.j.data();
     const std::uint32_t* off = P.vertex_offset.data();
@@ -100,78 +137,74 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     double *ov = t.overlap.data(), *fn = t.normal_force.data(), *fxi = t.fxi.data(), *fyi = t.fyi.data();
     double* ti = rot ? t.ti.data() : nullptr;
     double* tj = rot ? t.tj.data() : nullptr;
-    const double E = E_, gn = gn_, mu = mu_, gt = gt_, kt = kt_, dt = t.dt;
+    const double E = E_, mu = mu_, kt = kt_;
     const bool spring = mu > 0 && kt > 0 && t.keep_slip;
-    const bool friction = mu > 0 && (gt > 0 || spring);
+    const contact::Law law{gn_, gt_, mu > 0 && (gt_ > 0 || spring), spring, t.dt};
     double* slip = spring ? t.slip.data() : nullptr;
     fracdem::parallel_for(m, [=](long c) {
       const std::uint32_t i = I[c], j = J[c];
       ov[c] = fn[c] = fxi[c] = fyi[c] = 0.0;
       if (rot) ti[c] = tj[c] = 0.0;
-      const double xi_old = spring ? slip[c] : 0.0;
+      double xi = spring ? slip[c] : 0.0;
       if (spring) slip[c] = 0.0;  // kept below only while the pair touches
       fracdem::ConvexOverlap o;
-      if (!touching(x, y, r, off, wx, wy, i, j) ||
-          !fracdem::convex_overlap(wx + off[i], wy + off[i], off[i + 1] - off[i], wx + off[j], wy + off[j],
-                                   off[j + 1] - off[j], x[i], y[i], x[j], y[j], o))
-        return;
-      const double lc = 2.0 * req[i] * req[j] / (req[i] + req[j]);
-      const double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
-      // Relative velocity of j with respect to i at c (ω × a = (−ω a_y, ω a_x)).
-      double vrx = vx[j] - vx[i], vry = vy[j] - vy[i];
-      if (rot) {
-        vrx += -om[j] * (o.cy - y[j]) + om[i] * (o.cy - y[i]);
-        vry += om[j] * (o.cx - x[j]) - om[i] * (o.cx - x[i]);
-      }
-      const double nx = o.nx, ny = o.ny;
-      const double vn = vrx * nx + vry * ny;  // > 0 separating
-      const double f = std::max(E * o.area / lc - gn * meff * vn, 0.0);
-      double ft = 0.0;  // along t = (−n_y, n_x)
-      if (friction) {
-        const double vt = -vrx * ny + vry * nx, cap = mu * f;
-        double spring_force = 0.0;
-        if (spring) {
-          const double w = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
-          const double k = kt * E * w / lc;
-          double xi = xi_old + vt * dt;
-          if (k * std::fabs(xi) > cap) xi = std::copysign(cap / k, xi);  // sliding: the spring holds the limit
-          slip[c] = xi;
-          spring_force = -k * xi;
-        }
-        ft = std::clamp(spring_force - meff * gt * vt, -cap, cap);
-      }
-      const double fjx = f * nx - ft * ny, fjy = f * ny + ft * nx;  // on j, at c
+      if (!region<Mixed>(x, y, r, off, wx, wy, i, j, o)) return;
+      const double lc = contact::overlap_length(req[i], req[j]);
+      const double meff = contact::effective_mass(mass[i], mass[j]);
+      // Relative velocity of j with respect to i at c.
+      const contact::Velocity v =
+          rot ? contact::relative_velocity(vx[i], vy[i], om[i], o.cx - x[i], o.cy - y[i], vx[j], vy[j], om[j],
+                                           o.cx - x[j], o.cy - y[j])
+              : contact::relative_velocity(vx[i], vy[i], vx[j], vy[j]);
+      const contact::Response f = contact::respond(
+          law, mu, contact::overlap_force(E, o.area, lc),
+          [&] { return contact::overlap_tangential_stiffness(kt, E, contact::contact_width(o.line_length, o.area), lc); },
+          meff, o.nx, o.ny, v.x, v.y, xi);
+      if (spring) slip[c] = xi;
       ov[c] = o.area;
-      fn[c] = f;
-      fxi[c] = -fjx;
-      fyi[c] = -fjy;
+      fn[c] = f.normal;
+      fxi[c] = -f.fx;  // j gets F at c, i the opposite
+      fyi[c] = -f.fy;
       if (rot) {
-        tj[c] = (o.cx - x[j]) * fjy - (o.cy - y[j]) * fjx;
-        ti[c] = -((o.cx - x[i]) * fjy - (o.cy - y[i]) * fjx);
+        tj[c] = contact::moment(o.cx - x[j], o.cy - y[j], f.fx, f.fy);
+        ti[c] = -contact::moment(o.cx - x[i], o.cy - y[i], f.fx, f.fy);
       }
     });
   }
 
-  double energy(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const override {
-    place_vertices(P);
+  template <bool Mixed>
+  double energy_of(const fracdem::ParticleState& P, const fracdem::ContactTable& t) const {
     const std::uint32_t* off = P.vertex_offset.data();
     // An overlap per pair, as costly as the force: a tenth of the HPFRCC tension
     // run was this loop serial. On the team, in parallel_add's fixed blocks.
     return fracdem::parallel_add(static_cast<long>(t.size()), [&](long c, double& e) {
       const std::uint32_t i = t.i[c], j = t.j[c];
       fracdem::ConvexOverlap o;
-      if (!touching(P.x.data(), P.y.data(), P.radius.data(), off, wx_.data(), wy_.data(), i, j) ||
-          !fracdem::convex_overlap(wx_.data() + off[i], wy_.data() + off[i], off[i + 1] - off[i],
-                                   wx_.data() + off[j], wy_.data() + off[j], off[j + 1] - off[j], P.x[i], P.y[i],
-                                   P.x[j], P.y[j], o))
-        return;
-      const double lc = 2.0 * req_[i] * req_[j] / (req_[i] + req_[j]);
-      const double w = o.line_length > 0 ? o.line_length : std::sqrt(o.area);
-      e += E_ * o.area * o.area / (2.0 * lc * w);
+      if (!region<Mixed>(P.x.data(), P.y.data(), P.radius.data(), off, wx_.data(), wy_.data(), i, j, o)) return;
+      const double lc = contact::overlap_length(req_[i], req_[j]);
+      if constexpr (Mixed) {
+        const bool disk_i = off[i + 1] == off[i], disk_j = off[j + 1] == off[j];
+        if (disk_i && disk_j) {  // ∫ E A_lens / L_c dδ
+          const double d = std::hypot(P.x[j] - P.x[i], P.y[j] - P.y[i]);
+          e += E_ / lc * fracdem::circle_overlap::lens_depth_integral(P.radius[i], P.radius[j], d);
+          return;
+        }
+        if ((disk_i || disk_j) && o.line_length > 0) {
+          // The flat-face energy of the circular segment the contact line cuts
+          // off: exact for a disk on a face, as E A² / (2 L_c w) is for faces.
+          const std::uint32_t k = disk_i ? i : j;
+          const double s = disk_i ? 1.0 : -1.0;  // n points from i to j: +n towards the polygon when i is the disk
+          const double u = s * ((0.5 * (o.p1x + o.p2x) - P.x[k]) * o.nx + (0.5 * (o.p1y + o.p2y) - P.y[k]) * o.ny);
+          const double rk = P.radius[k];
+          e += E_ / lc * rk * rk * rk *
+               fracdem::circle_overlap::segment_depth_integral(std::atan2(0.5 * o.line_length, u));
+          return;
+        }
+      }
+      e += contact::overlap_energy(E_, o.area, lc, contact::contact_width(o.line_length, o.area));
     });
   }
 
- private:
   // World vertices (x, y) + R(θ) v of every polygon, once per evaluation.
   void place_vertices(const fracdem::ParticleState& P) const {
     const std::uint32_t* off = P.vertex_offset.data();
@@ -187,6 +220,19 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     });
   }
 
+  // The overlap region of pair (i, j), its normal from i to j; false when the
+  // interiors do not overlap.
+  template <bool Mixed>
+  static bool region(const double* x, const double* y, const double* r, const std::uint32_t* off, const double* wx,
+                     const double* wy, std::uint32_t i, std::uint32_t j, fracdem::ConvexOverlap& o) {
+    if constexpr (Mixed) {
+      if (off[i + 1] == off[i] || off[j + 1] == off[j]) return disk_region(x, y, r, off, wx, wy, i, j, o);
+    }
+    return touching(x, y, r, off, wx, wy, i, j) &&
+           fracdem::convex_overlap(wx + off[i], wy + off[i], off[i + 1] - off[i], wx + off[j], wy + off[j],
+                                   off[j + 1] - off[j], x[i], y[i], x[j], y[j], o);
+  }
+
   // Cheap rejections before the clipping: bounding circles, then the centre
   // line as a separating axis (the projections of the two polygons on it).
   static bool touching(const double* x, const double* y, const double* r, const std::uint32_t* off,
@@ -200,7 +246,35 @@ class PolygonOverlap final : public fracdem::ContactLaw {
     return hi > lo;
   }
 
+  // A pair with a disk: the bounding circles (exact for a disk), the centre
+  // line as a separating axis (a disk projects to ± r |d| about its centre),
+  // then the lens or the circle ∩ polygon region, and the normal from i to j.
+  static bool disk_region(const double* x, const double* y, const double* r, const std::uint32_t* off,
+                          const double* wx, const double* wy, std::uint32_t i, std::uint32_t j,
+                          fracdem::ConvexOverlap& o) {
+    namespace circle = fracdem::circle_overlap;
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double d2 = dx * dx + dy * dy, reach = r[i] + r[j];
+    if (d2 >= reach * reach) return false;
+    const bool disk_i = off[i + 1] == off[i], disk_j = off[j + 1] == off[j];
+    bool hit;
+    if (disk_i && disk_j) {
+      hit = circle::circle_circle(x[i], y[i], r[i], x[j], y[j], r[j], o);
+    } else {
+      double hi = disk_i ? r[i] * std::sqrt(d2) : -HUGE_VAL;
+      double lo = disk_j ? d2 - r[j] * std::sqrt(d2) : HUGE_VAL;
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) hi = std::max(hi, (wx[k] - x[i]) * dx + (wy[k] - y[i]) * dy);
+      for (std::uint32_t k = off[j]; k < off[j + 1]; ++k) lo = std::min(lo, (wx[k] - x[i]) * dx + (wy[k] - y[i]) * dy);
+      if (!(hi > lo)) return false;
+      const std::uint32_t d = disk_i ? i : j, p = disk_i ? j : i;
+      hit = circle::circle_polygon(x[d], y[d], r[d], wx + off[p], wy + off[p], off[p + 1] - off[p], o);
+    }
+    if (hit) fracdem::orient_contact_normal(o, x[i], y[i], x[j], y[j]);
+    return hit;
+  }
+
   double E_, gn_, mu_, gt_, kt_;
+  bool has_disks_ = false;
   std::vector<double> req_;
   mutable std::vector<double> wx_, wy_;
 };
@@ -208,5 +282,5 @@ class PolygonOverlap final : public fracdem::ContactLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::contact, "polygon_overlap", "1.0.0", PolygonOverlap,
-               "contact of convex polygons by overlap area (CGAL clipping), damping and Coulomb friction, "
-               "seed Eqs. 5–6, PHYSICS.md §2.2")
+               "contact of convex polygons (and of disks among them) by overlap area (CGAL clipping), damping and "
+               "Coulomb friction, seed Eqs. 5–6, PHYSICS.md §2.2")
