@@ -29,6 +29,7 @@ add_library(fracdem_kernel SHARED
   src/run_report.cpp
   src/scene.cpp
   src/scene_overrides.cpp
+  src/scene_resolved.cpp
   src/scene_schemas.cpp
   src/scene_value.cpp
   src/schema.cpp

@@ -118,6 +118,122 @@ void put_if(CheckpointWriter& w, const std::string& name, const std::vector<T>& 
   if (!v.empty()) w.put(name, v);
 }
 
+// What differs between the checkpoint's scene and plugins and this run's: one
+// line each, empty when the run may continue as the same run.
+std::vector<std::string> differences(const CheckpointReader& r, const Scene& scene) {
+  std::vector<std::string> differs;
+  // Compared as sets: checkpoints before the family table listed the blocks in another order.
+  auto was = lines(r.text("meta/plugins")), now = lines(plugin_list(scene));
+  std::sort(was.begin(), was.end());
+  std::sort(now.begin(), now.end());
+  std::vector<std::string> gone, added;
+  std::set_difference(was.begin(), was.end(), now.begin(), now.end(), std::back_inserter(gone));
+  std::set_difference(now.begin(), now.end(), was.begin(), was.end(), std::back_inserter(added));
+  for (std::size_t k = 0; k < std::max(gone.size(), added.size()); ++k) {
+    const std::string a = k < gone.size() ? gone[k] : "(none)", b = k < added.size() ? added[k] : "(none)";
+    differs.push_back("plugin " + a + " in the checkpoint, " + b + " now");
+  }
+  std::vector<std::string> scene_diff;
+  diff(comparable(YAML::Load(r.text("meta/scene"))), comparable(scene.resolved), "", scene_diff);
+  for (auto& d : scene_diff) differs.push_back("scene " + d);
+  return differs;
+}
+
+void restore_particles(CheckpointReader& r, ParticleState& P, const std::string& file) {
+  const auto n = r.scalar<std::uint64_t>("particles/n");
+  if (n != P.n)
+    throw CheckpointError(file + ": the checkpoint has " + std::to_string(n) + " particles, this scene builds " +
+                          std::to_string(P.n));
+  const long long np = static_cast<long long>(P.n);
+  for (auto [name, col] : particle_columns(P)) r.get(std::string("particles/") + name, *col, np);
+  if (P.has_rotations)
+    for (auto [name, col] : rotation_columns(P)) r.get(std::string("particles/") + name, *col, np);
+  r.get("particles/group", P.group, np);
+  if (P.has_polygons) {
+    r.get("particles/vertex_offset", P.vertex_offset, np + 1);
+    r.get("particles/vertex_x", P.vertex_x, static_cast<long long>(P.vertex_offset.back()));
+    r.get("particles/vertex_y", P.vertex_y, static_cast<long long>(P.vertex_offset.back()));
+  }
+}
+
+void restore_bonds(CheckpointReader& r, std::vector<BondTable>& tables, const std::string& file) {
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    BondTable& T = tables[t];
+    const std::string pre = "bonds[" + std::to_string(t) + "]/";
+    const long long m = static_cast<long long>(T.size());
+    std::vector<std::uint32_t> i, j;
+    r.get(pre + "i", i, m);
+    r.get(pre + "j", j, m);
+    if (i != T.i || j != T.j)
+      throw CheckpointError(file + ": the bonds of table " + std::to_string(t) +
+                            " join other particles than this scene's (another model)");
+    r.get(pre + "id", T.id, m);
+    r.get(pre + "broken", T.broken, m);
+    for (auto [name, col] : bond_columns(T))
+      if (!col->empty()) r.get(pre + name, *col, m);
+  }
+}
+
+void restore_contacts(CheckpointReader& r, ContactTable& C, const ParticleState& P, const std::string& file) {
+  std::vector<std::uint32_t> ci, cj;
+  r.get("contacts/i", ci);
+  r.get("contacts/j", cj, static_cast<long long>(ci.size()));
+  for (std::size_t k = 0; k < ci.size(); ++k)
+    if (ci[k] >= P.n || cj[k] >= P.n)
+      throw CheckpointError(file + ": contact pair " + std::to_string(k) + " names a particle beyond the " +
+                            std::to_string(P.n) + " of the scene");
+  C.begin_rebuild();
+  C.i = ci;
+  C.j = cj;
+  C.finalize(P.n, P.has_rotations);  // the gather lists; the slots come next
+  C.dt = r.scalar<double>("contacts/dt");
+  const long long mc = static_cast<long long>(C.size());
+  for (auto [name, col] : contact_columns(C))
+    if (!col->empty()) r.get(std::string("contacts/") + name, *col, mc);  // sized by finalize()
+}
+
+void restore_breaks(CheckpointReader& r, World& world, const std::string& file) {
+  std::vector<std::int64_t> bstep;
+  std::vector<double> btime, bx, by;
+  std::vector<std::uint64_t> belement;
+  std::vector<std::uint32_t> btable, bbond;
+  std::vector<std::uint8_t> bcause;
+  r.get("breaks/step", bstep);
+  const long long nb = static_cast<long long>(bstep.size());
+  r.get("breaks/time", btime, nb);
+  r.get("breaks/element", belement, nb);
+  r.get("breaks/table", btable, nb);
+  r.get("breaks/bond", bbond, nb);
+  r.get("breaks/x", bx, nb);
+  r.get("breaks/y", by, nb);
+  r.get("breaks/cause", bcause, nb);
+  const std::size_t capacity = world.breaks.capacity();
+  world.breaks.clear();
+  world.breaks.reserve(std::max<std::size_t>(capacity, bstep.size()));
+  for (std::size_t k = 0; k < bstep.size(); ++k) {
+    if (btable[k] >= world.bonds.size() || bbond[k] >= world.bonds[btable[k]].size())
+      throw CheckpointError(file + ": break " + std::to_string(k) + " names a bond this scene does not have");
+    world.breaks.push_back(BreakEvent{bstep[k], btime[k], belement[k], btable[k], bbond[k], bx[k], by[k],
+                                      static_cast<BreakCause>(bcause[k])});
+  }
+}
+
+// The quasi-static driver's history of the load levels each load step relaxed at.
+std::vector<std::vector<double>> read_until_history(CheckpointReader& r, const std::string& file) {
+  std::vector<double> until;
+  std::vector<std::uint64_t> until_sizes;
+  r.get("run/until_sizes", until_sizes);
+  r.get("run/until", until);
+  std::vector<std::vector<double>> history;
+  std::size_t at = 0;
+  for (auto s : until_sizes) {
+    if (s > until.size() - at) throw CheckpointError(file + ": corrupted run/until history");
+    history.emplace_back(until.begin() + static_cast<long>(at), until.begin() + static_cast<long>(at + s));
+    at += s;
+  }
+  return history;
+}
+
 }  // namespace
 
 std::vector<CheckpointSection> Simulation::checkpoint() const {
@@ -220,29 +336,12 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
 
 void Simulation::restore(const std::vector<CheckpointSection>& sections, const std::string& file, bool allow_changes) {
   CheckpointReader r(sections, file);
-  const auto plugins = plugins_.checkpointed();
   const auto abi = r.scalar<std::int64_t>("meta/abi");
   if (abi != kAbiVersion)
     throw CheckpointError(file + ": written by fracdem " + r.text("meta/fracdem") + " (kernel ABI " +
                           std::to_string(abi) + "); this is fracdem " + kVersion + " (kernel ABI " +
                           std::to_string(kAbiVersion) + "): the state layout differs, the run cannot continue");
-  std::vector<std::string> differs;
-  {
-    // Compared as sets: checkpoints before the family table listed the blocks in another order.
-    auto was = lines(r.text("meta/plugins")), now = lines(plugin_list(scene_));
-    std::sort(was.begin(), was.end());
-    std::sort(now.begin(), now.end());
-    std::vector<std::string> gone, added;
-    std::set_difference(was.begin(), was.end(), now.begin(), now.end(), std::back_inserter(gone));
-    std::set_difference(now.begin(), now.end(), was.begin(), was.end(), std::back_inserter(added));
-    for (std::size_t k = 0; k < std::max(gone.size(), added.size()); ++k) {
-      const std::string a = k < gone.size() ? gone[k] : "(none)", b = k < added.size() ? added[k] : "(none)";
-      differs.push_back("plugin " + a + " in the checkpoint, " + b + " now");
-    }
-    std::vector<std::string> scene_diff;
-    diff(comparable(YAML::Load(r.text("meta/scene"))), comparable(scene_.resolved), "", scene_diff);
-    for (auto& d : scene_diff) differs.push_back("scene " + d);
-  }
+  const std::vector<std::string> differs = differences(r, scene_);
   if (!differs.empty() && !allow_changes) {
     std::string msg = file + ": the checkpoint was written by another scene or other plugins than this run's:";
     for (const auto& d : differs) msg += "\n  " + d;
@@ -252,88 +351,38 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   }
   for (const auto& d : differs) health_.warnings().push_back(file + ": restarting despite a change: " + d);
 
-  auto& P = world_.particles;
-  const auto n = r.scalar<std::uint64_t>("particles/n");
-  if (n != P.n)
-    throw CheckpointError(file + ": the checkpoint has " + std::to_string(n) + " particles, this scene builds " +
-                          std::to_string(P.n));
-  const long long np = static_cast<long long>(P.n);
-  for (auto [name, col] : particle_columns(P)) r.get(std::string("particles/") + name, *col, np);
-  if (P.has_rotations)
-    for (auto [name, col] : rotation_columns(P)) r.get(std::string("particles/") + name, *col, np);
-  r.get("particles/group", P.group, np);
-  if (P.has_polygons) {
-    r.get("particles/vertex_offset", P.vertex_offset, np + 1);
-    r.get("particles/vertex_x", P.vertex_x, static_cast<long long>(P.vertex_offset.back()));
-    r.get("particles/vertex_y", P.vertex_y, static_cast<long long>(P.vertex_offset.back()));
-  }
-
-  for (std::size_t t = 0; t < world_.bonds.size(); ++t) {
-    BondTable& T = world_.bonds[t];
-    const std::string pre = "bonds[" + std::to_string(t) + "]/";
-    const long long m = static_cast<long long>(T.size());
-    std::vector<std::uint32_t> i, j;
-    r.get(pre + "i", i, m);
-    r.get(pre + "j", j, m);
-    if (i != T.i || j != T.j)
-      throw CheckpointError(file + ": the bonds of table " + std::to_string(t) +
-                            " join other particles than this scene's (another model)");
-    r.get(pre + "id", T.id, m);
-    r.get(pre + "broken", T.broken, m);
-    for (auto [name, col] : bond_columns(T))
-      if (!col->empty()) r.get(pre + name, *col, m);
-  }
-
-  ContactTable& C = world_.contacts;
-  std::vector<std::uint32_t> ci, cj;
-  r.get("contacts/i", ci);
-  r.get("contacts/j", cj, static_cast<long long>(ci.size()));
-  for (std::size_t k = 0; k < ci.size(); ++k)
-    if (ci[k] >= P.n || cj[k] >= P.n)
-      throw CheckpointError(file + ": contact pair " + std::to_string(k) + " names a particle beyond the " +
-                            std::to_string(P.n) + " of the scene");
-  C.begin_rebuild();
-  C.i = ci;
-  C.j = cj;
-  C.finalize(P.n, P.has_rotations);  // the gather lists; the slots come next
-  C.dt = r.scalar<double>("contacts/dt");
-  const long long mc = static_cast<long long>(C.size());
-  for (auto [name, col] : contact_columns(C))
-    if (!col->empty()) r.get(std::string("contacts/") + name, *col, mc);  // sized by finalize()
+  restore_particles(r, world_.particles, file);
+  restore_bonds(r, world_.bonds, file);
+  restore_contacts(r, world_.contacts, world_.particles, file);
   if (BroadPhase* bp = assembly_.broad_phase.get()) {
     r.prefix = "broad_phase/";
     bp->restore(r, world_);
     r.prefix.clear();
   }
-
-  std::vector<std::int64_t> bstep;
-  std::vector<double> btime, bx, by;
-  std::vector<std::uint64_t> belement;
-  std::vector<std::uint32_t> btable, bbond;
-  std::vector<std::uint8_t> bcause;
-  r.get("breaks/step", bstep);
-  const long long nb = static_cast<long long>(bstep.size());
-  r.get("breaks/time", btime, nb);
-  r.get("breaks/element", belement, nb);
-  r.get("breaks/table", btable, nb);
-  r.get("breaks/bond", bbond, nb);
-  r.get("breaks/x", bx, nb);
-  r.get("breaks/y", by, nb);
-  r.get("breaks/cause", bcause, nb);
-  const std::size_t capacity = world_.breaks.capacity();
-  world_.breaks.clear();
-  world_.breaks.reserve(std::max<std::size_t>(capacity, bstep.size()));
-  for (std::size_t k = 0; k < bstep.size(); ++k) {
-    if (btable[k] >= world_.bonds.size() || bbond[k] >= world_.bonds[btable[k]].size())
-      throw CheckpointError(file + ": break " + std::to_string(k) + " names a bond this scene does not have");
-    world_.breaks.push_back(BreakEvent{bstep[k], btime[k], belement[k], btable[k], bbond[k], bx[k], by[k],
-                                       static_cast<BreakCause>(bcause[k])});
-  }
-
+  restore_breaks(r, world_, file);
   world_.seed = r.scalar<std::uint64_t>("meta/seed");
   world_.step = r.scalar<std::int64_t>("meta/step");
   world_.time = r.scalar<double>("meta/time");
   world_.dt = r.scalar<double>("meta/dt");
+  restore_run_state(r, file);
+
+  // Bond energies are a function of the restored positions: recomputed, not stored.
+  if (assembly_.bond_energies) pipeline_.evaluate_bond_energies();
+  // The integrator sizes its buffers in init(); its restore() then fills them.
+  plugins_.integrator->init(world_);
+  for (const auto& [prefix, plugin] : plugins_.checkpointed()) {
+    r.prefix = "plugin/" + prefix;
+    plugin->restore(r);
+  }
+  r.prefix.clear();
+  prepared_ = true;
+  restarted_ = true;
+  restart_file_ = file;
+  restart_step_ = world_.step;
+}
+
+// The drivers' and the recorder's counters, the stability estimate.
+void Simulation::restore_run_state(CheckpointReader& r, const std::string& file) {
   QuasiStaticDriver::State none;
   QuasiStaticDriver::State& qs = qs_ ? qs_->state : none;
   clock_.load_time = r.scalar<double>("run/load_time");
@@ -344,43 +393,19 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   qs.in_relax = r.scalar<bool>("run/in_relax");
   qs.relax_breaks = r.scalar<std::uint64_t>("run/relax_breaks");
   qs.relax_since_break = r.scalar<std::int64_t>("run/relax_since_break");
+  qs.until_history = read_until_history(r, file);
   stops_.state.breaks_seen = r.scalar<std::uint64_t>("run/breaks_seen");
   stops_.state.next_check = r.scalar<std::int64_t>("run/next_check");
   forces_.set_residual(r.scalar<double>("run/residual"));
   pipeline_.set_rejected_steps(r.scalar<std::int64_t>("run/rejected_steps"));
   r.get("run/written", recorder_.state.written, static_cast<long long>(plugins_.outputs.size()));
   recorder_.state.recorded = r.scalar<std::int64_t>("run/recorded");
-  std::vector<double> until;
-  std::vector<std::uint64_t> until_sizes;
-  r.get("run/until_sizes", until_sizes);
-  r.get("run/until", until);
-  qs.until_history.clear();
-  std::size_t at = 0;
-  for (auto s : until_sizes) {
-    if (s > until.size() - at) throw CheckpointError(file + ": corrupted run/until history");
-    qs.until_history.emplace_back(until.begin() + static_cast<long>(at), until.begin() + static_cast<long>(at + s));
-    at += s;
-  }
   ModeEstimate& mode = health_.mode();
   mode.omega_max = r.scalar<double>("run/mode_omega_max");
   mode.particle = r.scalar<std::uint64_t>("run/mode_particle");
   mode.rotation = r.scalar<bool>("run/mode_rotation");
   mode.x = r.scalar<double>("run/mode_x");
   mode.y = r.scalar<double>("run/mode_y");
-
-  // Bond energies are a function of the restored positions: recomputed, not stored.
-  if (assembly_.bond_energies) pipeline_.evaluate_bond_energies();
-  // The integrator sizes its buffers in init(); its restore() then fills them.
-  plugins_.integrator->init(world_);
-  for (const auto& [prefix, plugin] : plugins) {
-    r.prefix = "plugin/" + prefix;
-    plugin->restore(r);
-  }
-  r.prefix.clear();
-  prepared_ = true;
-  restarted_ = true;
-  restart_file_ = file;
-  restart_step_ = world_.step;
 }
 
 }  // namespace fracdem

@@ -147,34 +147,194 @@ void set_path(Scene& scene, const std::string& base_dir) {
   }
 }
 
+// Where a scene's errors without a place of their own point: a scene file's
+// top; a scene built in code has no lines, so its errors carry the key path alone.
+Location top_of(const YAML::Node& root, const std::string& name) {
+  const int at = root.Mark().line >= 0 ? 1 : 0;
+  return Location{name, at, at};
+}
+
+// Reads one scene tree into a Scene, part by part, collecting every error.
+class SceneReader {
+ public:
+  SceneReader(const YAML::Node& root, const std::string& name, Loader& L, Diagnostics& diag, Scene& scene)
+      : root_(root), name_(name), L_(L), diag_(diag), scene_(scene),
+        top_(top_of(root, name)) {}
+
+  void read(const SceneOptions& opts, PluginCatalog& catalog) {
+    check_top_keys();
+    read_version_and_seed(opts);
+    read_plugin_path(catalog);  // before any plugin is looked up
+    read_plugin_blocks();
+    read_bond_families();
+    read_stop_and_quasi_static();
+    read_optional_blocks();
+    read_measure();
+  }
+
+ private:
+  YAML::Node get(const std::string& k) const {
+    for (auto it = root_.begin(); it != root_.end(); ++it)
+      if (it->first.Scalar() == k) return it->second;
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+
+  void check_top_keys() {
+    L_.check_duplicates(root_, "");
+    for (auto it = root_.begin(); it != root_.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (std::find(top_keys().begin(), top_keys().end(), k) != top_keys().end()) continue;
+      std::string msg = "unknown top-level key '" + k + "'";
+      const std::string near = nearest_name(k, top_keys());
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      L_.error(it->first, k, msg + "; valid keys: " + join(top_keys()));
+    }
+  }
+
+  void read_version_and_seed(const SceneOptions& opts) {
+    ParamSpec version;
+    version.name = "fracdem";
+    version.type = ParamType::Integer;
+    version.min = 1;
+    version.max = 1;
+    if (YAML::Node v = get("fracdem"); !v.IsDefined())
+      diag_.error(top_, "fracdem", "missing the scene format version: add 'fracdem: 1' at the top");
+    else if (auto val = parse_param(version, v, "fracdem", L_.reporter()))
+      scene_.format_version = static_cast<int>(std::get<std::int64_t>(*val));
+    if (YAML::Node v = get("seed"); v.IsDefined()) {
+      ParamSpec seed;
+      seed.type = ParamType::Integer;
+      seed.min = 0;
+      if (auto val = parse_param(seed, v, "seed", L_.reporter()))
+        scene_.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(*val));
+    }
+    if (opts.seed) scene_.seed = *opts.seed;
+  }
+
+  void read_plugin_path(PluginCatalog& catalog) {
+    YAML::Node v = get("plugin_path");
+    if (!v.IsDefined()) return;
+    if (v.IsScalar()) {
+      scene_.plugin_path.push_back(v.Scalar());
+    } else if (v.IsSequence()) {
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (v[k].IsScalar()) scene_.plugin_path.push_back(v[k].Scalar());
+        else L_.error(v[k], "plugin_path[" + std::to_string(k) + "]", "expected a folder name, found " + describe_node(v[k]));
+      }
+    } else {
+      L_.error(v, "plugin_path", "expected a folder or a list of folders, found " + describe_node(v));
+    }
+    set_path(scene_, fs::path(name_).parent_path().string());
+    for (std::size_t k = 0; k < scene_.plugin_path.size(); ++k) {
+      std::error_code ec;
+      if (!fs::is_directory(scene_.plugin_path[k], ec))
+        L_.error(v.IsSequence() ? v[k] : v, v.IsSequence() ? "plugin_path[" + std::to_string(k) + "]" : "plugin_path",
+                 "expected a folder of plugin libraries, found no folder " + scene_.plugin_path[k]);
+      catalog.append_dir(scene_.plugin_path[k]);
+    }
+  }
+
+  // Plugin blocks, family by family (fracdem/families.hpp).
+  void read_plugin_blocks() {
+    for (const FamilyInfo& f : families()) {
+      YAML::Node v = get(f.scene_key);
+      auto& into = scene_.of(f.id);
+      switch (f.count) {
+        case Multiplicity::exactly_one:
+          if (!v.IsDefined()) diag_.error(top_, f.scene_key, f.missing_hint);
+          else if (auto b = L_.block(v, f.name, f.scene_key)) into.push_back(*b);
+          break;
+        case Multiplicity::at_most_one:
+          if (v.IsDefined() && !v.IsNull())
+            if (auto b = L_.block(v, f.name, f.scene_key)) into.push_back(*b);
+          break;
+        case Multiplicity::list:
+          // A bond block may name the generated family it takes.
+          into = L_.block_list(v, f.name, f.scene_key,
+                               f.id == FamilyId::bond ? std::vector<std::string>{"family"} : std::vector<std::string>{});
+          break;
+      }
+    }
+  }
+
+  // The generated bond family each bond block takes (its `family` key).
+  void read_bond_families() {
+    YAML::Node bonds = get("bonds");
+    for (auto& b : scene_.of(FamilyId::bond)) {
+      const std::size_t idx = std::stoul(b.path.substr(6, b.path.size() - 7));
+      YAML::Node bn = bonds.IsSequence() ? bonds[idx] : bonds;
+      for (auto it = bn.begin(); it != bn.end(); ++it) {
+        if (it->first.Scalar() != "family") continue;
+        if (it->second.IsScalar()) b.bond_family = it->second.Scalar();
+        else L_.error(it->second, b.path + ".family", "expected the name of a bond family, found " + describe_node(it->second));
+      }
+    }
+  }
+
+  void read_stop_and_quasi_static() {
+    Schema stop_schema;
+    describe_stop(stop_schema);
+    if (YAML::Node v = get("stop"); !v.IsDefined()) {
+      diag_.error(top_, "stop", "missing 'stop': expected a map with max_steps or max_time (and optionally broken_in_two)");
+    } else if (!v.IsMap()) {
+      L_.error(v, "stop", "expected a map with max_steps or max_time, found " + describe_node(v));
+    } else {
+      scene_.stop = L_.params(v, stop_schema, "stop", "the stop block", {});
+      if (!scene_.stop.has("max_steps") && !scene_.stop.has("max_time") && !get("quasi_static").IsDefined())
+        L_.error(v, "stop", "expected max_steps or max_time (or both), found neither: a run needs an end (a quasi_static "
+                            "run ends at its max_strain: give stop: {} there)");
+    }
+    if (YAML::Node v = get("quasi_static"); v.IsDefined()) {
+      Schema qs;
+      describe_quasi_static(qs);
+      if (!v.IsMap()) L_.error(v, "quasi_static", "expected a map such as {strain_step: 1e-5, max_strain: 0.01}, found " + describe_node(v));
+      else scene_.quasi_static = L_.params(v, qs, "quasi_static", "the quasi_static block", {});
+      scene_.quasi_static_where = L_.loc(v, "quasi_static");
+    }
+  }
+
+  void read_optional_blocks() {
+    struct Optional {
+      const char* key;
+      void (*describe)(Schema&);
+      const char* example;
+      std::optional<Params>* into;
+    };
+    for (const Optional& o : {Optional{"neighbors", describe_neighbors, "{skin: 0.05}", &scene_.neighbors},
+                              Optional{"gravity", describe_gravity, "{g: [0, -9.81]}", &scene_.gravity},
+                              Optional{"checkpoint", describe_checkpoint, "{every: 10000, keep: 2}", &scene_.checkpoint}}) {
+      YAML::Node v = get(o.key);
+      if (!v.IsDefined()) continue;
+      Schema schema;
+      o.describe(schema);
+      if (!v.IsMap()) {
+        L_.error(v, o.key, std::string("expected a map such as ") + o.example + ", found " + describe_node(v));
+        continue;
+      }
+      *o.into = L_.params(v, schema, o.key, std::string("the ") + o.key + " block", {});
+    }
+  }
+
+  void read_measure() {
+    Schema measure_schema;
+    describe_measure(measure_schema);
+    if (YAML::Node v = get("measure"); v.IsDefined()) {
+      if (!v.IsMap()) L_.error(v, "measure", "expected a map such as {axis: x}, found " + describe_node(v));
+      else scene_.measure = L_.params(v, measure_schema, "measure", "the measure block", {});
+    } else {
+      scene_.measure.set("axis", std::string("x"));
+    }
+  }
+
+  const YAML::Node& root_;
+  const std::string& name_;
+  Loader& L_;
+  Diagnostics& diag_;
+  Scene& scene_;
+  const Location top_;
+};
+
 }  // namespace
-
-std::string emit_yaml(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << n;
-  return std::string(e.c_str()) + "\n";
-}
-
-static YAML::Node block_yaml(const Block& b, const Schema& schema) {
-  YAML::Node n;
-  n["type"] = b.type;
-  if (!b.bond_family.empty()) n["family"] = b.bond_family;
-  for (auto& s : schema.params()) {
-    auto it = b.params.values().find(s.name);
-    if (it != b.params.values().end()) n[s.name] = to_yaml(it->second, &s);
-  }
-  return n;
-}
-
-static YAML::Node params_yaml(const Params& p, const Schema& schema) {
-  YAML::Node n(YAML::NodeType::Map);
-  for (auto& s : schema.params()) {
-    auto it = p.values().find(s.name);
-    if (it != p.values().end()) n[s.name] = to_yaml(it->second, &s);
-  }
-  return n;
-}
 
 Scene load_scene_text(const std::string& text, const std::string& name, const SceneOptions& opts,
                       PluginCatalog& catalog, Diagnostics& diag) {
@@ -197,14 +357,12 @@ Scene load_scene_yaml(YAML::Node root, const std::string& name, const SceneOptio
                       Diagnostics& diag) {
   Scene scene;
   scene.file = name;
-  // A scene file's errors without a place of their own point at its top; a
-  // scene built in code has no lines: its errors carry the key path alone.
-  const Location top{name, root.Mark().line >= 0 ? 1 : 0, root.Mark().line >= 0 ? 1 : 0};
   if (!root.IsMap()) {
-    diag.error(top, "", "expected a map of scene blocks (fracdem, model, bonds, integrator, ...), found " +
-                                             describe_node(root));
+    diag.error(top_of(root, name), "", "expected a map of scene blocks (fracdem, model, bonds, integrator, ...), found " +
+                            describe_node(root));
     return scene;
   }
+  // --set applies to the tree before anything is read from it.
   std::vector<Override> overrides;
   for (auto& s : opts.set) {
     Override o;
@@ -213,190 +371,8 @@ Scene load_scene_yaml(YAML::Node root, const std::string& name, const SceneOptio
     else overrides.push_back(o);
   }
   Loader L(name, catalog, diag, overrides);
-  L.check_duplicates(root, "");
-
-  // Unknown top-level keys.
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    const std::string k = it->first.Scalar();
-    if (std::find(top_keys().begin(), top_keys().end(), k) == top_keys().end()) {
-      std::string msg = "unknown top-level key '" + k + "'";
-      const std::string near = nearest_name(k, top_keys());
-      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      L.error(it->first, k, msg + "; valid keys: " + join(top_keys()));
-    }
-  }
-  auto get = [&](const std::string& k) {
-    YAML::Node found(YAML::NodeType::Undefined);
-    for (auto it = root.begin(); it != root.end(); ++it)
-      if (it->first.Scalar() == k) { found = it->second; break; }
-    return found;
-  };
-
-  // Format version.
-  {
-    YAML::Node v = get("fracdem");
-    ParamSpec s;
-    s.name = "fracdem";
-    s.type = ParamType::Integer;
-    s.min = 1;
-    s.max = 1;
-    if (!v.IsDefined())
-      diag.error(top, "fracdem", "missing the scene format version: add 'fracdem: 1' at the top");
-    else if (auto val = parse_param(s, v, "fracdem", L.reporter()))
-      scene.format_version = static_cast<int>(std::get<std::int64_t>(*val));
-  }
-  // Seed.
-  if (YAML::Node v = get("seed"); v.IsDefined()) {
-    ParamSpec s;
-    s.type = ParamType::Integer;
-    s.min = 0;
-    if (auto val = parse_param(s, v, "seed", L.reporter())) scene.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(*val));
-  }
-  if (opts.seed) scene.seed = *opts.seed;
-  // Plugin path, before any plugin is looked up.
-  if (YAML::Node v = get("plugin_path"); v.IsDefined()) {
-    if (v.IsScalar()) scene.plugin_path.push_back(v.Scalar());
-    else if (v.IsSequence()) {
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        if (v[k].IsScalar()) scene.plugin_path.push_back(v[k].Scalar());
-        else L.error(v[k], "plugin_path[" + std::to_string(k) + "]", "expected a folder name, found " + describe_node(v[k]));
-      }
-    } else {
-      L.error(v, "plugin_path", "expected a folder or a list of folders, found " + describe_node(v));
-    }
-    set_path(scene, fs::path(name).parent_path().string());
-    for (std::size_t k = 0; k < scene.plugin_path.size(); ++k) {
-      std::error_code ec;
-      if (!fs::is_directory(scene.plugin_path[k], ec))
-        L.error(v.IsSequence() ? v[k] : v, v.IsSequence() ? "plugin_path[" + std::to_string(k) + "]" : "plugin_path",
-                "expected a folder of plugin libraries, found no folder " + scene.plugin_path[k]);
-      catalog.append_dir(scene.plugin_path[k]);
-    }
-  }
-
-  // Plugin blocks, family by family (fracdem/families.hpp).
-  for (const FamilyInfo& f : families()) {
-    YAML::Node v = get(f.scene_key);
-    auto& into = scene.of(f.id);
-    switch (f.count) {
-      case Multiplicity::exactly_one:
-        if (!v.IsDefined()) diag.error(top, f.scene_key, f.missing_hint);
-        else if (auto b = L.block(v, f.name, f.scene_key)) into.push_back(*b);
-        break;
-      case Multiplicity::at_most_one:
-        if (v.IsDefined() && !v.IsNull())
-          if (auto b = L.block(v, f.name, f.scene_key)) into.push_back(*b);
-        break;
-      case Multiplicity::list:
-        // A bond block may name the generated family it takes.
-        into = L.block_list(v, f.name, f.scene_key,
-                            f.id == FamilyId::bond ? std::vector<std::string>{"family"} : std::vector<std::string>{});
-        break;
-    }
-  }
-
-  // Bond family selectors.
-  {
-    YAML::Node bonds = get("bonds");
-    for (auto& b : scene.of(FamilyId::bond)) {
-      const std::size_t idx = std::stoul(b.path.substr(6, b.path.size() - 7));
-      YAML::Node bn = bonds.IsSequence() ? bonds[idx] : bonds;
-      for (auto it = bn.begin(); it != bn.end(); ++it)
-        if (it->first.Scalar() == "family") {
-          if (it->second.IsScalar()) b.bond_family = it->second.Scalar();
-          else L.error(it->second, b.path + ".family", "expected the name of a bond family, found " + describe_node(it->second));
-        }
-    }
-  }
-
-  // Kernel blocks.
-  Schema stop_schema, measure_schema;
-  describe_stop(stop_schema);
-  describe_measure(measure_schema);
-  if (YAML::Node v = get("stop"); !v.IsDefined()) {
-    diag.error(top, "stop", "missing 'stop': expected a map with max_steps or max_time (and optionally broken_in_two)");
-  } else if (!v.IsMap()) {
-    L.error(v, "stop", "expected a map with max_steps or max_time, found " + describe_node(v));
-  } else {
-    scene.stop = L.params(v, stop_schema, "stop", "the stop block", {});
-    if (!scene.stop.has("max_steps") && !scene.stop.has("max_time") && !get("quasi_static").IsDefined())
-      L.error(v, "stop", "expected max_steps or max_time (or both), found neither: a run needs an end (a quasi_static "
-                         "run ends at its max_strain: give stop: {} there)");
-  }
-  if (YAML::Node v = get("quasi_static"); v.IsDefined()) {
-    Schema qs;
-    describe_quasi_static(qs);
-    if (!v.IsMap()) L.error(v, "quasi_static", "expected a map such as {strain_step: 1e-5, max_strain: 0.01}, found " + describe_node(v));
-    else scene.quasi_static = L.params(v, qs, "quasi_static", "the quasi_static block", {});
-    scene.quasi_static_where = L.loc(v, "quasi_static");
-  }
-  struct Optional {
-    const char* key;
-    void (*describe)(Schema&);
-    const char* example;
-    std::optional<Params>* into;
-  };
-  for (const Optional& o : {Optional{"neighbors", describe_neighbors, "{skin: 0.05}", &scene.neighbors},
-                            Optional{"gravity", describe_gravity, "{g: [0, -9.81]}", &scene.gravity},
-                            Optional{"checkpoint", describe_checkpoint, "{every: 10000, keep: 2}", &scene.checkpoint}}) {
-    YAML::Node v = get(o.key);
-    if (!v.IsDefined()) continue;
-    Schema schema;
-    o.describe(schema);
-    if (!v.IsMap()) {
-      L.error(v, o.key, std::string("expected a map such as ") + o.example + ", found " + describe_node(v));
-      continue;
-    }
-    *o.into = L.params(v, schema, o.key, std::string("the ") + o.key + " block", {});
-  }
-  if (YAML::Node v = get("measure"); v.IsDefined()) {
-    if (!v.IsMap()) L.error(v, "measure", "expected a map such as {axis: x}, found " + describe_node(v));
-    else scene.measure = L.params(v, measure_schema, "measure", "the measure block", {});
-  } else {
-    scene.measure.set("axis", std::string("x"));
-  }
-
-  if (!diag.empty()) return scene;
-
-  // The resolved scene, every default filled in, rerunnable as it stands.
-  YAML::Node r;
-  r["fracdem"] = scene.format_version;
-  r["seed"] = scene.seed;
-  if (!scene.plugin_path.empty()) r["plugin_path"] = scene.plugin_path;
-  for (const FamilyInfo& f : families()) {
-    const auto& blocks = scene.of(f.id);
-    if (f.count != Multiplicity::list) {
-      if (!blocks.empty()) r[f.scene_key] = block_yaml(blocks.front(), blocks.front().plugin->schema);
-      continue;
-    }
-    if (blocks.empty() && !f.listed_when_empty) continue;
-    YAML::Node l(YAML::NodeType::Sequence);
-    for (auto& b : blocks) l.push_back(block_yaml(b, b.plugin->schema));
-    r[f.scene_key] = l;
-  }
-  if (scene.quasi_static) {
-    Schema qs;
-    describe_quasi_static(qs);
-    r["quasi_static"] = params_yaml(*scene.quasi_static, qs);
-  }
-  if (scene.gravity) {
-    Schema g;
-    describe_gravity(g);
-    r["gravity"] = params_yaml(*scene.gravity, g);
-  }
-  if (scene.checkpoint) {
-    Schema c;
-    describe_checkpoint(c);
-    r["checkpoint"] = params_yaml(*scene.checkpoint, c);
-  }
-  if (scene.neighbors) {
-    Schema nb;
-    describe_neighbors(nb);
-    r["neighbors"] = params_yaml(*scene.neighbors, nb);
-  }
-  r["stop"] = params_yaml(scene.stop, stop_schema);
-  r["measure"] = params_yaml(scene.measure, measure_schema);
-  scene.resolved = r;
+  SceneReader(root, name, L, diag, scene).read(opts, catalog);
+  if (diag.empty()) scene.resolved = resolved_scene_yaml(scene);
   return scene;
 }
 

@@ -90,6 +90,8 @@ void describe_checkpoint(Schema& s);
 void describe_quasi_static(Schema& s);
 
 std::string emit_yaml(const YAML::Node& n);
+// The loaded scene with every default filled in (Scene::resolved; scene_resolved.cpp).
+YAML::Node resolved_scene_yaml(const Scene& scene);
 
 // Applies one --set key.path=value to the scene tree; "" or the message why not.
 // `out` gets the text and the canonical path it reached (scene_overrides.cpp).

@@ -113,6 +113,7 @@ class Simulation {
   void register_observables();
   void warn_unsaved_history();
   void write_checkpoint();
+  void restore_run_state(CheckpointReader& r, const std::string& file);  // checkpoint.cpp
 
   const Scene& scene_;
   PluginCatalog& catalog_;  // loaded the plugins' libraries; outlives the simulation
