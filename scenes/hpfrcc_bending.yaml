@@ -1,5 +1,5 @@
 # Notched HPFRCC beam in three-point bending (seed "Failure under bending",
-# Figs. 21-22; PHYSICS.md §4.3; docs/models/hpfrcc.md). A beam of 80 x 20
+# Figs. 21-22; docs/models/hpfrcc.md). A beam of 80 x 20
 # Voronoi polygons (L_c = 1 mm, a = 0.8) with a 1 mm wide, 4 mm deep notch under
 # mid-span, fibres at v_f = 0.2, rests on two rigid supports 70 mm apart; a rigid
 # loading pin pushes mid-span down at 20 mm/s. The load-deflection curve of the

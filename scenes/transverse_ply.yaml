@@ -1,5 +1,6 @@
-# Transverse ply cracking (PHYSICS.md §4.1, seed Figs. 6-10) at the paper's size:
-# n_x = 800 fibre columns, n_y = 10 fibres thick, m = 4, a_i = 3 (seed Fig. 9c-f).
+# Transverse ply cracking (docs/models/transverse_ply.md, seed Figs. 6-10) at the
+# paper's size: n_x = 800 fibre columns, n_y = 10 fibres thick, m = 4, a_i = 3 (seed
+# Fig. 9c-f).
 # Units are consistent but arbitrary: spacing 1, spring stiffness 1, fibre mass 1.
 fracdem: 1
 seed: 1

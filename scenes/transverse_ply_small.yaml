@@ -1,5 +1,5 @@
-# Transverse ply cracking (PHYSICS.md §4.1, seed Figs. 6-10), small: 100 fibre
-# columns, 10 fibres thick; the paper's size (n_x = 800) is scenes/transverse_ply.yaml.
+# Transverse ply cracking (docs/models/transverse_ply.md, seed Figs. 6-10), small:
+# 100 fibre columns, 10 fibres thick; the paper's size (n_x = 800) is scenes/transverse_ply.yaml.
 # Units are consistent but arbitrary: spacing 1, spring stiffness 1, fibre mass 1.
 fracdem: 1
 seed: 1

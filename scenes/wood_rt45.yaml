@@ -1,4 +1,4 @@
-# Spruce wood in the RT plane, fracture of a notched specimen (PHYSICS.md §4.2, seed
+# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, seed
 # "Anisotropic Degradation of Wood", Figs. 13-14). RT45: the ring turned by 45°: the crack alternates between peeling along the files and
 # cell-wall fracture across them, an intermittent path (seed Fig. 14).
 # One year ring square (1.05 mm), a slot from the top edge to just below mid-height. Pins a

@@ -1,4 +1,4 @@
-# Spruce wood in the RT plane, fracture of a notched specimen (PHYSICS.md §4.2, seed
+# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, seed
 # "Anisotropic Degradation of Wood", Figs. 13-14). TR: load along T, the crack runs along R between the radial files: peeling, smooth
 # crack surfaces (seed Fig. 14).
 # One year ring square (1.05 mm), a slot from the top edge to just below mid-height. Pins a

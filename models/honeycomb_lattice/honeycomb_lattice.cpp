@@ -1,4 +1,4 @@
-// Hexagonal honeycomb of nodes joined by walls (PHYSICS.md §4.2; Gibson & Ashby,
+// Hexagonal honeycomb of nodes joined by walls (docs/models/wood.md; Gibson & Ashby,
 // Cellular Solids, ch. 4): nx × ny cells with vertical walls of length h parallel
 // to y and inclined walls of length l at the cell angle θ to x (Gibson–Ashby's X1
 // along x). θ = 30°, h = l is the regular honeycomb; other θ and h/l give the
@@ -145,4 +145,4 @@ class HoneycombLattice final : public fracdem::Generator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::generator, "honeycomb_lattice", "1.0.0", HoneycombLattice,
-               "hexagonal honeycomb of nodes and walls (vertical / inclined families), PHYSICS.md §4.2")
+               "hexagonal honeycomb of nodes and walls (vertical / inclined families), docs/models/wood.md")

@@ -1,6 +1,6 @@
 #pragma once
 // Fibres thrown on the random lattice of the HPFRCC model (seed "Fracture in
-// HPFRCC", PHYSICS.md §1.5 and §4.3; docs/models/hpfrcc.md).
+// HPFRCC"; docs/physics.md "Fibre placement"; docs/models/hpfrcc.md).
 //
 // The composite holds fibres of length L_f and cross-section h_f per unit
 // thickness at a volume fraction v_f: N = round(v_f A / (h_f L_f)) fibres in a

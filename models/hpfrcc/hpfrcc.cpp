@@ -1,11 +1,11 @@
 // Generator `hpfrcc`: high-performance fibre-reinforced cement composite (seed
-// "Fracture in HPFRCC", PHYSICS.md §4.3; docs/models/hpfrcc.md). The matrix is
-// the random lattice of Moukarzel and Herrmann (models/random_lattice: Voronoi
-// polygons of a jittered lattice, bonded along the lattice's connectivity with
-// the common side as beam width), family `matrix`; the fibres are thrown on it
+// "Fracture in HPFRCC"; docs/models/hpfrcc.md). The matrix is the random
+// lattice of Moukarzel and Herrmann (models/random_lattice: Voronoi polygons of
+// a jittered lattice, bonded along the lattice's connectivity with the common
+// side as beam width), family `matrix`; the fibres are thrown on it
 // (fiber_placement.hpp), family `fiber`, each bond carrying the fibre's
 // cross-section h_f as width and its inclination Θ to the plane, for the
-// fiber_pullout law (PHYSICS.md §1.5).
+// fiber_pullout law (docs/physics.md "Fibre pull-out").
 
 #include <cmath>
 #include <stdexcept>
@@ -130,4 +130,4 @@ class Hpfrcc final : public fracdem::Generator {
 
 FRACDEM_PLUGIN(fracdem::family::generator, "hpfrcc", "1.0.0", Hpfrcc,
                "fibre-reinforced cement composite: random Voronoi lattice (family matrix) with fibres thrown at a "
-               "volume fraction (family fiber), seed 'Fracture in HPFRCC', PHYSICS.md §4.3")
+               "volume fraction (family fiber), seed 'Fracture in HPFRCC', docs/models/hpfrcc.md")

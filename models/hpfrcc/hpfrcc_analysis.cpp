@@ -2,7 +2,7 @@
 // how the matrix cracks and what the fibres do.
 //  - matrix_broken: broken bonds of the `matrix` family;
 //  - fibers_intact, fibers_pulled_out, fibers_ruptured: the fibre population
-//    (break causes of fiber_pullout, PHYSICS.md §1.5);
+//    (break causes of fiber_pullout, docs/physics.md "Fibre pull-out");
 //  - fiber_stress: the fibres' share of the stress along `axis`, the virial
 //    (Love–Weber) stress of the fibre bonds, (1/A) Σ F_b d_a²/l over the intact
 //    fibres (F_b the in-plane tension, d the chord, l its length, A = section_x ×

@@ -1,6 +1,7 @@
-// The vectorizable random lattice of Moukarzel & Herrmann (PHYSICS.md §4.3, the
-// HPFRCC model of the seed chapter): polygonal particles from the Voronoi cells of
-// one random point per lattice site, joined by beams along the lattice.
+// The vectorizable random lattice of Moukarzel & Herrmann (docs/physics.md "Random
+// lattice of Voronoi polygons", the HPFRCC model of the seed chapter): polygonal
+// particles from the Voronoi cells of one random point per lattice site, joined by
+// beams along the lattice.
 //
 // Points. Site (i, j) has index j nx + i (row-major).
 //  - Square lattice: the site sits at ((i + ½) L_c, (j + ½) L_c); its point is
@@ -30,7 +31,7 @@
 //    vertical side, the others reach it at a corner), and the bottom and top
 //    rows reach the outline with vertical sides (pentagons of the regular area).
 //
-// Notches (PHYSICS.md §4.3, the notched beam in three-point bending): a slot
+// Notches (docs/models/hpfrcc.md, the notched beam in three-point bending): a slot
 // [at − w/2, at + w/2] along one outline edge, `depth` deep from it. Points in the
 // closed slot are removed before the triangulation, so the cells of the remaining
 // points still tile the outline, and the slot is then cut out of the cells (below).
@@ -73,10 +74,11 @@
 // lattice right and up (4 neighbours), triangular arrangement the 6 nearest sites.
 // A lattice pair gets a bond for every pair of their pieces whose edges labelled
 // with each other overlap by more than 1e-9 L_c (one bond when neither is cut);
-// width = that overlap, the common side h_ij = e_ij of §4.3. Delaunay neighbours
-// that are not lattice neighbours are never bonded; lattice neighbours whose cells
-// share no side (at large a a third cell cuts between them) are not bonded and
-// are counted (Stats::pairs_without_common_side), as are pairs whose common side
+// width = that overlap, the common side h_ij = e_ij of docs/physics.md "Random
+// lattice of Voronoi polygons". Delaunay neighbours that are not lattice neighbours
+// are never bonded; lattice neighbours whose cells share no side (at large a a
+// third cell cuts between them) are not bonded and are counted
+// (Stats::pairs_without_common_side), as are pairs whose common side
 // lies wholly in a slot (Stats::cut_by_notches). Measured over 10 seeds of 100 ×
 // 100 sites (tests/framework_units/test_random_lattice.cpp): on the square lattice
 // no pair loses its side up to a = 0.55, 0.005 % at 0.6, 1.2 % at the seed's a =

@@ -1,10 +1,10 @@
 #pragma once
-// The vectorizable random lattice of Moukarzel & Herrmann (PHYSICS.md §4.3): one
-// random point per lattice site, the Voronoi cells of the points as polygonal
-// particles, the lattice (not the Delaunay triangulation) as the connectivity, a
-// beam per lattice pair whose width is the common side of the two cells. Shared by
-// the generators random_lattice and hpfrcc; the construction and its reasons are
-// documented at the top of random_lattice.cpp.
+// The vectorizable random lattice of Moukarzel & Herrmann (docs/physics.md "Random
+// lattice of Voronoi polygons"): one random point per lattice site, the Voronoi
+// cells of the points as polygonal particles, the lattice (not the Delaunay
+// triangulation) as the connectivity, a beam per lattice pair whose width is the
+// common side of the two cells. Shared by the generators random_lattice and hpfrcc;
+// the construction and its reasons are documented at the top of random_lattice.cpp.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,8 @@
 // Generator random_lattice: the vectorizable random lattice of Moukarzel & Herrmann
-// (PHYSICS.md §4.3) on its own, polygonal Voronoi cells joined along the square or
-// triangular lattice by bonds of family "lattice" whose widths are the common sides
-// of the cells; construction in random_lattice.cpp. The scene seed draws the points.
+// (docs/physics.md "Random lattice of Voronoi polygons") on its own, polygonal
+// Voronoi cells joined along the square or triangular lattice by bonds of family
+// "lattice" whose widths are the common sides of the cells; construction in
+// random_lattice.cpp. The scene seed draws the points.
 
 #include "fracdem/plugin.hpp"
 #include "random_lattice.hpp"

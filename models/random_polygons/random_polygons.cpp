@@ -1,6 +1,6 @@
 // Voronoi-like random convex polygons filling a rectangle (granular packings of
-// polygon particles for contact scenes, PHYSICS.md §2.2 and the random lattice of
-// §4.3). No bonds.
+// polygon particles for contact scenes, docs/physics.md "Overlapping polygons" and
+// "Random lattice of Voronoi polygons"). No bonds.
 //
 // Sites: an nx × ny grid of square cells of side s (the spacing); the site
 // rectangle is R = [0, nx s] × [0, ny s]. Polygon p = j nx + i (row-major) belongs

@@ -1,7 +1,7 @@
 #pragma once
-// Segmentation cracks of a transverse ply (PHYSICS.md §4.1, seed "Transverse Ply
-// Cracking"): clusters of broken bulk bonds, found with union–find, and which of
-// them span the ply thickness.
+// Segmentation cracks of a transverse ply (docs/models/transverse_ply.md, seed
+// "Transverse Ply Cracking"): clusters of broken bulk bonds, found with union–find,
+// and which of them span the ply thickness.
 //
 // Connectivity: two broken bonds belong to the same crack when they share an end
 // node. On the triangular lattice consecutive cut bonds of a crack path are two

@@ -1,5 +1,5 @@
-// Observables of the transverse ply (PHYSICS.md §4.1, seed Figs. 7, 8 and 10),
-// computed on every observation (every load step of a quasi-static run):
+// Observables of the transverse ply (docs/models/transverse_ply.md, seed Figs. 7, 8
+// and 10), computed on every observation (every load step of a quasi-static run):
 //   broken_bulk, broken_interface       broken elements of each kind
 //   crack_clusters                      clusters of broken bulk bonds (micro cracks and cracks)
 //   segmentation_cracks (N_seg)         tracked spanning clusters (crack_clusters.hpp)
@@ -252,4 +252,5 @@ class PlyAnalysis final : public fracdem::Analysis {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::analysis, "transverse_ply", "1.0.0", PlyAnalysis,
-               "segmentation cracks, segment length, micro-delaminations and damage of the transverse ply, PHYSICS.md §4.1")
+               "segmentation cracks, segment length, micro-delaminations and damage of the transverse ply, "
+               "docs/models/transverse_ply.md")

@@ -1,5 +1,6 @@
 #pragma once
-// Scaling of the mean segment length with strain (seed Eq. 12, PHYSICS.md §4.1):
+// Scaling of the mean segment length with strain (seed Eq. 12,
+// docs/models/transverse_ply.md):
 // ⟨L⟩ ∝ ε^−α while cracks form independently (sparse regime) and ⟨L⟩ ∝ ε^−β,
 // β = α/(α+2) predicted, once they form between existing ones (dense regime).
 // The rule, the same as scripts/study-transverse-ply's: the events are the load

@@ -1,6 +1,7 @@
-// Transverse ply model (PHYSICS.md §4.1, seed "Transverse Ply Cracking", Fig. 6):
-// fibres perpendicular to the plane as equal disks on an equilateral triangular
-// lattice of spacing s, radius from the fibre volume fraction,
+// Transverse ply model (docs/models/transverse_ply.md, seed "Transverse Ply
+// Cracking", Fig. 6): fibres perpendicular to the plane as equal disks on an
+// equilateral triangular lattice of spacing s, radius from the fibre volume
+// fraction,
 // r_f = s √(v_f √3 / (2π)) (seed Eq. 11). Two rails, the stiff sub-laminates,
 // continue the lattice by one site below and one above every column of the ply;
 // a loading stretches them and they load the ply through the interface springs
@@ -118,4 +119,5 @@ class TransversePly final : public fracdem::Generator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::generator, "transverse_ply", "1.0.0", TransversePly,
-               "transverse ply: triangular fibre lattice between two rails joined by interface springs, PHYSICS.md §4.1")
+               "transverse ply: triangular fibre lattice between two rails joined by interface springs, "
+               "docs/models/transverse_ply.md")

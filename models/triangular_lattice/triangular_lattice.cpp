@@ -1,5 +1,6 @@
 // Triangular lattice of equal disks with nearest-neighbour bonds (seed Eq. 11,
-// PHYSICS.md §4.1): spacing s, rows offset by s/2, row pitch s √3/2.
+// docs/physics.md "Fibre radius from the volume fraction"): spacing s, rows offset
+// by s/2, row pitch s √3/2.
 // Fibre radius from the fibre volume fraction, r_f = s √(v_f √3 / (2π)).
 // Each particle is a fibre: mass = density π r_f² per unit thickness.
 
@@ -80,4 +81,4 @@ class TriangularLattice final : public fracdem::Generator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::generator, "triangular_lattice", "1.0.0", TriangularLattice,
-               "triangular lattice of disks with nearest-neighbour bonds, PHYSICS.md §4.1")
+               "triangular lattice of disks with nearest-neighbour bonds, docs/models/transverse_ply.md")

@@ -1,5 +1,5 @@
 #pragma once
-// Spruce in the RT plane (PHYSICS.md §4.2, seed "Anisotropic Degradation of
+// Spruce in the RT plane (docs/models/wood.md, seed "Anisotropic Degradation of
 // Wood", Eqs. 13–14): the relative density across a year ring and the cell-wall
 // width that gives a hexagonal cell that density.
 //
@@ -9,8 +9,8 @@
 // lies at x = 1/30 with ρ* = 937.7 kg/m³ for these constants.
 //
 // Cell (Gibson & Ashby's hexagon): vertical walls of length h, inclined walls l at
-// the angle θ, wall width t. Its solid-area fraction (PHYSICS.md §4.2, the root
-// the seed's Eq. 14 prints unreadably) is
+// the angle θ, wall width t. Its solid-area fraction (docs/models/wood.md "The
+// model"; the seed's Eq. 14 prints it unreadably) is
 //   f(t) = [(h + 2l) t − t² (2 − sin θ)/(2 cos θ)] / [2 l cos θ (h + l sin θ)],
 // a downward parabola in t. f = ρ*/ρ_c (ρ_c the cell-wall density) gives
 //   A t² − B t + C = 0,  A = (2 − sin θ)/(2 cos θ), B = h + 2l, C = f · 2 l cos θ (h + l sin θ),
@@ -39,7 +39,7 @@ struct RingDensity {
 struct Hexagon {
   double h, l, theta;  // vertical wall, inclined wall, angle (rad)
   double area() const { return 2.0 * l * std::cos(theta) * (h + l * std::sin(theta)); }
-  // Solid-area fraction with walls of width t (PHYSICS.md §4.2).
+  // Solid-area fraction with walls of width t (docs/models/wood.md).
   double solid_fraction(double t) const {
     const double s = std::sin(theta), c = std::cos(theta);
     return ((h + 2.0 * l) * t - t * t * (2.0 - s) / (2.0 * c)) / area();
@@ -70,7 +70,8 @@ inline Hexagon hexagon_from_sizes(double l_T, double l_R, double theta) {
 // lines: the void is the inner offset polygon, of area A − P d + d² Σ cot(α_k/2) at
 // d = t/2 (α_k the interior angles, P the perimeter), so the solid fraction is
 //   f(t) = [(P/2) t − K t²] / A,  K = Σ cot(α_k/2) / 4.
-// The symmetric hexagon has P/2 = h + 2l and K = (2 − sin θ)/(2 cos θ), PHYSICS.md §4.2.
+// The symmetric hexagon has P/2 = h + 2l and K = (2 − sin θ)/(2 cos θ),
+// docs/models/wood.md.
 struct CellShape {
   double area, half_perimeter, corner;  // A, P/2, K
   double solid_fraction(double t) const { return (half_perimeter * t - corner * t * t) / area; }

@@ -1,6 +1,6 @@
 #pragma once
-// The cells of a radial file across one year ring (PHYSICS.md §4.2; seed "Anisotropic
-// Degradation of Wood", Eq. 13 and Fig. 12).
+// The cells of a radial file across one year ring (docs/models/wood.md; seed
+// "Anisotropic Degradation of Wood", Eq. 13 and Fig. 12).
 //
 // Softwood cells stand in radial files; neighbouring files are shifted by half a
 // cell along R (Gibson & Ashby, Cellular Solids, ch. 10), so the file is cut into

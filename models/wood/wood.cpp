@@ -1,4 +1,4 @@
-// Spruce wood in the RT plane (PHYSICS.md §4.2; seed "Anisotropic Degradation of
+// Spruce wood in the RT plane (docs/models/wood.md; seed "Anisotropic Degradation of
 // Wood", Eqs. 13–14, Figs. 12–14): hexagonal cells whose walls are beams, the mass
 // lumped into the nodes, across as many year rings as the specimen spans.
 //
@@ -286,4 +286,5 @@ class Wood final : public fracdem::Generator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::generator, "wood", "1.0.0", Wood,
-               "spruce cells across year rings: hexagons of Timoshenko walls, density of seed Eq. 13, PHYSICS.md §4.2")
+               "spruce cells across year rings: hexagons of Timoshenko walls, density of seed Eq. 13, "
+               "docs/models/wood.md")

@@ -1,4 +1,5 @@
-// The vectorizable random lattice (models/random_lattice, PHYSICS.md §4.3).
+// The vectorizable random lattice (models/random_lattice, docs/physics.md "Random
+// lattice of Voronoi polygons").
 //
 // Geometry, checked against an independent construction: the test clips the outline
 // by the bisectors of the point and EVERY other kept point (brute force, no CGAL),

@@ -1,4 +1,4 @@
-// Wood cells (issue 7, PHYSICS.md §4.2; models/wood/cell_wall.hpp): the ring
+// Wood cells (issue 7, docs/models/wood.md; models/wood/cell_wall.hpp): the ring
 // density of seed Eq. 13 and the wall width of a hexagonal cell of that density.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The HPFRCC model (issue 8; PHYSICS.md §4.3, §1.5; docs/models/hpfrcc.md):
+// The HPFRCC model (issue 8; docs/models/hpfrcc.md; docs/physics.md "Fibre placement"):
 // fibre placement statistics, the generator's families, widths and
 // inclinations, the bad-input messages, and the regular lattice's modulus.
 
@@ -217,13 +217,14 @@ TEST(HpfrccGenerator, BadFibreKeysAreRefusedNamingTheKey) {
   EXPECT_NE(outside.find("must lie in the specimen"), std::string::npos) << outside;
 }
 
-// PHYSICS.md §4.3: with the common side as beam width, the regular square lattice
-// (a = 0) has the macroscopic modulus E_b along an axis: each row of beams is a
-// chain of bars of section L_c, spacing L_c, and the vertical beams do not deform
-// under a homogeneous stretch along x. A stretch of every particle gives the kernel's
-// work-conjugate stress over the specimen's area: the 29 beams of a row of 30 cells
-// span 29 L_c of the 30 L_c width (the outer half cells carry no beam), so the
-// stress is E_b · 29/30 exactly (up to rounding, 1e-9), E_b in the bulk.
+// docs/physics.md "Random lattice of Voronoi polygons": with the common side as
+// beam width, the regular square lattice (a = 0) has the macroscopic modulus E_b
+// along an axis: each row of beams is a chain of bars of section L_c, spacing L_c,
+// and the vertical beams do not deform under a homogeneous stretch along x. A
+// stretch of every particle gives the kernel's work-conjugate stress over the
+// specimen's area: the 29 beams of a row of 30 cells span 29 L_c of the 30 L_c
+// width (the outer half cells carry no beam), so the stress is E_b · 29/30 exactly
+// (up to rounding, 1e-9), E_b in the bulk.
 TEST(HpfrccGenerator, RegularSquareLatticeHasTheBeamModulus) {
   const std::string text =
       hpfrcc_scene("", 0.0) + "loading: [{type: stretch, group: {all: true}, axis: x, strain_rate: 1.0}]\n";

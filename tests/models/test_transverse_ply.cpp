@@ -1,4 +1,4 @@
-// Transverse ply model (issue 6, PHYSICS.md §4.1): the generator's geometry,
+// Transverse ply model (issue 6, docs/models/transverse_ply.md): the generator's geometry,
 // and runs of the small scene (shortened with --set) through the quasi-static
 // driver: elastic response, damage and segmentation curves, and the interface
 // strength deciding between delamination and segmentation.

@@ -1,4 +1,4 @@
-// Spruce wood in the RT plane (issue 7, PHYSICS.md §4.2; models/wood): the cells of
+// Spruce wood in the RT plane (issue 7, docs/models/wood.md; models/wood): the cells of
 // the ring reproduce the density profile of seed Eq. 13 (each cell's solid fraction
 // measured by clipping its void out of its outline, independently of the
 // solid-fraction formula the generator solves), the generated walls and masses
@@ -91,7 +91,7 @@ Table run_constitutive(const std::string& name, std::vector<std::string> set) {
 }  // namespace
 
 TEST(WoodCells, ClippedVoidAgreesWithTheSolidFractionFormula) {
-  // The symmetric hexagon (PHYSICS.md §4.2's formula) and two uneven file cells.
+  // The symmetric hexagon (docs/models/wood.md's formula) and two uneven file cells.
   const wood::Hexagon hx = wood::hexagon_from_sizes(30e-6, 25e-6, 25 * kPi / 180);
   const double s = hx.l * std::sin(hx.theta), c = hx.l * std::cos(hx.theta);
   const std::vector<Pt> hex = {{0, s}, {c, 0}, {2 * c, s}, {2 * c, s + hx.h}, {c, 2 * s + hx.h}, {0, s + hx.h}};

@@ -1,6 +1,6 @@
-// Adaptive step of integrator/gear5 (PHYSICS.md §3.1, docs/physics.md "Adaptive
-// step"). The estimate of a step is the largest correction c0 |Δ| of a free
-// coordinate; on smooth motion it scales as Δt⁶ and the next step is
+// Adaptive step of integrator/gear5 (docs/physics.md "Adaptive step"). The
+// estimate of a step is the largest correction c0 |Δ| of a free coordinate; on
+// smooth motion it scales as Δt⁶ and the next step is
 // Δt · clamp(safety (tolerance / e)^(1/6), shrink, grow) within [dt_min, dt_max].
 //
 // Most checks drive the plugin directly: a World built by hand, the plugin

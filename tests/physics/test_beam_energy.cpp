@@ -1,10 +1,10 @@
 // Energy and momenta of an undamped, unloaded Timoshenko beam lattice under
-// velocity Verlet (PHYSICS.md §1.2, §3.2). The beam forces are minus the
-// gradient of the beam energy, so the lattice is a Hamiltonian system and the
-// symplectic scheme keeps the total energy within a bounded band of width
-// O(Δt²): no drift, and halving Δt shrinks the band by 4. Bond forces are
-// antisymmetric and every beam's moments balance its shear couple, so linear and
-// angular momentum are kept to round-off.
+// velocity Verlet (docs/physics.md "Timoshenko beam", "Velocity Verlet"). The
+// beam forces are minus the gradient of the beam energy, so the lattice is a
+// Hamiltonian system and the symplectic scheme keeps the total energy within a
+// bounded band of width O(Δt²): no drift, and halving Δt shrinks the band by 4.
+// Bond forces are antisymmetric and every beam's moments balance its shear
+// couple, so linear and angular momentum are kept to round-off.
 //
 // The bound on the energy error: velocity Verlet conserves, mode by mode, the
 // shadow energy ½ v² + ½ ω² x² (1 − (ωΔt)²/4) of a harmonic mode ω. The true

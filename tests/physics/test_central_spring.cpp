@@ -1,4 +1,5 @@
-// Central spring, seed Eq. 1 / PHYSICS.md §1.1: force law, rigid motions, Newton's third law.
+// Central spring, seed Eq. 1 / docs/physics.md "Central spring": force law, rigid
+// motions, Newton's third law.
 
 #include <cmath>
 #include <random>

@@ -33,7 +33,8 @@ TEST(CriticalDt, HertzPairAtItsOverlapHasOmegaSqrtKOverMeff) {
 }
 
 TEST(CriticalDt, TriangularLatticeApproachesSqrtSixFromBelow) {
-  // Bulk maximum of the triangular spring lattice: ω = √6 √(k/m) (PHYSICS.md §3.2);
+  // Bulk maximum of the triangular spring lattice: ω = √6 √(k/m) (docs/physics.md
+  // "Time step of a spring lattice");
   // a finite free lattice stays below it (a finite mode extended by zeros is a
   // trial vector of the infinite lattice) and power iteration approaches from below.
   auto b = build(fracdem::test::lattice(30, 30, 2.0) + "integrator: {type: velocity_verlet, dt: 0.01}\nstop: {max_steps: 1}\n");
@@ -73,7 +74,8 @@ TEST(CriticalDt, WarnsAboveOneNearTheLimitAndPastIt) {
 
 TEST(CriticalDt, Gear5KnowsItsOwnLimit) {
   // Amplification-matrix limit of the fifth-order Gear corrector on an
-  // oscillator: 0.313 with c0 = 3/16 (PHYSICS.md §3.2 expects about 0.3).
+  // oscillator: 0.313 with c0 = 3/16 (about 0.3 expected, docs/physics.md "Gear
+  // predictor–corrector, fifth order").
   auto b = build(fracdem::test::lattice(10, 10) + "integrator: {type: gear5, dt: 0.01}\nstop: {max_steps: 1}\n");
   b.sim->prepare();
   const double w = b.sim->highest_mode().omega_max;

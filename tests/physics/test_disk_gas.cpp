@@ -1,10 +1,10 @@
-// Energy of a dense gas of polydisperse disks under velocity Verlet (PHYSICS.md
-// §2.1, §3.2): 300 disks (random_disks, radii 0.3 to 0.5 on a unit grid, packing
-// fraction about 0.5) with random velocities in a box of four half-plane walls,
-// frictionless undamped Hertz contact between the disks and with the walls. Every
-// force is minus the gradient of the Hertz energy (8/15) E* √R* δ^(5/2), so the gas is
-// a Hamiltonian system, and kinetic plus potential energy (the walls' included) is
-// what the symplectic scheme must keep.
+// Energy of a dense gas of polydisperse disks under velocity Verlet (docs/physics.md
+// "Hertz contact of disks", "Velocity Verlet"): 300 disks (random_disks, radii 0.3 to
+// 0.5 on a unit grid, packing fraction about 0.5) with random velocities in a box of
+// four half-plane walls, frictionless undamped Hertz contact between the disks and
+// with the walls. Every force is minus the gradient of the Hertz energy
+// (8/15) E* √R* δ^(5/2), so the gas is a Hamiltonian system, and kinetic plus
+// potential energy (the walls' included) is what the symplectic scheme must keep.
 //
 // What Verlet does to it, and the bound. During a contact the relative motion is an
 // oscillator of frequency ω² = (dF/dδ)/m_eff = (3/2) K √δ / m_eff, K = (4/3) E* √R*

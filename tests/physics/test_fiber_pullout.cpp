@@ -1,4 +1,5 @@
-// Three-phase fibre pull-out fiber_pullout (seed Fig. 17, PHYSICS.md §1.5).
+// Three-phase fibre pull-out fiber_pullout (seed Fig. 17, docs/physics.md "Fibre
+// pull-out").
 //
 // Fibres come from the fixture generator fiber_pairs (tests/input/fixtures): separate
 // two-particle fibres of chord l0 = 8 with an inclination Θ to the plane. The law's

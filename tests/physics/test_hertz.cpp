@@ -1,8 +1,8 @@
-// Hertz contact of disks, seed Eq. 4 / PHYSICS.md §2.1: the force law, a head-on
-// collision (restitution, largest overlap and contact duration against the
-// analytic Hertz values), damping, friction balance, bonds that shield contacts,
-// and the tangential spring (static friction): elastic loading k_t v t, sliding at
-// μ F_n, history forgotten when the pair opens.
+// Hertz contact of disks, seed Eq. 4 / docs/physics.md "Hertz contact of disks":
+// the force law, a head-on collision (restitution, largest overlap and contact
+// duration against the analytic Hertz values), damping, friction balance, bonds
+// that shield contacts, and the tangential spring (static friction): elastic
+// loading k_t v t, sliding at μ F_n, history forgotten when the pair opens.
 
 #include <cmath>
 #include <random>

@@ -1,10 +1,10 @@
-// Per-group materials of hertz_disk (PHYSICS.md §2.1, seed Eq. 4): two disks of
-// different materials push with (4/3) E* √R* δ^(3/2), 1/E* = (1 − ν_i²)/E_i +
-// (1 − ν_j²)/E_j; swapping the materials of the two disks changes nothing; later
-// entries win where groups overlap; a sliding pair is capped at min(μ_i, μ_j) F_n; a
-// group that selects no particle is a build error naming its key; and a scene
-// without materials computes bit for bit what the one-material law computed before
-// materials existed (its loop is copied below as the reference).
+// Per-group materials of hertz_disk (docs/physics.md "Hertz contact of disks", seed
+// Eq. 4): two disks of different materials push with (4/3) E* √R* δ^(3/2),
+// 1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j; swapping the materials of the two disks
+// changes nothing; later entries win where groups overlap; a sliding pair is capped at
+// min(μ_i, μ_j) F_n; a group that selects no particle is a build error naming its
+// key; and a scene without materials computes bit for bit what the one-material law
+// computed before materials existed (its loop is copied below as the reference).
 
 #include <algorithm>
 #include <cmath>

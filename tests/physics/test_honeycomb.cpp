@@ -1,4 +1,4 @@
-// Honeycomb of Timoshenko-beam walls (PHYSICS.md §4.2; Gibson & Ashby, Cellular
+// Honeycomb of Timoshenko-beam walls (docs/models/wood.md; Gibson & Ashby, Cellular
 // Solids, ch. 4): the generator's geometry (counts, wall lengths, three walls per
 // inner node, solid fraction (2/√3) t/l) and the in-plane elasticity of the
 // regular honeycomb under uniaxial stress along x (X1): E*/E_s = (4/√3)(t/l)³

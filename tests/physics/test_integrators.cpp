@@ -1,6 +1,7 @@
-// Integrators on a harmonic oscillator (PHYSICS.md §3): measured convergence
-// orders against what the schemes' error analysis predicts, stability limits,
-// what the leapfrog's state velocity means, and thread independence.
+// Integrators on a harmonic oscillator (docs/physics.md "Time integration"):
+// measured convergence orders against what the schemes' error analysis predicts,
+// stability limits, what the leapfrog's state velocity means, and thread
+// independence.
 // The oscillator: particle 1 (mass 1) on a spring k = 1 to particle 0, which a
 // velocity loading clamps, so ω = 1 and x(t) = l0 + A cos(t + φ) exactly. The
 // motion stays on the spring's axis, where the spring is linear for any
@@ -140,7 +141,8 @@ TEST(Integrators, VelocityVerletStableBelowOmegaDtTwoUnstableAbove) {
 }
 
 TEST(Integrators, Gear5StabilityLimitIsMeasuredNotAssumed) {
-  // PHYSICS.md §3.2 expects the limit near ω Δt ≈ 0.3 for c0 = 3/16; bracket it.
+  // The limit is expected near ω Δt ≈ 0.3 for c0 = 3/16 (docs/physics.md "Gear
+  // predictor–corrector, fifth order"); bracket it.
   double amp = 0;
   const Case g{"gear5"};
   error_at(g, 0.1, 0.1 * 5000, &amp);

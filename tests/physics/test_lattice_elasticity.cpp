@@ -1,5 +1,6 @@
-// Elastic constants of the triangular spring lattice (PHYSICS.md §1.1):
-// Poisson ratio 1/3 and plane modulus E_2D = 2k/√3, within 2 %.
+// Elastic constants of the triangular spring lattice (docs/physics.md "Elastic
+// constants of the triangular lattice"): Poisson ratio 1/3 and plane modulus
+// E_2D = 2k/√3, within 2 %.
 // The lattice is stretched by a ramped displacement of its end columns (x only,
 // so the ends may contract) and relaxed with viscous damping to rest; strains
 // are measured in the interior, away from the non-affine boundary layer.
@@ -63,7 +64,8 @@ TEST(LatticeElasticity, PoissonRatioOneThirdAndModulusTwoKOverRootThree) {
 }
 
 TEST(LatticeElasticity, SquareSpringLatticeHasNoPoissonEffectAlongAnAxis) {
-  // PHYSICS.md §1.1: nearest-neighbour springs only; pulled along x, y does not contract.
+  // docs/physics.md "Central spring": nearest-neighbour springs only; pulled along x, y
+  // does not contract.
   // The diagonals (their own bond family and law) are what would couple x and y.
   auto b = build(
       "fracdem: 1\n"

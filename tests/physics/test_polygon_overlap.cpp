@@ -1,10 +1,11 @@
-// Polygon contact, seed Eqs. 5–6 / PHYSICS.md §2.2: the overlap geometry against
-// hand-computed areas, centroids and contact lines (offset squares, square and
-// triangle, rotated hexagons, the documented degenerate cases), its symmetry
-// under exchange of the two polygons, and the contact law: F_n = E A / L_c along
-// the contact normal, Newton's third law with zero total moment about the origin,
-// invariance under a rigid rotation, damping, and a force that is continuous as
-// one polygon slides across a vertex of the other.
+// Polygon contact, seed Eqs. 5–6 / docs/physics.md "Overlapping polygons": the
+// overlap geometry against hand-computed areas, centroids and contact lines
+// (offset squares, square and triangle, rotated hexagons, the documented
+// degenerate cases), its symmetry under exchange of the two polygons, and the
+// contact law: F_n = E A / L_c along the contact normal, Newton's third law
+// with zero total moment about the origin, invariance under a rigid rotation,
+// damping, and a force that is continuous as one polygon slides across a vertex
+// of the other.
 //
 // Tolerances: the geometry is a handful of double operations on O(1)
 // coordinates, so hand values hold to 1e-12 (absolute, lengths of order 1).

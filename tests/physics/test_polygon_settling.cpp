@@ -1,11 +1,12 @@
-// Polygons under gravity (PHYSICS.md §2.2 checks): two squares stacked on a
-// half-plane floor come to rest, with the static overlap areas that balance the
-// weights (E A / L_c = m g between them, E A / (2 r_eq) on the floor) and the
-// floor carrying both weights; a pile of jittered Voronoi polygons in a box of
-// three half-planes comes to rest too. On an incline (tilted gravity) the
-// tangential spring holds a block below the friction angle, where the seed's
-// viscous friction lets it creep at g sin α / γ_t, and above it the block slides
-// with the Coulomb acceleration g (sin α − μ cos α), with and without the spring.
+// Polygons under gravity (the checks of docs/physics.md "Overlapping polygons"):
+// two squares stacked on a half-plane floor come to rest, with the static overlap
+// areas that balance the weights (E A / L_c = m g between them, E A / (2 r_eq) on
+// the floor) and the floor carrying both weights; a pile of jittered Voronoi
+// polygons in a box of three half-planes comes to rest too. On an incline (tilted
+// gravity) the tangential spring holds a block below the friction angle, where
+// the seed's viscous friction lets it creep at g sin α / γ_t, and above it the
+// block slides with the Coulomb acceleration g (sin α − μ cos α), with and
+// without the spring.
 
 #include <cmath>
 
@@ -27,7 +28,8 @@ std::string stacked(double jitter, int nx, int ny, const std::string& walls) {
          "gravity: {g: [0, " + num(-kG) + "]}\n"
          // The contact damping acts on the relative velocity at the overlap
          // centroid, so a face resting on a face rocks about that point undamped
-         // (PHYSICS.md §2.2); a little background damping settles that mode.
+         // (docs/physics.md "Overlapping polygons"); a little background damping
+         // settles that mode.
          "damping: {type: viscous, gamma: 2}\n"
          "integrator: {type: velocity_verlet, dt: 1e-3}\nstop: {max_steps: 100000}\n";
 }
@@ -60,8 +62,9 @@ TEST(PolygonSettling, TwoStackedSquaresRestWithTheStaticOverlaps) {
   EXPECT_NEAR(C.normal_force[0], m * kG, 1e-6 * m * kG);
   // Stacked straight, up to what the impact leaves: the generator's squares
   // agree to rounding only, and two faces with straddling corners get a contact
-  // line tilted by δ/w ≈ 5e-4 (PHYSICS.md §2.2), whose sideways push the static
-  // friction then holds. Rest, not symmetry, is the point here.
+  // line tilted by δ/w ≈ 5e-4 (docs/physics.md "Overlapping polygons"), whose
+  // sideways push the static friction then holds. Rest, not symmetry, is the
+  // point here.
   EXPECT_LT(std::fabs(P.theta[0]), 1e-5);
   EXPECT_LT(std::fabs(P.theta[1]), 1e-5);
   EXPECT_LT(std::fabs(P.x[1] - P.x[0]), 1e-4);

@@ -1,6 +1,7 @@
-// Corotational Timoshenko beam, seed Eqs. 2–3 / PHYSICS.md §1.2: rigid motions,
-// the 6×6 frame stiffness matrix, moment balance and Newton's third law, and the
-// cantilever under a tip load against P L³/(3EI) + P L/(GA) and P L²/(2EI).
+// Corotational Timoshenko beam, seed Eqs. 2–3 / docs/physics.md "Timoshenko beam":
+// rigid motions, the 6×6 frame stiffness matrix, moment balance and Newton's third
+// law, and the cantilever under a tip load against P L³/(3EI) + P L/(GA) and
+// P L²/(2EI).
 
 #include <cmath>
 #include <random>

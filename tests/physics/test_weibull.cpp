@@ -1,5 +1,6 @@
-// Weibull thresholds, seed Eq. 7 / PHYSICS.md §1.4: sample mean, Kolmogorov–Smirnov,
-// thread-count independence, and the breaking rule (seed Eq. 10) applied with them.
+// Weibull thresholds, seed Eq. 7 / docs/physics.md "Weibull thresholds": sample mean,
+// Kolmogorov–Smirnov, thread-count independence, and the breaking rule (seed Eq. 10)
+// applied with them.
 
 #include <omp.h>
 

@@ -23,7 +23,8 @@ struct BondTable {
   // model gives none and the law's own section applies.
   std::vector<double> width;
   // Per-bond inclination Θ (radians) of the element to the model plane, from the
-  // generator (GeneratedBond::inclination): a fibre thrown in 3D (PHYSICS.md §1.5).
+  // generator (GeneratedBond::inclination): a fibre thrown in 3D
+  // (docs/physics.md "Fibre pull-out").
   // Empty when the model gives none (in-plane elements).
   std::vector<double> inclination;
   // 0 while intact; once broken the BreakCause code (1 strain, 2 rotation, 3 both,

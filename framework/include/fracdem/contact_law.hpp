@@ -3,8 +3,8 @@
 // normal laws (Hertz for disks, the overlap area for polygons), the normal
 // damping, Coulomb friction with tangential damping and the Cundall–Strack
 // tangential spring with its slip clamp, the equivalent radii and masses and the
-// stored energies. docs/physics.md, "Hertz contact of disks" (seed Eq. 4,
-// PHYSICS.md §2.1) and "Overlapping polygons" (seed Eqs. 5–6, PHYSICS.md §2.2).
+// stored energies. docs/physics.md, "Hertz contact of disks" (seed Eq. 4) and
+// "Overlapping polygons" (seed Eqs. 5–6).
 //
 // hertz_disk, polygon_overlap and the walls half_plane and segment call these
 // functions; a contact law of a new material can too. The geometry (the
@@ -45,8 +45,8 @@ inline double effective_mass(double mi, double mj) { return mi * mj / (mi + mj);
 // against a rigid wall R* = r (r_j → ∞).
 inline double hertz_radius(double ri, double rj) { return ri * rj / (ri + rj); }
 
-// r_eq = √(A/π), the radius of the disk of the polygon's area (PHYSICS.md §2.2);
-// a disk's own radius.
+// r_eq = √(A/π), the radius of the disk of the polygon's area (docs/physics.md
+// "Overlapping polygons"); a disk's own radius.
 inline double equivalent_radius(double area) { return std::sqrt(area / kPi); }
 
 // L_c of the overlap law: 1/L_c = (1/r_i + 1/r_j)/2 for the equivalent radii,
@@ -56,7 +56,7 @@ inline double overlap_length(double req_i, double req_j) { return 2.0 * req_i * 
 // L_c against a rigid wall, the limit r_j → ∞: L_c = 2 r_eq.
 inline double overlap_length_rigid(double req) { return 2.0 * req; }
 
-// ---- Hertz normal law (seed Eq. 4, PHYSICS.md §2.1) ------------------------------------
+// ---- Hertz normal law (seed Eq. 4, docs/physics.md "Hertz contact of disks") ---------------
 
 // c = (1 − ν²)/E, the compliance of one half-space; a pair of materials has
 // 1/E* = c_i + c_j.
@@ -101,7 +101,7 @@ inline double hertz_energy(double estar, double rstar, double d) {
   return 8.0 / 15.0 * estar * std::sqrt(rstar) * d * d * std::sqrt(d);
 }
 
-// ---- Overlap-area normal law (seed Eqs. 5–6, PHYSICS.md §2.2) --------------------------
+// ---- Overlap-area normal law (seed Eqs. 5–6, docs/physics.md "Overlapping polygons") ------
 
 // F_n = E A / L_c for the overlap area A.
 inline double overlap_force(double E, double area, double lc) { return E * area / lc; }
@@ -131,7 +131,7 @@ inline double overlap_energy(double E, double area, double lc, double w) {
 // ---- Damping and friction, the same for every normal law --------------------------------
 
 // F_n = max(F_el − γ_n m_eff v_n, 0): viscous normal damping, and a contact never
-// pulls (docs/physics.md "Hertz contact of disks", PHYSICS.md §2.1–2.2).
+// pulls (docs/physics.md "Hertz contact of disks" and "Overlapping polygons").
 inline double damped_normal_force(double f_elastic, double gamma_n, double meff, double vn) {
   return std::max(f_elastic - gamma_n * meff * vn, 0.0);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Overlap of two convex polygons, or of a convex polygon and a half-plane: the
-// geometry of the polygon contact of seed Eqs. 5–6, PHYSICS.md §2.2.
+// geometry of the polygon contact of seed Eqs. 5–6, docs/physics.md
+// "Overlapping polygons".
 //
 // The overlap region is found by clipping one polygon with every edge line of
 // the other (Sutherland–Hodgman). The side of each vertex is decided by CGAL's

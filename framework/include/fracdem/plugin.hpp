@@ -153,10 +153,10 @@ struct GeneratedBond {
   // it (a wood cell wall from the local density, a beam from the common side of
   // two cells); 0: the bond law's own. Either every bond of a family has one or none.
   double width = 0;
-  // Inclination Θ (radians, [0, π/2)) of the element to the model plane, when
-  // the model throws it in 3D (a fibre, PHYSICS.md §1.5); the bond law acts
-  // along the element's own axis. Either every bond of a family has one or none
-  // (a family whose inclinations are all 0 gets none).
+  // Inclination Θ (radians, [0, π/2)) of the element to the model plane, when the
+  // model throws it in 3D (a fibre, docs/physics.md "Fibre pull-out"); the bond law
+  // acts along the element's own axis. Either every bond of a family has one or
+  // none (a family whose inclinations are all 0 gets none).
   double inclination = 0;
 };
 struct GeneratedModel {

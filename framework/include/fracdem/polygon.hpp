@@ -1,7 +1,7 @@
 #pragma once
-// Geometry of convex polygon particles (PHYSICS.md §2.2, docs/physics.md
-// "Polygon particles"): area, centroid and polar moment from the vertices by
-// the shoelace sums, and the compact storage in ParticleState.
+// Geometry of convex polygon particles (docs/physics.md "Polygon particles"): area,
+// centroid and polar moment from the vertices by the shoelace sums, and the compact
+// storage in ParticleState.
 //
 // With a_k = x_k y_{k+1} − x_{k+1} y_k over the edges of a counter-clockwise polygon:
 //   A   = ½ Σ a_k

@@ -1,6 +1,7 @@
 #pragma once
-// Counter-based random numbers (PHYSICS.md §1.4): a value depends only on
-// (seed, element id, stream), never on thread count or creation order.
+// Counter-based random numbers (docs/physics.md "Weibull thresholds"): a value
+// depends only on (seed, element id, stream), never on thread count or creation
+// order.
 // The mixing function is SplitMix64's finaliser applied to a combined key;
 // it passes the sample-mean and Kolmogorov–Smirnov checks of tests/framework.
 

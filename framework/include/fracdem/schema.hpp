@@ -31,7 +31,8 @@ struct Vec2 {
   double x = 0, y = 0;
 };
 
-// A per-element threshold: constant or Weibull distributed (PHYSICS.md §1.4).
+// A per-element threshold: constant or Weibull distributed (docs/physics.md
+// "Weibull thresholds").
 struct Distribution {
   enum Kind { Constant, Weibull } kind = Constant;
   double value = 0;  // Constant

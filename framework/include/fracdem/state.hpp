@@ -28,7 +28,7 @@ struct ParticleState {
   bool has_rotations = false;
   std::vector<double> theta, theta0, omega, torque, inertia, inv_inertia;
 
-  // Convex polygon shapes (PHYSICS.md §2.2); empty unless has_polygons.
+  // Convex polygon shapes (docs/physics.md "Polygon particles"); empty unless has_polygons.
   // Particle p's vertices are vertex_x/y[vertex_offset[p] .. vertex_offset[p+1]),
   // counter-clockwise, in body coordinates: relative to the centroid (x, y), so a
   // world vertex is (x, y) + R(θ) v. A particle with no vertices is a disk. For

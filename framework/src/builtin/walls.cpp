@@ -1,15 +1,15 @@
 // Built-in rigid walls: a half-plane and a segment, moving at a prescribed
 // constant velocity.
-// Disks: Hertz contact (PHYSICS.md §2.1 with the wall rigid: R* = r,
-// 1/E* = (1 − ν²)/E of the particles).
-// Polygons: the overlap-area contact of PHYSICS.md §2.2 with the wall as the
-// second body: F_n = E A / L_c with L_c = 2 r_eq, the limit of
+// Disks: Hertz contact (docs/physics.md "Hertz contact of disks" with the wall
+// rigid: R* = r, 1/E* = (1 − ν²)/E of the particles).
+// Polygons: the overlap-area contact of docs/physics.md "Overlapping polygons"
+// with the wall as the second body: F_n = E A / L_c with L_c = 2 r_eq, the limit of
 // 1/L_c = (1/r_i + 1/r_j)/2 for r_j → ∞ (r_eq = √(area/π)); m_eff = m. The
 // overlap is the polygon behind a half-plane's line, or the polygon ∩ the
 // segment's rectangle of width `thickness` (a zero-area segment would carry no
 // force, so segments need thickness > 0 against polygons); the force acts at the
 // overlap centroid, along the wall normal (half-plane) or the contact-line normal
-// (segment, PHYSICS.md §2.2), so polygons get moments.
+// (segment, docs/physics.md "Overlapping polygons"), so polygons get moments.
 // Both: normal damping −γ_n m v_n and Coulomb friction as in the contact laws.
 // The laws themselves (the Hertz and overlap forces and stiffnesses, L_c, r_eq,
 // damping, friction, the tangential spring with its slip clamp, the energies)

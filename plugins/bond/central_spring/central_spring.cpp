@@ -1,4 +1,5 @@
-// Central spring (seed Eq. 1, PHYSICS.md §1.1): F_i = k (l - l0) n, k = E A / l0.
+// Central spring (seed Eq. 1, docs/physics.md "Central spring"):
+// F_i = k (l - l0) n, k = E A / l0.
 // Uses the current length, so any rigid rotation, however large, gives zero force.
 
 #include <cmath>
@@ -96,4 +97,4 @@ class CentralSpring final : public fracdem::BondLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.1.0", CentralSpring,
-               "central (axial) spring, seed Eq. 1, PHYSICS.md §1.1")
+               "central (axial) spring, seed Eq. 1, docs/physics.md \"Central spring\"")

@@ -1,4 +1,5 @@
-// Three-phase fibre pull-out (seed Fig. 17, "HPFRCC"; PHYSICS.md §1.5).
+// Three-phase fibre pull-out (seed Fig. 17, "HPFRCC"; docs/physics.md "Fibre
+// pull-out").
 //
 // A fibre is a central element between the particles i and j nearest its ends
 // (it spans many particles), with rest length l0 (the bonded centres), width h_f
@@ -14,11 +15,12 @@
 //     w = Δ cos Θ,    F = F'(w) cos Θ     (F along the chord, tension > 0),
 // and F dΔ = F' dw: the work done on the element is the fibre's. The in-plane
 // curve of an inclined fibre is F(Δ) = cos Θ F'(Δ cos Θ), the aligned curve
-// "scaled by cos Θ" (PHYSICS.md §1.5 check).
+// "scaled by cos Θ" (docs/physics.md "Fibre pull-out"; checked by
+// tests/physics/test_fiber_pullout.cpp).
 //
 // Law in fibre coordinates, per fibre (L_c = cell_size turns the seed's ratios
 // d1/L_c and d_f/L_c into lengths):
-//   k_f = E_f h_f / l0                         elastic stiffness (PHYSICS.md: E_f A_f / L2D)
+//   k_f = E_f h_f / l0                         elastic stiffness, E_f A_f / L2D with A_f = h_f
 //   ε1 = debond_strain (seed d1/L_c, "the strain where debonding starts"),
 //   w1 = ε1 l0,  F1 = k_f w1 = E_f h_f ε1
 //   r = force_ratio (seed F2/F1), F2 = r F1
@@ -45,8 +47,8 @@
 //   s = (w_max (L_e − d_f) − w1 L_e) / (L_e − d_f − w1) (C: w = s + w1 (1 − (s − d_f)/(L_e − d_f))
 //   solved for s), reaching s = L_e at w_max = L_e.
 // Unloading and reloading follow F' = k(s) (w − s) with the committed slip
-// (PHYSICS.md: "follow the current stiffness without undoing slip"); the force is
-// zero at w = s. Choice: below w = s (compression) the fibre pushes back elastically
+// (docs/physics.md "Fibre pull-out": the current stiffness, no slip undone); the
+// force is zero at w = s. Choice: below w = s (compression) the fibre pushes back elastically
 // with the same stiffness k(s): the seed says nothing of compression, and a
 // stiffness that stays the same on both sides keeps the element's energy a smooth
 // function of w.
@@ -329,4 +331,5 @@ class FiberPullout final : public fracdem::BondLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::bond, "fiber_pullout", "1.0.0", FiberPullout,
-               "three-phase fibre pull-out (debonding, hook, friction), seed Fig. 17, PHYSICS.md §1.5")
+               "three-phase fibre pull-out (debonding, hook, friction), seed Fig. 17, "
+               "docs/physics.md \"Fibre pull-out\"")

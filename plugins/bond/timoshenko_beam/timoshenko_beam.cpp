@@ -1,4 +1,5 @@
-// Corotational 2D Timoshenko beam (seed Eqs. 2–3, PHYSICS.md §1.2).
+// Corotational 2D Timoshenko beam (seed Eqs. 2–3, docs/physics.md "Timoshenko
+// beam").
 // The chord from i to j is the element axis at every step; the end rotations
 // are measured relative to it: φ_i = (θ_i − θ_i0) − (ψ − ψ0), wrapped to [−π, π].
 // Flexibilities a = l0/(EA), b = l0/(GA), c = l0³/(EI); Φ = 12 b/c;
@@ -158,4 +159,4 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.1.0", TimoshenkoBeam,
-               "corotational 2D Timoshenko beam, seed Eqs. 2-3, PHYSICS.md §1.2")
+               "corotational 2D Timoshenko beam, seed Eqs. 2-3, docs/physics.md \"Timoshenko beam\"")

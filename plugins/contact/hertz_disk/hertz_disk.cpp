@@ -1,9 +1,10 @@
-// Hertz contact of disks (seed Eq. 4, PHYSICS.md §2.1).
+// Hertz contact of disks (seed Eq. 4, docs/physics.md "Hertz contact of disks").
 // Overlap δ = r_i + r_j − l > 0, 1/R* = 1/r_i + 1/r_j, and the two materials mixed as
 // 1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j; normal force F_n = (4/3) E* √R* δ^(3/2),
-// repulsive (the seed prints 3/4 and the opposite overlap sign; PHYSICS.md corrects
-// both). Optional viscous normal damping −γ_n m_eff v_n (the total normal force is kept
-// ≥ 0: contacts do not pull), and Coulomb friction with tangential damping,
+// repulsive (the seed prints 3/4 and the opposite overlap sign, both misprints;
+// docs/physics.md derives the corrected law). Optional viscous normal damping
+// −γ_n m_eff v_n (the total normal force is kept ≥ 0: contacts do not pull), and
+// Coulomb friction with tangential damping,
 // |F_t| = min(m_eff γ_t |v_t|, μ F_n) against the tangential sliding velocity at the
 // contact point (rotations included). Friction gives moments, so the law asks for
 // rotational degrees of freedom only when some μ > 0 and γ_t > 0 (or kt_ratio > 0).
@@ -213,4 +214,4 @@ class HertzDisk final : public fracdem::ContactLaw {
 
 FRACDEM_PLUGIN(fracdem::family::contact, "hertz_disk", "1.2.0", HertzDisk,
                "Hertz contact of disks with damping, Coulomb friction (optional tangential spring), per-group materials, seed Eq. 4, "
-               "PHYSICS.md §2.1")
+               "docs/physics.md \"Hertz contact of disks\"")

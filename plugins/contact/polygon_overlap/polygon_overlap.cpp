@@ -1,4 +1,5 @@
-// Contact of convex polygons by their overlap area (seed Eqs. 5–6, PHYSICS.md §2.2).
+// Contact of convex polygons by their overlap area (seed Eqs. 5–6, docs/physics.md
+// "Overlapping polygons").
 // The overlap region P = P_i ∩ P_j (area A, centroid c) and the contact line
 // through the two boundary intersection points come from fracdem/convex_overlap.hpp
 // (CGAL exact predicates, inexact constructions). With n the line's normal from
@@ -17,8 +18,8 @@
 // v_n, v_t are the components of the relative velocity of j with respect to i at
 // c, rotations included: v_rel = (v_j + ω_j × (c − x_j)) − (v_i + ω_i × (c − x_i)).
 // The seed writes the normal force with the sign of the force on the other body
-// and the damping as +γ_n m_eff v_n; PHYSICS.md §2.2 fixes the convention used here
-// (v_n > 0 separating, the damping opposes it).
+// and the damping as +γ_n m_eff v_n; docs/physics.md "Overlapping polygons" fixes
+// the convention used here (v_n > 0 separating, the damping opposes it).
 // The force F = F_n n + F_t t acts on j at c and −F on i at c, so each body gets
 // the moment (c − x) × F and forces and moments about the origin sum to zero.
 //
@@ -283,4 +284,4 @@ class PolygonOverlap final : public fracdem::ContactLaw {
 
 FRACDEM_PLUGIN(fracdem::family::contact, "polygon_overlap", "1.0.0", PolygonOverlap,
                "contact of convex polygons (and of disks among them) by overlap area (CGAL clipping), damping and "
-               "Coulomb friction, seed Eqs. 5–6, PHYSICS.md §2.2")
+               "Coulomb friction, seed Eqs. 5–6, docs/physics.md \"Overlapping polygons\"")

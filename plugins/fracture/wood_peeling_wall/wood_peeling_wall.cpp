@@ -1,5 +1,6 @@
 // Fracture of spruce wood in the RT plane: peeling and cell-wall fracture (seed
-// "Anisotropic Degradation of Wood", Fig. 13 and the text around it; PHYSICS.md §4.2).
+// "Anisotropic Degradation of Wood", Fig. 13 and the text around it;
+// docs/models/wood.md).
 // The two mechanisms are independent; give p1, p2 or both.
 //
 // Cell-wall fracture (p2; seed: "a fracture criterion for tension failure and for
@@ -16,8 +17,8 @@
 // w is the bond's own width from the generator (BondTable::width, the wood walls'
 // density-dependent widths: "cell wall fracture depends strongly on the wall
 // thickness"), otherwise the `width` parameter. p2 is drawn per bond, keyed on
-// BondTable::id (PHYSICS.md §1.4). Checked: every bond table, or the one of
-// `wall_family`.
+// BondTable::id (docs/physics.md "Weibull thresholds"). Checked: every bond
+// table, or the one of `wall_family`.
 //
 // Peeling (p1; seed: "Peeling is activated, when the force difference in opposite
 // directions in a node exceeds a threshold, calculated from the critical stress p1
@@ -371,4 +372,4 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
 
 FRACDEM_PLUGIN(fracdem::family::fracture, "wood_peeling_wall", "1.0.0", WoodPeelingWall,
                "wood fracture: peeling of tangential walls at a node (p1) and cell-wall tension/bending (p2), seed "
-               "Fig. 13, PHYSICS.md §4.2")
+               "Fig. 13, docs/models/wood.md")

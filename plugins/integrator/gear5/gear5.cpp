@@ -1,13 +1,14 @@
 // Gear fifth-order predictor-corrector for second-order equations (seed Eq. 8,
-// PHYSICS.md §3.1), six values per coordinate: r_k = Δt^k/k! d^k x/dt^k.
-// r0 and r1 live in the state as x and v (r1 = v Δt); r2..r5 are kept here.
+// docs/physics.md "Gear predictor–corrector, fifth order"), six values per
+// coordinate: r_k = Δt^k/k! d^k x/dt^k. r0 and r1 live in the state as x and v
+// (r1 = v Δt); r2..r5 are kept here.
 // Predict with the Pascal triangle, correct with Δ = a Δt²/2 - r2^p:
 //   r_k += c_k Δ,  c = (c0, 251/360, 1, 11/18, 1/6, 1/60), c0 = 3/16 by default
 // (3/20 for forces that depend on positions only, Allen & Tildesley).
 //
-// Adaptive step (PHYSICS.md §3.1, seed: "sum of the correction terms"), only
-// with `tolerance`: the local error estimate of a step is the largest
-// correction the corrector applies to a free coordinate, e = max c0 |Δ|
+// Adaptive step (docs/physics.md "Adaptive step", seed: "sum of the correction
+// terms"), only with `tolerance`: the local error estimate of a step is the
+// largest correction the corrector applies to a free coordinate, e = max c0 |Δ|
 // (a rotation counts as radius × c0 |Δθ|, the arc its surface point is moved).
 // On smooth motion Δ ∝ Δt⁶, so the next step is
 //   Δt' = Δt · clamp(safety (tolerance / e)^(1/6), shrink, grow),
@@ -336,4 +337,5 @@ class Gear5 final : public fracdem::Integrator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::integrator, "gear5", "1.2.0", Gear5,
-               "Gear fifth-order predictor-corrector (six values), seed Eq. 8, PHYSICS.md §3.1; adaptive step with tolerance")
+               "Gear fifth-order predictor-corrector (six values), seed Eq. 8, docs/physics.md \"Gear "
+               "predictor–corrector, fifth order\"; adaptive step with tolerance")

@@ -1,5 +1,5 @@
-// Leapfrog, kick-drift form with half-step velocities (PHYSICS.md §3.2), the
-// scheme YADE's NewtonIntegrator uses:
+// Leapfrog, kick-drift form with half-step velocities (docs/physics.md
+// "Leapfrog"), the scheme YADE's NewtonIntegrator uses:
 //   v(t + Δt/2) = v(t - Δt/2) + a(t) Δt,   x(t + Δt) = x(t) + v(t + Δt/2) Δt,
 // and the same for θ and ω. Both halves run in predict(): the forces in the
 // state are a(t), evaluated at the current positions in the previous stage III
@@ -69,4 +69,5 @@ class Leapfrog final : public fracdem::Integrator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::integrator, "leapfrog", "1.0.0", Leapfrog,
-               "leapfrog (kick-drift, half-step velocities, as in YADE), second order, PHYSICS.md §3.2")
+               "leapfrog (kick-drift, half-step velocities, as in YADE), second order, "
+               "docs/physics.md \"Leapfrog\"")

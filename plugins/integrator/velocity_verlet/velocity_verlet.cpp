@@ -1,5 +1,5 @@
-// Velocity Verlet (PHYSICS.md §3.2): symplectic, second order, stable for a
-// harmonic mode while ω Δt < 2.
+// Velocity Verlet (docs/physics.md "Velocity Verlet"): symplectic, second order,
+// stable for a harmonic mode while ω Δt < 2.
 //   predict: v += a Δt/2; x += v Δt     correct: v += a Δt/2 (a at the new positions)
 // A component with inverse mass 0 (prescribed by a loading) gets a = 0.
 
@@ -63,4 +63,4 @@ class VelocityVerlet final : public fracdem::Integrator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::integrator, "velocity_verlet", "1.0.0", VelocityVerlet,
-               "velocity Verlet, symplectic second order, PHYSICS.md §3.2")
+               "velocity Verlet, symplectic second order, docs/physics.md \"Velocity Verlet\"")

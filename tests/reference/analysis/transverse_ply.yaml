@@ -1,7 +1,7 @@
-# transverse_ply analysis (PHYSICS.md §4.1): segmentation cracks, segment
-# length, micro-delaminations and damage of a small ply stretched by its rails
-# fast enough that bonds break within the steps. Tolerance 1e-10 relative, as
-# in bond/central_spring.yaml.
+# transverse_ply analysis (docs/models/transverse_ply.md): segmentation cracks,
+# segment length, micro-delaminations and damage of a small ply stretched by its
+# rails fast enough that bonds break within the steps. Tolerance 1e-10 relative,
+# as in bond/central_spring.yaml.
 plugin: transverse_ply
 steps: 40
 tolerance: 1.0e-10

@@ -1,5 +1,6 @@
-# central_spring (seed Eq. 1, PHYSICS.md §1.1): a 4 x 3 triangular patch of
-# fibres and matrix, every node shaken off its site, ten velocity-Verlet steps.
+# central_spring (seed Eq. 1, docs/physics.md "Central spring"): a 4 x 3
+# triangular patch of fibres and matrix, every node shaken off its site, ten
+# velocity-Verlet steps.
 # Tolerance: replays here are bit-identical; 1e-10 of each column's largest
 # value leaves room for another compiler or CPU (contraction into FMA, libm)
 # whose rounding ten steps amplify, and is far below any change of the law.

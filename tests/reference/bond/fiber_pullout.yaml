@@ -1,7 +1,8 @@
-# fiber_pullout (seed Fig. 17, PHYSICS.md §1.5): two fibres, one inclined, in an
-# 8 x 4 block of beams; the right half is pulled away so the fibres debond and
-# slip (phases A and B) within the twenty steps, with the slip history
-# committed after each step. Tolerance 1e-10 relative, as in bond/central_spring.yaml.
+# fiber_pullout (seed Fig. 17, docs/physics.md "Fibre pull-out"): two fibres,
+# one inclined, in an 8 x 4 block of beams; the right half is pulled away so the
+# fibres debond and slip (phases A and B) within the twenty steps, with the slip
+# history committed after each step. Tolerance 1e-10 relative, as in
+# bond/central_spring.yaml.
 plugin: fiber_pullout
 steps: 20
 tolerance: 1.0e-10

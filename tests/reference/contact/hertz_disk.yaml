@@ -1,7 +1,8 @@
-# hertz_disk (seed Eq. 4, PHYSICS.md §2.1): twelve disks of mixed radii packed
-# closer than touching, with damping, Coulomb friction and the tangential
-# spring, thrown at each other; twenty velocity-Verlet steps. Tolerance 1e-10
-# relative, as in bond/central_spring.yaml.
+# hertz_disk (seed Eq. 4, docs/physics.md "Hertz contact of disks"): twelve
+# disks of mixed radii packed closer than touching, with damping, Coulomb
+# friction and the tangential spring, thrown at each other; twenty
+# velocity-Verlet steps. Tolerance 1e-10 relative, as in
+# bond/central_spring.yaml.
 plugin: hertz_disk
 steps: 20
 tolerance: 1.0e-10

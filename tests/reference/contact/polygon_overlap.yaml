@@ -1,8 +1,8 @@
-# polygon_overlap (seed Eqs. 5-6, PHYSICS.md §2.2): twelve random convex polygons
-# (cells shrunk little, so neighbours overlap once shaken), damping and
-# friction, twenty velocity-Verlet steps. Tolerance 1e-10 relative, as in
-# bond/central_spring.yaml; the overlap areas come from CGAL's exact-predicate
-# clipping, whose decisions are the same everywhere.
+# polygon_overlap (seed Eqs. 5-6, docs/physics.md "Overlapping polygons"):
+# twelve random convex polygons (cells shrunk little, so neighbours overlap once
+# shaken), damping and friction, twenty velocity-Verlet steps. Tolerance 1e-10
+# relative, as in bond/central_spring.yaml; the overlap areas come from CGAL's
+# exact-predicate clipping, whose decisions are the same everywhere.
 plugin: polygon_overlap
 steps: 20
 tolerance: 1.0e-10

@@ -1,9 +1,9 @@
-# strain_rotation (seed Eq. 10, PHYSICS.md §1.3): a 5 x 3 square lattice of beams
-# with Weibull thresholds on strain and rotation, shaken hard enough that a
-# number of beams break on strain, on rotation or on both within the fifteen
-# steps; the right edge is pulled. Tolerance 1e-10 relative, as in
-# bond/central_spring.yaml; the break lists (element, cause, step) are
-# integers and so compared exactly.
+# strain_rotation (seed Eq. 10, docs/physics.md "Breaking rule"): a 5 x 3 square
+# lattice of beams with Weibull thresholds on strain and rotation, shaken hard
+# enough that a number of beams break on strain, on rotation or on both within
+# the fifteen steps; the right edge is pulled. Tolerance 1e-10 relative, as in
+# bond/central_spring.yaml; the break lists (element, cause, step) are integers
+# and so compared exactly.
 plugin: strain_rotation
 steps: 15
 tolerance: 1.0e-10

@@ -1,7 +1,8 @@
-# wood_peeling_wall (seed Fig. 13, PHYSICS.md §4.2): a few spruce cells pulled
-# apart along R by two pins; peeling (p1, per node) and cell-wall fracture
-# (p2, tension and bending) with Weibull strengths low enough that walls break
-# within the steps. Tolerance 1e-10 relative, as in bond/central_spring.yaml.
+# wood_peeling_wall (seed Fig. 13, docs/models/wood.md): a few spruce cells
+# pulled apart along R by two pins; peeling (p1, per node) and cell-wall
+# fracture (p2, tension and bending) with Weibull strengths low enough that
+# walls break within the steps. Tolerance 1e-10 relative, as in
+# bond/central_spring.yaml.
 plugin: wood_peeling_wall
 steps: 40
 tolerance: 1.0e-10

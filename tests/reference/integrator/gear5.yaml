@@ -1,6 +1,7 @@
-# gear5 (seed Eq. 8, PHYSICS.md §3.1), fixed step: a shaken 4 x 3 beam lattice
-# (rotations integrated too) with viscous damping, thirty steps; the six
-# Nordsieck values start from the state and the first force evaluation.
+# gear5 (seed Eq. 8, docs/physics.md "Gear predictor–corrector, fifth order"),
+# fixed step: a shaken 4 x 3 beam lattice (rotations integrated too) with
+# viscous damping, thirty steps; the six Nordsieck values start from the state
+# and the first force evaluation.
 # Tolerance 1e-10 relative, as in bond/central_spring.yaml.
 plugin: gear5
 steps: 30

@@ -1,7 +1,8 @@
-# gear5 (seed Eq. 8, PHYSICS.md §3.1) with the adaptive step: a tolerance tight
-# enough that the step shrinks from its first value and grows again within the
-# forty steps, rejected steps redone. The recorded time and dt follow the
-# controller. Tolerance 1e-10 relative, as in bond/central_spring.yaml.
+# gear5 (seed Eq. 8, docs/physics.md "Adaptive step") with the adaptive step: a
+# tolerance tight enough that the step shrinks from its first value and grows
+# again within the forty steps, rejected steps redone. The recorded time and dt
+# follow the controller. Tolerance 1e-10 relative, as in
+# bond/central_spring.yaml.
 plugin: gear5
 steps: 40
 tolerance: 1.0e-10

@@ -1,6 +1,6 @@
-# leapfrog (kick-drift, PHYSICS.md §3.2): a shaken 4 x 3 spring patch with viscous
-# damping (velocity-dependent forces), thirty steps. Tolerance 1e-10 relative,
-# as in bond/central_spring.yaml.
+# leapfrog (kick-drift, docs/physics.md "Leapfrog"): a shaken 4 x 3 spring patch
+# with viscous damping (velocity-dependent forces), thirty steps. Tolerance
+# 1e-10 relative, as in bond/central_spring.yaml.
 plugin: leapfrog
 steps: 30
 tolerance: 1.0e-10

@@ -1,6 +1,6 @@
 # resource limit (fuzzing, not replayed): hpfrcc nx: 1e7: a malloc of 9.6 GB
 # High-performance fibre-reinforced cement composite under uniaxial tension
-# (seed "Fracture in HPFRCC", Figs. 19-20; PHYSICS.md §4.3; docs/models/hpfrcc.md).
+# (seed "Fracture in HPFRCC", Figs. 19-20; docs/models/hpfrcc.md).
 # A bar of 60 x 20 Voronoi polygons (the random lattice of Moukarzel and
 # Herrmann, L_c = 1 mm, disorder a = 0.8) bonded by Timoshenko beams along the
 # square lattice, with steel-hook fibres (L_f = 8 L_c) thrown at v_f = 0.2 and

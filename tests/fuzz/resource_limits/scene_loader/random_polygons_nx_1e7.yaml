@@ -1,9 +1,9 @@
 # resource limit (fuzzing, not replayed): random_polygons nx: 1e7: a timeout
 # About 600 Voronoi-like random convex polygons (cells of jittered sites, 1 cm,
 # shrunk to 90 %) released from their tiling settle under gravity in a box of
-# three rigid half-planes. Overlap-area contact (seed Eqs. 5-6, PHYSICS.md §2.2)
-# with normal damping and Coulomb friction with a tangential spring, so the pile
-# comes to rest instead of creeping. No bonds.
+# three rigid half-planes. Overlap-area contact (seed Eqs. 5-6, docs/physics.md
+# "Overlapping polygons") with normal damping and Coulomb friction with a
+# tangential spring, so the pile comes to rest instead of creeping. No bonds.
 # Units: SI, per unit thickness (plane model).
 fracdem: 1
 seed: 2025
