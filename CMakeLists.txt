@@ -45,6 +45,17 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/fracdemConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/fracdemConfig.cmake ${PROJECT_BINARY_DIR}/fracdemConfigVersion.cmake
   DESTINATION lib/cmake/fracdem)
 
+# The Python module (python/, docs/python.md), for Debian's /usr/bin/python3
+# unless PYTHON_EXECUTABLE names another interpreter.
+option(FRACDEM_BUILD_PYTHON "Build the Python module (needs pybind11-dev)" ON)
+if(FRACDEM_BUILD_PYTHON)
+  if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
+
 if(FRACDEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

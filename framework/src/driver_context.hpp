@@ -40,6 +40,15 @@ struct DriverContext {
     }
     return true;
   }
+
+  // After a step (dynamic: `count` is the step; quasi-static: the load step):
+  // the watcher, when one is due; false when it ends the run.
+  bool watcher_continues(std::int64_t count) {
+    if (!opts.watch || opts.watch_every <= 0 || count % opts.watch_every != 0) return true;
+    if (opts.watch()) return true;
+    result.stop_reason = "stopped by the watcher";
+    return false;
+  }
 };
 
 // The dynamic run: steps until a stop condition holds, writing the outputs as

@@ -28,6 +28,7 @@ void run_dynamic(DriverContext& c) {
       c.result.stop_reason = eq;
       return;
     }
+    if (!c.watcher_continues(w.step)) return;
     c.progress.update(w, [&c] { return c.measure.strain(); });
   }
 }

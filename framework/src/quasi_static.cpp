@@ -243,6 +243,7 @@ void QuasiStaticDriver::run(DriverContext& c) {
       return;
     }
     if (c.recorder.checkpoint_due(state.load_step)) c.write_checkpoint();
+    if (!c.watcher_continues(state.load_step)) return;
   }
 }
 

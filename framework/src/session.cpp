@@ -153,6 +153,8 @@ std::span<const BreakEvent> Session::breaks() const { return sim_->world().break
 std::int64_t Session::step_count() const { return sim_->world().step; }
 double Session::time() const { return sim_->world().time; }
 bool Session::quasi_static() const { return sim_->quasi_static(); }
+double Session::applied_strain() const { return sim_->current_strain(); }
+std::int64_t Session::load_step() const { return sim_->load_step(); }
 
 namespace {
 

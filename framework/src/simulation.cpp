@@ -112,6 +112,8 @@ void Simulation::finish_folder(const RunResult& r) {
   recorder_.write_run_json(run_json(&r, r.wall_seconds, st));
 }
 
+std::int64_t Simulation::load_step() const { return qs_ ? qs_->state.load_step : 0; }
+
 RunResult Simulation::run(const RunOptions& opts) {
   using Clock = std::chrono::steady_clock;
   omp_set_num_threads(std::max(1, opts.threads));

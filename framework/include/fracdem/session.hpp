@@ -83,6 +83,15 @@ struct RunSettings {
   bool quiet = false;    // no progress line
   bool profile = false;  // time per stage at the end
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler: stop after this step
+  // A watcher between steps (a script's callback): called every `watch_every`
+  // steps of a dynamic run and after every `watch_every`-th load step of a
+  // quasi-static one, after that step's outputs. Returning false ends the run
+  // there as a stop condition would (status Completed, stop_reason "stopped by
+  // the watcher", final outputs written). An exception from it fails the run
+  // like any other (outputs closed, run.json "failed"); a caller that must see
+  // its own exception catches it inside the watcher and returns false.
+  std::function<bool()> watch;
+  std::int64_t watch_every = 0;  // 0: never called
 };
 
 enum class RunStatus { Completed, Interrupted, Failed };
@@ -142,6 +151,11 @@ class Session {
   std::int64_t step_count() const;
   double time() const;
   bool quasi_static() const;
+  // The strain the loadings impose now (the observable "strain"), and the
+  // quasi-static driver's load step (0 in a dynamic run): cheap, unlike
+  // observables().
+  double applied_strain() const;
+  std::int64_t load_step() const;
 
   // --- Checkpoints -----------------------------------------------------------
   std::vector<CheckpointSection> checkpoint() const;

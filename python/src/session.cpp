@@ -1,0 +1,249 @@
+// fracdem._fracdem._Session: the kernel's Session for Python. The columns of
+// particles, bonds, contacts and breaks come out as read-only numpy arrays over
+// the kernel's own storage (no copy; the array keeps the session alive). Long
+// calls (stepping, the run) release the GIL, so the kernel's OpenMP threads run
+// as in `fracdem run`; a Python watcher takes it back only when it is due.
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <omp.h>
+
+#include <atomic>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "bindings.hpp"
+#include "fracdem/session.hpp"
+
+namespace fracdem::python {
+
+namespace {
+
+// A read-only numpy view of `n` values of type T at `data`, owned by `owner`.
+template <class T>
+py::array view(const T* data, std::size_t n, const py::handle& owner) {
+  static const T none{};
+  // numpy allocates when handed no pointer; an empty column still views.
+  py::array a(py::dtype::of<T>(), {n}, {sizeof(T)}, n ? data : &none, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+template <class T>
+py::array view(const std::vector<T>& v, const py::handle& owner) {
+  return view(v.data(), v.size(), owner);
+}
+
+// BreakEvent as a numpy record, field by field at the struct's own offsets.
+py::dtype break_dtype() {
+  py::list names, formats, offsets;
+  const auto field = [&](const char* name, const char* format, std::size_t offset) {
+    names.append(name), formats.append(format), offsets.append(offset);
+  };
+  field("step", "<i8", offsetof(BreakEvent, step));
+  field("time", "<f8", offsetof(BreakEvent, time));
+  field("element", "<u8", offsetof(BreakEvent, element));
+  field("table", "<u4", offsetof(BreakEvent, table));
+  field("bond", "<u4", offsetof(BreakEvent, bond));
+  field("x", "<f8", offsetof(BreakEvent, x));
+  field("y", "<f8", offsetof(BreakEvent, y));
+  field("cause", "u1", offsetof(BreakEvent, cause));
+  py::dict spec;
+  spec["names"] = names, spec["formats"] = formats, spec["offsets"] = offsets;
+  spec["itemsize"] = sizeof(BreakEvent);
+  return py::dtype::from_args(spec);
+}
+
+py::dict bond_table(const BondTable& T, const py::handle& owner) {
+  py::dict d;
+  d["law"] = T.law;
+  d["family"] = T.family;
+  d["i"] = view(T.i, owner), d["j"] = view(T.j, owner), d["id"] = view(T.id, owner);
+  d["broken"] = view(T.broken, owner);
+  const std::pair<const char*, const std::vector<double>*> columns[] = {
+      {"rest_length", &T.rest_length}, {"width", &T.width}, {"inclination", &T.inclination},
+      {"strain", &T.strain},           {"axial_force", &T.axial_force}, {"fxi", &T.fxi},
+      {"fyi", &T.fyi},                 {"phi_i", &T.phi_i}, {"phi_j", &T.phi_j},
+      {"ti", &T.ti},                   {"tj", &T.tj},       {"shear_force", &T.shear_force},
+      {"energy", &T.energy}};
+  // A column a law does not fill (beam columns of a spring) is left out.
+  for (const auto& [name, col] : columns)
+    if (col->size() == T.size()) d[name] = view(*col, owner);
+  return d;
+}
+
+py::dict contact_table(const ContactTable& C, const py::handle& owner) {
+  py::dict d;
+  d["i"] = view(C.i, owner), d["j"] = view(C.j, owner);
+  const std::pair<const char*, const std::vector<double>*> columns[] = {
+      {"overlap", &C.overlap}, {"normal_force", &C.normal_force}, {"fxi", &C.fxi}, {"fyi", &C.fyi},
+      {"ti", &C.ti},           {"tj", &C.tj},                     {"slip", &C.slip}};
+  for (const auto& [name, col] : columns)
+    if (col->size() == C.size()) d[name] = view(*col, owner);
+  return d;
+}
+
+// What the run's watcher does between steps: the `until` bound, the Python
+// callback every `every` steps (load steps in a quasi-static run), and Ctrl-C.
+struct Watcher {
+  Watcher(Session& s, py::object self_, py::object cb, std::int64_t n, std::optional<double> u)
+      : session(s), self(std::move(self_)), callback(std::move(cb)), every(n), until(u) {}
+  Session& session;
+  py::object self;
+  py::object callback;  // None: none
+  std::int64_t every = 0;
+  std::optional<double> until;
+  std::atomic<bool> interrupt{false};
+  std::optional<py::error_already_set> error;  // what the callback or a signal raised
+  std::int64_t calls = 0;
+
+  bool operator()() {
+    ++calls;
+    if (until && (session.quasi_static() ? session.applied_strain() : session.time()) >= *until * (1 - 1e-12))
+      return false;
+    const std::int64_t count = session.quasi_static() ? session.load_step() : session.step_count();
+    const bool due = !callback.is_none() && every > 0 && count % every == 0;
+    // Signals are looked at every 64 calls: the GIL costs about a microsecond.
+    if (!due && calls % 64 != 0) return true;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      // Ctrl-C: stop as on SIGINT in `fracdem run` (checkpoint, then close),
+      // and raise the KeyboardInterrupt once the run has ended.
+      error.emplace();
+      interrupt = true;
+      return true;
+    }
+    if (!due) return true;
+    try {
+      py::object r = callback(self);
+      return r.is_none() || r.cast<bool>();
+    } catch (py::error_already_set& e) {
+      const std::string what = e.what();
+      error.emplace(std::move(e));
+      // The run fails like on any error: the state written, outputs closed, run.json "failed".
+      throw std::runtime_error("the Python callback raised: " + what);
+    }
+  }
+};
+
+}  // namespace
+
+void bind_session(py::module_& m) {
+  py::class_<Session>(m, "_Session")
+      .def(py::init([](const CheckedScene& scene) {
+             py::gil_scoped_release nogil;
+             return std::make_unique<Session>(scene);
+           }),
+           py::arg("scene"))
+      .def_property_readonly("scene", &Session::scene)
+      .def("prepare", &Session::prepare, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("prepared", &Session::prepared)
+      .def(
+          "_step",
+          [](Session& s, std::int64_t n, int threads) {
+            py::gil_scoped_release nogil;
+            omp_set_num_threads(std::max(1, threads));
+            s.step(n);
+          },
+          py::arg("n"), py::arg("threads"))
+      .def(
+          "_run",
+          [](Session& s, const std::string& out, int threads, bool quiet, const py::object& callback,
+             std::int64_t every, std::optional<double> until) {
+            Watcher w(s, py::cast(&s, py::return_value_policy::reference), callback, every, until);
+            RunSettings settings;
+            settings.out_dir = out;
+            settings.threads = threads;
+            settings.quiet = quiet;
+            settings.interrupt = &w.interrupt;
+            if (!callback.is_none() || until) {
+              settings.watch = std::ref(w);
+              settings.watch_every = 1;
+            } else {
+              settings.watch = std::ref(w);  // Ctrl-C only
+              settings.watch_every = 64;
+            }
+            RunResult r;
+            {
+              py::gil_scoped_release nogil;
+              r = s.run(settings);
+            }
+            if (w.error) throw std::move(*w.error);
+            py::dict d;
+            d["status"] = r.status == RunStatus::Completed ? "completed"
+                          : r.status == RunStatus::Interrupted ? "interrupted" : "failed";
+            d["stop_reason"] = r.stop_reason;
+            d["steps"] = r.steps;
+            d["wall_seconds"] = r.wall_seconds;
+            return d;
+          },
+          py::arg("out"), py::arg("threads"), py::arg("quiet"), py::arg("callback"), py::arg("every"),
+          py::arg("until"))
+      // Looking.
+      .def_property_readonly("step_count", &Session::step_count)
+      .def_property_readonly("time", &Session::time)
+      .def_property_readonly("quasi_static", &Session::quasi_static)
+      .def_property_readonly("applied_strain", &Session::applied_strain)
+      .def_property_readonly("load_step", &Session::load_step)
+      .def("particle_column_names", &Session::particle_column_names)
+      .def(
+          "_particle",
+          [](py::object self, const std::string& name) {
+            const auto col = self.cast<Session&>().particle_column(name);
+            return view(col.data(), col.size(), self);
+          },
+          py::arg("name"))
+      .def("group", [](py::object self) { return view(self.cast<Session&>().particles().group, self); })
+      .def_property_readonly("group_names", [](const Session& s) { return s.world().group_names; })
+      .def("_bond_tables",
+           [](py::object self) {
+             py::list out;
+             for (const BondTable& T : self.cast<Session&>().bond_tables()) out.append(bond_table(T, self));
+             return out;
+           })
+      .def("_contacts", [](py::object self) { return contact_table(self.cast<Session&>().contacts(), self); })
+      .def("_breaks",
+           [](py::object self) {
+             const auto b = self.cast<Session&>().breaks();
+             static const py::dtype dt = break_dtype();
+             const BreakEvent none{};
+             py::array a(dt, {b.size()}, {sizeof(BreakEvent)}, b.empty() ? &none : b.data(), self);
+             py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+             return a;
+           })
+      .def_property_readonly("break_cause_names",
+                             [](const Session& s) {
+                               std::vector<std::string> names;
+                               for (const auto& c : s.world().break_causes.table()) names.push_back(c.name);
+                               return names;
+                             })
+      .def("observables",
+           [](const Session& s) {
+             const Observables o = s.observables();
+             py::dict d;
+             for (std::size_t k = 0; k < o.names.size(); ++k) d[py::str(o.names[k])] = o.values[k];
+             return d;
+           })
+      .def("observable", &Session::observable, py::arg("name"))
+      .def("observable_names", &Session::observable_names)
+      // Checkpoints.
+      .def("write_checkpoint", &Session::write_checkpoint, py::arg("path"), py::call_guard<py::gil_scoped_release>())
+      .def(
+          "restore",
+          [](Session& s, const std::string& path, bool allow_changes) {
+            py::gil_scoped_release nogil;
+            s.restore(read_checkpoint(path), allow_changes);
+          },
+          py::arg("path"), py::arg("allow_changes") = false)
+      .def_property_readonly("restarted", &Session::restarted)
+      // Outputs of a session stepped by hand.
+      .def("open_outputs", &Session::open_outputs, py::arg("out"), py::call_guard<py::gil_scoped_release>())
+      .def("write_outputs", &Session::write_outputs, py::arg("force") = true, py::call_guard<py::gil_scoped_release>())
+      .def("close_outputs", &Session::close_outputs, py::call_guard<py::gil_scoped_release>())
+      .def("describe_pipeline", &Session::describe_pipeline)
+      .def_property_readonly("warnings", &Session::warnings);
+}
+
+}  // namespace fracdem::python
