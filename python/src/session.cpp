@@ -120,6 +120,11 @@ struct Watcher {
       py::object r = callback(self);
       return r.is_none() || r.cast<bool>();
     } catch (py::error_already_set& e) {
+      if (e.matches(PyExc_KeyboardInterrupt)) {  // Ctrl-C while the callback ran
+        error.emplace(std::move(e));
+        interrupt = true;
+        return true;
+      }
       const std::string what = e.what();
       error.emplace(std::move(e));
       // The run fails like on any error: the state written, outputs closed, run.json "failed".
@@ -207,7 +212,9 @@ void bind_session(py::module_& m) {
       .def("_breaks",
            [](py::object self) {
              const auto b = self.cast<Session&>().breaks();
-             static const py::dtype dt = break_dtype();
+             // Made once and never freed: a static py::object would be released
+             // after the interpreter has finalised, without the GIL.
+             static const py::dtype& dt = *new py::dtype(break_dtype());
              const BreakEvent none{};
              py::array a(dt, {b.size()}, {sizeof(BreakEvent)}, b.empty() ? &none : b.data(), self);
              py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
