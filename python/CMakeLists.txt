@@ -17,6 +17,7 @@ pybind11_add_module(fracdem_python MODULE NO_EXTRAS
   src/errors.cpp
   src/scene.cpp
   src/session.cpp
+  src/analysis.cpp
 )
 set(FRACDEM_PY_BUILD_DIR ${PROJECT_BINARY_DIR}/python/fracdem)
 set_target_properties(fracdem_python PROPERTIES

@@ -43,6 +43,8 @@ class Measurement {
   int axis() const { return axis_; }
   double gauge_length() const { return gauge_length_; }
   const std::vector<std::vector<std::string>>& analysis_columns() const { return analysis_columns_; }
+  // The columns of an analysis appended to PluginSet::analyses after construction.
+  void add_analysis_columns(std::vector<std::string> columns) { analysis_columns_.push_back(std::move(columns)); }
 
  private:
   const World& world_;

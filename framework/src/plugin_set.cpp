@@ -68,4 +68,9 @@ std::vector<std::pair<std::string, Plugin*>> PluginSet::checkpointed() const {
   return out;
 }
 
+void PluginSet::add_analysis(std::unique_ptr<Analysis> a) {
+  analyses.push_back(a.get());
+  added_.push_back(std::move(a));
+}
+
 }  // namespace fracdem

@@ -45,8 +45,13 @@ class PluginSet {
   std::vector<Output*> outputs;
   std::vector<Analysis*> analyses;
 
+  // An analysis a program adds to its session (Session::add_analysis): owned
+  // here, evaluated after the scene's analyses, never checkpointed.
+  void add_analysis(std::unique_ptr<Analysis> a);
+
  private:
   std::vector<Instance> all_;
+  std::vector<std::unique_ptr<Analysis>> added_;
 };
 
 }  // namespace fracdem

@@ -113,6 +113,12 @@ void Session::require_prepared(const char* what) const {
 }
 
 void Session::prepare() { sim_->prepare(); }
+
+void Session::add_analysis(std::unique_ptr<Analysis> analysis) {
+  if (sim_->prepared())
+    throw SessionError("Session::add_analysis after prepare(): add analyses to a freshly built session");
+  sim_->add_analysis(std::move(analysis));
+}
 bool Session::prepared() const { return sim_->prepared(); }
 
 void Session::step(std::int64_t n) {

@@ -112,6 +112,22 @@ void Simulation::finish_folder(const RunResult& r) {
   recorder_.write_run_json(run_json(&r, r.wall_seconds, st));
 }
 
+void Simulation::add_analysis(std::unique_ptr<Analysis> a) {
+  a->init(world_);
+  std::vector<std::string> columns = a->columns();
+  const std::vector<std::string> known = measure_.names();
+  for (const auto& c : columns)
+    if (std::find(known.begin(), known.end(), c) != known.end() || std::count(columns.begin(), columns.end(), c) > 1)
+      throw SessionError("Session::add_analysis: the column '" + c + "' exists already; the observables are " +
+                         [&] {
+                           std::string s;
+                           for (const auto& k : known) s += (s.empty() ? "" : ", ") + k;
+                           return s;
+                         }());
+  measure_.add_analysis_columns(std::move(columns));
+  plugins_.add_analysis(std::move(a));
+}
+
 std::int64_t Simulation::load_step() const { return qs_ ? qs_->state.load_step : 0; }
 
 RunResult Simulation::run(const RunOptions& opts) {

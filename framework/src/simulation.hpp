@@ -93,7 +93,10 @@ class Simulation {
   bool quasi_static() const { return qs_ != nullptr; }
   double load_clock() const { return clock_.now(); }
   double current_strain() const { return measure_.strain(); }
-  std::int64_t load_step() const;  // the quasi-static driver's; 0 in a dynamic run
+  std::int64_t load_step() const;
+  // An analysis added by the program driving the session, before prepare()
+  // (Session::add_analysis); its columns follow the scene's.
+  void add_analysis(std::unique_ptr<Analysis> a);  // the quasi-static driver's; 0 in a dynamic run
 
   std::string describe_pipeline() const;  // what `--dry-run` prints (dry_run.cpp)
   const std::vector<Stage>& stages() const { return pipeline_.stages(); }

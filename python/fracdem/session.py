@@ -109,6 +109,22 @@ class Session(_fracdem._Session):
             raise _fracdem.Error(r["stop_reason"])
         return r
 
+    def add_analysis(self, columns, fn, name=None):
+        """Adds an analysis written in Python: fn(session) on every observation step.
+
+        columns: the names of the columns it adds (a string for one); they follow
+            the scene's observables in observables.csv and in observables().
+        fn: returns a number (one column), a sequence of numbers, or a dict
+            {column: number}; it reads the session (views, observables) and must
+            not step it. An exception in it stops a run cleanly and is raised.
+        Before prepare(). Slower than a C++ analysis plugin (a Python call per
+        observation); for what runs on every step of a long run, write one.
+        """
+        if isinstance(columns, str):
+            columns = [columns]
+        columns = [str(c) for c in columns]
+        self._add_analysis(name or getattr(fn, "__name__", "python"), columns, fn)
+
     # --- Looking ----------------------------------------------------------------
 
     @property

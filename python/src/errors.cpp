@@ -9,6 +9,7 @@
 //   └── CheckpointError           a checkpoint that cannot be read or restored
 
 #include <exception>
+#include <optional>
 
 #include "bindings.hpp"
 #include "fracdem/checkpoint.hpp"
@@ -29,6 +30,9 @@ struct ErrorTypes {
   PyObject* checkpoint = nullptr;
 };
 ErrorTypes types;
+
+// At most one at a time: Python drives one session call at a time.
+std::optional<py::error_already_set> pending;
 
 PyObject* make_type(py::module_& m, const char* name, PyObject* base, const char* doc) {
   const std::string qualified = std::string("fracdem.") + name;
@@ -59,6 +63,12 @@ void raise_scene_error(const SceneError& e) {
 }
 
 void translate(std::exception_ptr p) {
+  if (pending) {  // the kernel unwound from a Python error: raise that one
+    py::error_already_set e = std::move(*pending);
+    pending.reset();
+    e.restore();
+    return;
+  }
   try {
     if (p) std::rethrow_exception(p);
   } catch (const SceneError& e) {
@@ -71,10 +81,21 @@ void translate(std::exception_ptr p) {
     PyErr_SetString(types.session, e.what());
   } catch (const CheckpointError& e) {
     PyErr_SetString(types.checkpoint, e.what());
+  } catch (const std::runtime_error& e) {  // a plugin's own error: fracdem.Error (a RuntimeError)
+    PyErr_SetString(types.base, e.what());
   }
 }
 
 }  // namespace
+
+void set_pending(py::error_already_set e) { pending.emplace(std::move(e)); }
+
+bool raise_pending() {
+  if (!pending) return false;
+  py::error_already_set e = std::move(*pending);
+  pending.reset();
+  throw e;
+}
 
 void bind_errors(py::module_& m) {
   types.base = make_type(m, "Error", PyExc_RuntimeError, "An error of the fracdem kernel.");

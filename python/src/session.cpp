@@ -136,7 +136,9 @@ struct Watcher {
 }  // namespace
 
 void bind_session(py::module_& m) {
-  py::class_<Session>(m, "_Session")
+  py::class_<Session> session(m, "_Session");
+  bind_analysis(session);
+  session
       .def(py::init([](const CheckedScene& scene) {
              py::gil_scoped_release nogil;
              return std::make_unique<Session>(scene);
@@ -176,6 +178,7 @@ void bind_session(py::module_& m) {
               r = s.run(settings);
             }
             if (w.error) throw std::move(*w.error);
+            raise_pending();  // an analysis's own exception
             py::dict d;
             d["status"] = r.status == RunStatus::Completed ? "completed"
                           : r.status == RunStatus::Interrupted ? "interrupted" : "failed";

@@ -131,6 +131,13 @@ class Session {
   // of the run is reported in the result (status Failed), not thrown.
   RunResult run(const RunSettings& settings);
 
+  // An analysis of the program's own (a Python callable, a C++ class): its
+  // columns are added to the observables after the scene's analyses, written by
+  // the CSV output and seen by callbacks. Before prepare() and before any output
+  // opens; not checkpointed (a restored session adds it again). A column name
+  // that exists already is a SessionError.
+  void add_analysis(std::unique_ptr<Analysis> analysis);
+
   // --- Looking --------------------------------------------------------------
   const World& world() const;
   const ParticleState& particles() const;
