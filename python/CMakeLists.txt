@@ -10,6 +10,7 @@ set(FRACDEM_PY_SOURCES
   fracdem/scenes.py
   fracdem/session.py
   fracdem/run_reader.py
+  fracdem/reference.py
 )
 
 pybind11_add_module(fracdem_python MODULE NO_EXTRAS

@@ -137,6 +137,7 @@ class Run:
 
     @property
     def status(self):
+        """run.json's status: "completed", "interrupted", "failed", or "running" (still running, or killed)."""
         return self.info.get("status")
 
     @property

@@ -70,7 +70,7 @@ void bind_scene(py::module_& m) {
                            "A scene read and checked against the schema of every plugin it names, every default "
                            "filled in. Build one with fracdem.load(), fracdem.scene() or fracdem.scene_from_text().")
       .def_property_readonly("file", &CheckedScene::file, "the scene file, or the name given to a scene built in code")
-      .def_property_readonly("seed", &CheckedScene::seed)
+      .def_property_readonly("seed", &CheckedScene::seed, "the seed of the scene's random streams")
       .def_property_readonly("quasi_static", &CheckedScene::quasi_static, "whether the scene has a quasi_static block")
       .def("resolved_yaml", py::overload_cast<>(&CheckedScene::resolved_yaml, py::const_),
            "the scene with every default filled in, as scene.resolved.yaml holds it")

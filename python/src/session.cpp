@@ -144,9 +144,11 @@ void bind_session(py::module_& m) {
              return std::make_unique<Session>(scene);
            }),
            py::arg("scene"))
-      .def_property_readonly("scene", &Session::scene)
-      .def("prepare", &Session::prepare, py::call_guard<py::gil_scoped_release>())
-      .def_property_readonly("prepared", &Session::prepared)
+      .def_property_readonly("scene", &Session::scene, "the fracdem.Scene this session was built from")
+      .def("prepare", &Session::prepare, py::call_guard<py::gil_scoped_release>(),
+           "Boundary conditions at t = 0, the first neighbour build, the time-step check and the initial forces. "
+           "Once; run() prepares by itself, a restored session is prepared.")
+      .def_property_readonly("prepared", &Session::prepared, "whether prepare() has run")
       .def(
           "_step",
           [](Session& s, std::int64_t n, int threads) {
@@ -190,12 +192,14 @@ void bind_session(py::module_& m) {
           py::arg("out"), py::arg("threads"), py::arg("quiet"), py::arg("callback"), py::arg("every"),
           py::arg("until"))
       // Looking.
-      .def_property_readonly("step_count", &Session::step_count)
-      .def_property_readonly("time", &Session::time)
-      .def_property_readonly("quasi_static", &Session::quasi_static)
-      .def_property_readonly("applied_strain", &Session::applied_strain)
-      .def_property_readonly("load_step", &Session::load_step)
-      .def("particle_column_names", &Session::particle_column_names)
+      .def_property_readonly("step_count", &Session::step_count, "steps taken since t = 0")
+      .def_property_readonly("time", &Session::time, "the simulated time (s)")
+      .def_property_readonly("quasi_static", &Session::quasi_static, "whether the scene has a quasi_static block")
+      .def_property_readonly("applied_strain", &Session::applied_strain,
+                             "the strain the loadings impose now (the observable strain)")
+      .def_property_readonly("load_step", &Session::load_step, "the quasi-static driver's load step; 0 in a dynamic run")
+      .def("particle_column_names", &Session::particle_column_names,
+           "the names of the particle columns (the rotational ones only in scenes with rotations)")
       .def(
           "_particle",
           [](py::object self, const std::string& name) {
@@ -203,8 +207,12 @@ void bind_session(py::module_& m) {
             return view(col.data(), col.size(), self);
           },
           py::arg("name"))
-      .def("group", [](py::object self) { return view(self.cast<Session&>().particles().group, self); })
-      .def_property_readonly("group_names", [](const Session& s) { return s.world().group_names; })
+      .def(
+          "group", [](py::object self) { return view(self.cast<Session&>().particles().group, self); },
+          "the group bit flags per particle (bit k: membership of group_names[k]), a read-only view")
+      .def_property_readonly(
+          "group_names", [](const Session& s) { return s.world().group_names; },
+          "the generator's named particle groups, by bit")
       .def("_bond_tables",
            [](py::object self) {
              py::list out;
@@ -223,37 +231,47 @@ void bind_session(py::module_& m) {
              py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
              return a;
            })
-      .def_property_readonly("break_cause_names",
+      .def_property_readonly("break_cause_names",  // doc below
                              [](const Session& s) {
                                std::vector<std::string> names;
                                for (const auto& c : s.world().break_causes.table()) names.push_back(c.name);
                                return names;
-                             })
+                             },
+                             "the name of each break cause code (breaks['cause'] indexes it; '' for unused codes)")
       .def("observables",
            [](const Session& s) {
              const Observables o = s.observables();
              py::dict d;
              for (std::size_t k = 0; k < o.names.size(); ++k) d[py::str(o.names[k])] = o.values[k];
              return d;
-           })
-      .def("observable", &Session::observable, py::arg("name"))
-      .def("observable_names", &Session::observable_names)
+           },
+           "every observable of the current state, {name: value} (computed on request, the analyses included)")
+      .def("observable", &Session::observable, py::arg("name"),
+           "one observable of the current state by name; an unknown name is a SessionError listing them")
+      .def("observable_names", &Session::observable_names, "the names observables() has, in the CSV's order")
       // Checkpoints.
-      .def("write_checkpoint", &Session::write_checkpoint, py::arg("path"), py::call_guard<py::gil_scoped_release>())
+      .def("write_checkpoint", &Session::write_checkpoint, py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+           "writes the whole state to the checkpoint file `path` (atomically); Session.from_checkpoint continues it")
       .def(
           "restore",
           [](Session& s, const std::string& path, bool allow_changes) {
             py::gil_scoped_release nogil;
             s.restore(read_checkpoint(path), allow_changes);
           },
-          py::arg("path"), py::arg("allow_changes") = false)
-      .def_property_readonly("restarted", &Session::restarted)
+          py::arg("path"), py::arg("allow_changes") = false,
+          "puts the checkpoint `path` into this freshly built session of the same scene (a checkpoint of another "
+          "scene is a CheckpointError listing what differs, unless allow_changes)")
+      .def_property_readonly("restarted", &Session::restarted, "whether the state came from a checkpoint")
       // Outputs of a session stepped by hand.
-      .def("open_outputs", &Session::open_outputs, py::arg("out"), py::call_guard<py::gil_scoped_release>())
-      .def("write_outputs", &Session::write_outputs, py::arg("force") = true, py::call_guard<py::gil_scoped_release>())
-      .def("close_outputs", &Session::close_outputs, py::call_guard<py::gil_scoped_release>())
-      .def("describe_pipeline", &Session::describe_pipeline)
-      .def_property_readonly("warnings", &Session::warnings);
+      .def("open_outputs", &Session::open_outputs, py::arg("out"), py::call_guard<py::gil_scoped_release>(),
+           "opens the scene's outputs in the folder `out` for a session stepped by hand (after prepare())")
+      .def("write_outputs", &Session::write_outputs, py::arg("force") = true, py::call_guard<py::gil_scoped_release>(),
+           "writes the current state to every output (force) or to those due at this step")
+      .def("close_outputs", &Session::close_outputs, py::call_guard<py::gil_scoped_release>(),
+           "closes the outputs, leaving complete files and run.json 'completed'")
+      .def("describe_pipeline", &Session::describe_pipeline, "what `fracdem run --dry-run` prints for this scene")
+      .def_property_readonly("warnings", &Session::warnings,
+                             "warnings for the user from prepare() and restore() (a time step near the limit, ...)");
 }
 
 }  // namespace fracdem::python
