@@ -6,7 +6,7 @@
 1. Stepping: the 40k-particle spring lattice (scenes/lattice_tension.yaml at
    200 x 200, no output), N steps taken as one call into the kernel
    (Session._step(N), the C++ loop alone) against N/100 calls of step(100) from
-   Python, interleaved, best of R each; and `fracdem run` on the same scene for
+   Python, on two sessions of the scene stepped alike, interleaved, best of R; and `fracdem run` on the same scene for
    scale (it includes the set-up).
 2. Reading a column: s.particles["x"] for 4k and 40k particles; a view costs
    the same whatever the size (no copy), a copy grows with it.
@@ -48,14 +48,18 @@ def main():
     args = ap.parse_args()
     n_steps, chunk = args.steps, 100
     scene = lattice(200)
-    s = fracdem.Session(scene)
-    s.prepare()
-    s.step(200)  # warm: caches, the neighbour of the first steps
-    particles = len(s.particles["x"])
+    # Two sessions of the same scene, stepped alike: each measurement finds both in
+    # the same state (the lattice breaks as it is pulled, and a broken lattice steps faster).
+    a, b = fracdem.Session(scene), fracdem.Session(scene)
+    for s in (a, b):
+        s.prepare()
+        s.step(200)  # warm: caches, the first neighbour rebuilds
+    particles = len(a.particles["x"])
     one_call, chunked = [], []
     for _ in range(args.repeat):
-        one_call.append(timed(lambda: s._step(n_steps, 1)))
-        chunked.append(timed(lambda: [s.step(chunk) for _ in range(n_steps // chunk)]))
+        one_call.append(timed(lambda: a._step(n_steps, 1)))
+        chunked.append(timed(lambda: [b.step(chunk) for _ in range(n_steps // chunk)]))
+    assert np.array_equal(a.particles["x"], b.particles["x"])  # the same steps, bit for bit
     best_one, best_chunked = min(one_call), min(chunked)
     print(f"lattice of {particles} particles, {n_steps} steps, best of {args.repeat}, one thread")
     print(f"  one call into the kernel:  {best_one:.3f} s  {particles * n_steps / best_one / 1e6:.2f} M particle-steps/s")
