@@ -2,6 +2,9 @@
 
 #include "fracdem/session.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <array>
 #include <utility>
 
@@ -250,6 +253,52 @@ void Session::close_outputs() {
   r.stop_reason = "closed by the program driving the session";
   r.steps = sim_->world().step;
   sim_->finish_folder(r);
+}
+
+namespace {
+
+void require_finite(std::span<const double> v, const char* what) {
+  for (std::size_t p = 0; p < v.size(); ++p)
+    if (!std::isfinite(v[p]))
+      throw SessionError(std::string("Session::set_velocities: ") + what + "[" + std::to_string(p) + "] is " +
+                         std::to_string(v[p]) + "; velocities must be finite");
+}
+
+}  // namespace
+
+void Session::set_velocities(std::span<const double> vx, std::span<const double> vy) {
+  require_prepared("set_velocities()");
+  ParticleState& P = sim_->mutable_world().particles;
+  if (vx.size() != P.n || vy.size() != P.n)
+    throw SessionError("Session::set_velocities: expected " + std::to_string(P.n) + " values each, found " +
+                       std::to_string(vx.size()) + " and " + std::to_string(vy.size()));
+  require_finite(vx, "vx");
+  require_finite(vy, "vy");
+  std::copy(vx.begin(), vx.end(), P.vx.begin());
+  std::copy(vy.begin(), vy.end(), P.vy.begin());
+  sim_->state_changed();
+}
+
+std::size_t Session::move_group(std::string_view group, double dx, double dy) {
+  require_prepared("move_group()");
+  if (!std::isfinite(dx) || !std::isfinite(dy))
+    throw SessionError("Session::move_group(" + std::string(group) + "): the displacement must be finite");
+  World& w = sim_->mutable_world();
+  const auto& names = w.group_names;
+  const auto it = std::find(names.begin(), names.end(), group);
+  if (it == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw SessionError("Session::move_group: no group '" + std::string(group) + "'; the model has " +
+                       (known.empty() ? std::string("no named groups") : known));
+  }
+  const std::uint32_t bit = 1u << (it - names.begin());
+  ParticleState& P = w.particles;
+  std::size_t moved = 0;
+  for (std::size_t p = 0; p < P.n; ++p)
+    if (P.group[p] & bit) P.x[p] += dx, P.y[p] += dy, ++moved;
+  sim_->state_changed();
+  return moved;
 }
 
 std::string Session::describe_pipeline() const { return sim_->describe_pipeline(); }

@@ -128,6 +128,12 @@ void Simulation::add_analysis(std::unique_ptr<Analysis> a) {
   plugins_.add_analysis(std::move(a));
 }
 
+void Simulation::state_changed() {
+  pipeline_.update_neighbors(true);
+  forces_.compute();
+  plugins_.integrator->init(world_);
+}
+
 std::int64_t Simulation::load_step() const { return qs_ ? qs_->state.load_step : 0; }
 
 RunResult Simulation::run(const RunOptions& opts) {

@@ -96,7 +96,12 @@ class Simulation {
   std::int64_t load_step() const;
   // An analysis added by the program driving the session, before prepare()
   // (Session::add_analysis); its columns follow the scene's.
-  void add_analysis(std::unique_ptr<Analysis> a);  // the quasi-static driver's; 0 in a dynamic run
+  void add_analysis(std::unique_ptr<Analysis> a);
+  // The state was changed from outside between two steps (Session::set_velocities,
+  // move_group): the neighbours and forces of the new state, and the
+  // integrator's history started over from it, as prepare() does.
+  void state_changed();
+  World& mutable_world() { return world_; }  // the quasi-static driver's; 0 in a dynamic run
 
   std::string describe_pipeline() const;  // what `--dry-run` prints (dry_run.cpp)
   const std::vector<Stage>& stages() const { return pipeline_.stages(); }

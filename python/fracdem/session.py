@@ -125,6 +125,34 @@ class Session(_fracdem._Session):
         columns = [str(c) for c in columns]
         self._add_analysis(name or getattr(fn, "__name__", "python"), columns, fn)
 
+    # --- Changing the state ------------------------------------------------------
+
+    def set_velocities(self, vx, vy):
+        """Sets every particle's velocity (arrays of n values) between steps.
+
+        The forces of the new state are evaluated and the integrator's history
+        starts over from it, as after prepare(); prescribed components are set
+        again by their loadings at the next step.
+        """
+        self._set_velocities(vx, vy)
+
+    def changed(self, set, threads=None):
+        """A new session that continues this one's state with changed parameters.
+
+        set: --set overrides as for fracdem.load(), e.g. {"damping.gamma": 0.1} or
+            {"loading[1].v": [0.02, 0]}. In a quasi-static run, call it between
+            load steps (from a run's callback, or after run(until=...)).
+        The state (positions, velocities, bonds and their history, breaks, the
+        drivers' counters) is carried over as a checkpoint restored with the
+        changes allowed; what a plugin drew from its parameters at the start
+        (Weibull thresholds, a random layout) stays as it was drawn. This session
+        is left as it is.
+        """
+        scene = scene_from_text(self.scene.resolved_yaml(), name=self.scene.file, set=set)
+        s = type(self)(scene, threads=self.threads if threads is None else threads)
+        s._restore_data(self._checkpoint_data(), f"{self.scene.file} at step {self.step_count}", True)
+        return s
+
     # --- Looking ----------------------------------------------------------------
 
     @property

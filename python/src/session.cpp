@@ -135,7 +135,13 @@ struct Watcher {
 
 }  // namespace
 
+// A checkpoint kept in memory (Session.changed()): the sections, opaque to Python.
+struct CheckpointData {
+  std::vector<CheckpointSection> sections;
+};
+
 void bind_session(py::module_& m) {
+  py::class_<CheckpointData>(m, "_CheckpointData");
   py::class_<Session> session(m, "_Session");
   bind_analysis(session);
   session
@@ -191,6 +197,32 @@ void bind_session(py::module_& m) {
           },
           py::arg("out"), py::arg("threads"), py::arg("quiet"), py::arg("callback"), py::arg("every"),
           py::arg("until"))
+      // Changing the state between steps.
+      .def(
+          "_set_velocities",
+          [](Session& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& vx,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& vy) {
+            if (vx.ndim() != 1 || vy.ndim() != 1)
+              throw py::value_error("set_velocities: expected one-dimensional arrays of the particles' velocities");
+            s.set_velocities({vx.data(), static_cast<std::size_t>(vx.size())},
+                             {vy.data(), static_cast<std::size_t>(vy.size())});
+          },
+          py::arg("vx"), py::arg("vy"))
+      .def("move_group", &Session::move_group, py::arg("group"), py::arg("dx"), py::arg("dy"),
+           "moves the generator's named group rigidly by (dx, dy) between steps (positions, not the reference "
+           "positions: a displacement); the forces are evaluated anew and the integrator starts over; returns "
+           "how many particles moved")
+      .def("_checkpoint_data", [](const Session& s) { return CheckpointData{s.checkpoint()}; })
+      .def(
+          "_restore_data",
+          [](Session& s, const CheckpointData& d, const std::string& name, bool allow_changes) {
+            CheckpointFile f;
+            f.path = name;
+            f.sections = d.sections;
+            py::gil_scoped_release nogil;
+            s.restore(f, allow_changes);
+          },
+          py::arg("data"), py::arg("name"), py::arg("allow_changes"))
       // Looking.
       .def_property_readonly("step_count", &Session::step_count, "steps taken since t = 0")
       .def_property_readonly("time", &Session::time, "the simulated time (s)")

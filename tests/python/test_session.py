@@ -174,3 +174,68 @@ def test_misuse_is_a_session_error_with_the_kernels_message(lattice_scene):
         s.run(every=0)
     with pytest.raises(TypeError, match="expected a fracdem.Scene"):
         fracdem.Session("scenes/lattice_tension.yaml")
+
+
+def test_velocities_are_set_between_steps_consistently(lattice_scene):
+    kicked, plain = fracdem.Session(lattice_scene), fracdem.Session(lattice_scene)
+    for s in (kicked, plain):
+        s.prepare()
+        s.step(100)
+    n = len(kicked.particles["x"])
+    kick = 1e-3
+    kicked.set_velocities(kicked.particles["vx"] + kick, kicked.particles["vy"])
+    plain.set_velocities(plain.particles["vx"], plain.particles["vy"])  # the same restart, no kick
+    x0 = kicked.particles["x"].copy()
+    for s in (kicked, plain):
+        s.step(1)
+    # Velocity Verlet: the kick moves a free particle by kick · dt more, less the
+    # viscous damping's share γ dt / 2 = 6e-4 of it (γ = 0.005, dt = 0.25).
+    free = (kicked.particles["x0"] > 1) & (kicked.particles["x0"] < 28)
+    extra = (kicked.particles["x"] - plain.particles["x"])[free]
+    np.testing.assert_allclose(extra, kick * 0.25 * (1 - 0.005 * 0.25 / 2), rtol=1e-6)
+    held = ~free & (kicked.particles["x0"] < 0.75)  # the clamped left edge keeps its prescribed motion
+    np.testing.assert_array_equal(kicked.particles["x"][held], plain.particles["x"][held])
+    assert np.any(kicked.particles["x"] != x0)
+    with pytest.raises(fracdem.SessionError, match=r"expected 360 values each, found 3 and 360"):
+        kicked.set_velocities([1.0, 2.0, 3.0], np.zeros(n))
+    with pytest.raises(fracdem.SessionError, match=r"vx\[0\] is nan"):
+        kicked.set_velocities(np.full(n, np.nan), np.zeros(n))
+
+
+def test_changed_continues_the_state_with_a_new_parameter(tmp_path, lattice_scene):
+    a = fracdem.Session(lattice_scene)
+    a.prepare()
+    a.step(600)
+    # The same parameters: the continuation is the uninterrupted run, bit for bit.
+    same = a.changed(set={})
+    b = fracdem.Session(lattice_scene)
+    b.prepare()
+    b.step(600)
+    same.step(300)
+    b.step(300)
+    assert np.array_equal(same.particles["x"], b.particles["x"])
+    # A stiffer damping from step 600 on: the state at 600 is kept, the motion after it differs.
+    c = a.changed(set={"damping.gamma": 0.5})
+    assert c.step_count == 600 and np.array_equal(c.particles["x"], a.particles["x"])
+    assert any("restarting despite a change: scene damping.gamma" in w for w in c.warnings)
+    c.step(300)
+    a.step(300)
+    ke_damped = np.sum(c.particles["vx"] ** 2 + c.particles["vy"] ** 2)
+    ke = np.sum(a.particles["vx"] ** 2 + a.particles["vy"] ** 2)
+    assert ke_damped < ke
+
+
+def test_a_named_group_moves_rigidly(tmp_path):
+    s = fracdem.Session(fracdem.load(PLY, set=PLY_SET))
+    s.prepare()
+    names = s.particles.group_names
+    assert names, "the transverse ply names its groups"
+    bit = 1 << 0
+    members = (s.particles.group & bit) != 0
+    before = s.particles["y"].copy()
+    moved = s.move_group(names[0], 0.0, 1e-6)
+    assert moved == np.count_nonzero(members) > 0
+    np.testing.assert_array_equal(s.particles["y"][~members], before[~members])
+    np.testing.assert_allclose(s.particles["y"][members] - before[members], 1e-6, rtol=1e-9)
+    with pytest.raises(fracdem.SessionError, match="no group 'nowhere'; the model has"):
+        s.move_group("nowhere", 0, 0)

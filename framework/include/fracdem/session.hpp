@@ -138,6 +138,19 @@ class Session {
   // that exists already is a SessionError.
   void add_analysis(std::unique_ptr<Analysis> analysis);
 
+  // --- Changing the state between steps --------------------------------------
+  // The only writes: each keeps the kernel consistent (the forces of the new
+  // state are evaluated and the integrator's history starts over from it, as
+  // after prepare()). Needs prepare(); a wrong size, a non-finite value or an
+  // unknown group is a SessionError.
+  // Every particle's velocity (n values each); prescribed components are set
+  // again by their loadings at the next step.
+  void set_velocities(std::span<const double> vx, std::span<const double> vy);
+  // Moves the generator's named group (World::group_names) rigidly by (dx, dy):
+  // its positions change, its reference positions x0, y0 do not (a displacement).
+  // Returns the number of particles moved.
+  std::size_t move_group(std::string_view group, double dx, double dy);
+
   // --- Looking --------------------------------------------------------------
   const World& world() const;
   const ParticleState& particles() const;
