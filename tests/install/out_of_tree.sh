@@ -84,4 +84,20 @@ log "the examples' tests pass on the installed test kit: $(grep -o '[0-9]* tests
 # continues a fresh session from it bit for bit (its exit status says so).
 "$ex/session_driver/session_driver" "$src/tests/scenes/small_tension.yaml" 1500 "$work/driver.fdc"
 log "a program on the installed public API stepped, checkpointed and continued bit-identically"
+# The Python module, when this build has it: imported from the installed prefix
+# (not the build tree), it runs a scene with the installed plugins.
+if [ -d "$build/python/fracdem" ]; then
+  site=$(ls -d "$work/prefix"/lib/python3*/dist-packages 2>/dev/null | head -1)
+  test -n "$site" && test -f "$site/fracdem/__init__.py" || { log "the Python module is not installed"; exit 1; }
+  (cd "$work" && env -u FRACDEM_PLUGIN_PATH PYTHONPATH="$site" /usr/bin/python3 - "$src/tests/scenes/small_tension.yaml" "$site" <<'PY'
+import sys, fracdem
+assert fracdem.__file__.startswith(sys.argv[2]), fracdem.__file__  # the installed one
+s = fracdem.Session(fracdem.load(sys.argv[1], set={"stop.max_steps": 300}))
+r = s.run(out="py-run")
+assert r["status"] == "completed" and r["steps"] == 300, r
+assert fracdem.read_run("py-run").observables["step"][-1] == 300
+PY
+  ) || { log "the installed Python module failed"; exit 1; }
+  log "the installed Python module imports from the prefix and runs a scene"
+fi
 log "done in $(( $(date +%s) - started )) s"
