@@ -58,6 +58,7 @@ target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 
 add_executable(fracdem runner/main.cpp runner/ensemble.cpp runner/ensemble_aggregate.cpp runner/ensemble_mpi.cpp
                        runner/ensemble_options.cpp runner/ensemble_realization.cpp
+                       runner/ensemble_sweep.cpp
                        runner/child_process.cpp)
 # The runner is a program on the public API (fracdem/session.hpp, catalog.hpp):
 # no private header, no yaml-cpp.

@@ -11,6 +11,7 @@ set(FRACDEM_PY_SOURCES
   fracdem/session.py
   fracdem/run_reader.py
   fracdem/reference.py
+  fracdem/sweep.py
 )
 
 pybind11_add_module(fracdem_python MODULE NO_EXTRAS
@@ -26,7 +27,7 @@ set_target_properties(fracdem_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${FRACDEM_PY_BUILD_DIR}
   BUILD_RPATH "\$ORIGIN/../../lib"
   INSTALL_RPATH "\$ORIGIN/../../..")
-target_link_libraries(fracdem_python PRIVATE fracdem::fracdem)
+target_link_libraries(fracdem_python PRIVATE fracdem::fracdem ${CMAKE_DL_LIBS})
 
 # The pure-Python files next to the compiled module, copied at build time.
 set(copied)

@@ -9,6 +9,8 @@
 //   realizations.csv      index, seed, status, exit, steps, wall time, message
 //   ensemble.json         what was run and how it went
 //   aggregate/            observables.csv, extremes.csv, per_realization.csv, plots/
+// With --grid (a sweep, ensemble_sweep.hpp): one such folder per point of the
+// grid, OUT/point_0000/ …, and OUT/points.csv and OUT/sweep.csv over them.
 
 #include "ensemble.hpp"
 
@@ -26,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -471,6 +474,12 @@ class Ensemble {
 
 }  // namespace
 
+std::string join_sets(const std::vector<std::string>& sets) {
+  std::string s;
+  for (const auto& x : sets) s += (s.empty() ? "" : " ") + x;
+  return s;
+}
+
 int ensemble_main(int argc, char** argv) {
   const bool mpi = launched_by_mpi();
   int rank = 0, ranks = 1;
@@ -498,30 +507,64 @@ int ensemble_main(int argc, char** argv) {
     return done(kOk);
   }
   omp_set_num_threads(1);  // the driver computes nothing; its children take --threads
-  Ensemble e(o, rank, ranks);
-  e.exe_ = self_executable();
-  if (e.exe_.empty()) {
+  const std::string exe = self_executable();
+  if (exe.empty()) {
     std::fprintf(stderr, "fracdem: error: cannot find the fracdem executable (/proc/self/exe)\n");
     return done(kFailed);
   }
-  int status = kOk;
-  try {
-    status = e.plan();
-  } catch (const std::exception& ex) {
-    if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", ex.what());
-    status = kBadScene;
+  // One ensemble, or one per point of the grid; every point's scene is checked
+  // before anything runs.
+  const std::vector<GridPoint> points = grid_points(o.grid);
+  const fs::path sweep_out =
+      fs::absolute(o.out.empty() ? fs::path("runs") / (fs::path(o.scene).stem().string() +
+                                                       (o.grid.empty() ? "_ensemble" : "_sweep"))
+                                 : fs::path(o.out));
+  std::vector<std::unique_ptr<Ensemble>> ensembles;
+  for (const GridPoint& p : points) {
+    Options po = o;
+    if (!o.grid.empty()) {
+      po.out = (sweep_out / p.folder).string();
+      po.sets.insert(po.sets.end(), p.sets.begin(), p.sets.end());
+    }
+    auto e = std::make_unique<Ensemble>(po, rank, ranks);
+    e->exe_ = exe;
+    int status = kOk;
+    try {
+      status = e->plan();
+    } catch (const std::exception& ex) {
+      if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", ex.what());
+      status = kBadScene;
+    }
+    if (status != kOk) {
+      if (rank == 0 && !o.grid.empty())
+        std::fprintf(stderr, "fracdem: (grid point %ld: %s)\n", p.index, join_sets(p.sets).c_str());
+      return done(status);
+    }
+    ensembles.push_back(std::move(e));
   }
-  if (status != kOk) return done(status);
   struct sigaction sa {};
   sa.sa_handler = on_ensemble_signal;  // the scheduler loops see g_signal within a few milliseconds
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
-  try {
-    status = rank == 0 ? e.run_coordinator() : e.run_worker();
-  } catch (const std::exception& ex) {
-    std::fprintf(stderr, "fracdem: error: ensemble: %s\n", ex.what());
-    status = kFailed;
+  int status = kOk;
+  for (std::size_t k = 0; k < ensembles.size(); ++k) {
+    if (rank == 0 && !o.grid.empty() && !o.quiet)
+      std::fprintf(stderr, "sweep: point %zu of %zu: %s\n", k + 1, ensembles.size(), join_sets(points[k].sets).c_str());
+    int s = kOk;
+    try {
+      s = rank == 0 ? ensembles[k]->run_coordinator() : ensembles[k]->run_worker();
+    } catch (const std::exception& ex) {
+      std::fprintf(stderr, "fracdem: error: ensemble: %s\n", ex.what());
+      s = kFailed;
+    }
+    if (s != kOk && (status == kOk || s == kFailed)) status = s;  // a failed point outweighs failed runs
+    if (g_signal.load()) break;  // interrupted: the same command resumes the sweep
+  }
+  if (rank == 0 && !o.grid.empty()) {
+    fs::create_directories(sweep_out);
+    write_sweep_tables(sweep_out, o.grid, points);
+    if (!o.quiet) std::fprintf(stderr, "sweep: %s/sweep.csv\n", sweep_out.c_str());
   }
   return done(status);
 }

@@ -11,7 +11,7 @@ namespace fracdem::runner {
 const char* const kEnsembleUsage =
     "  fracdem ensemble SCENE --realizations N [--seed-base S] [--out DIR] [--set key.path=value]...\n"
     "                   [--set-realization K:key.path=value]... [--jobs J] [--threads T] [--key COLUMN]\n"
-    "                   [--no-plots] [--quiet]\n"
+    "                   [--grid key.path=v1,v2,...]... [--no-plots] [--quiet]\n"
     "  mpirun -np R fracdem ensemble SCENE --realizations N ...   (ranks share the work queue)\n";
 
 namespace {
@@ -53,6 +53,11 @@ bool parse_ensemble_options(int argc, char** argv, EnsembleOptions& o, std::stri
       } else if (auto v = value("--out")) o.out = *v;
       else if (auto v = value("--key")) o.key = *v;
       else if (auto v = value("--set")) o.sets.push_back(*v);
+      else if (auto v = value("--grid")) {
+        GridAxis axis;
+        if (!parse_grid_axis(*v, axis, err)) return false;
+        o.grid.push_back(std::move(axis));
+      }
       else if (auto v = value("--set-realization")) {
         const auto colon = v->find(':');
         auto idx = colon == std::string::npos ? std::nullopt : whole(v->substr(0, colon), 0, 100000000);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "ensemble_sweep.hpp"
+
 namespace fracdem::runner {
 
 struct EnsembleOptions {
@@ -15,6 +17,7 @@ struct EnsembleOptions {
   std::optional<std::uint64_t> seed_base;
   std::vector<std::string> sets;
   std::map<long, std::vector<std::string>> realization_sets;  // --set-realization K:…
+  std::vector<GridAxis> grid;  // --grid key=v1,v2,…: a sweep, one ensemble per point
   int threads = 1;
   int jobs = 0;  // 0: the cores over --threads (local), 1 per rank (MPI)
   bool plots = true, quiet = false, help = false;

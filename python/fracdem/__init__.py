@@ -28,6 +28,7 @@ from ._fracdem import (  # noqa: F401  (the kernel's classes, re-exported)
 from .scenes import load, scene, scene_from_text  # noqa: F401
 from .session import Session  # noqa: F401
 from .run_reader import Run, read_run  # noqa: F401
+from .sweep import Sweep, read_sweep, sweep  # noqa: F401
 
 __all__ = [
     "BuildError",
@@ -39,8 +40,11 @@ __all__ = [
     "SceneError",
     "Session",
     "SessionError",
+    "Sweep",
     "load",
     "read_run",
+    "read_sweep",
     "scene",
     "scene_from_text",
+    "sweep",
 ]

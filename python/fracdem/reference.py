@@ -62,10 +62,10 @@ def _public(cls):
 def markdown():
     out = [BEGIN, ""]
     out += ["### Functions", ""]
-    for name in ("load", "scene", "scene_from_text", "read_run"):
+    for name in ("load", "scene", "scene_from_text", "read_run", "sweep", "read_sweep"):
         f = getattr(fracdem, name)
         out += _entry(f"fracdem.{name}{_signature(f)}", _doc(f))
-    for cls in (fracdem.Session, fracdem.Scene, fracdem.Run):
+    for cls in (fracdem.Session, fracdem.Scene, fracdem.Run, fracdem.Sweep):
         out += [f"### `fracdem.{cls.__name__}`", ""]
         if _doc(cls):
             out += [_doc(cls), ""]

@@ -1,7 +1,10 @@
 // fracdem._fracdem: the compiled part of the Python module fracdem, on the
 // public Session API. docs/python.md is the user's guide.
 
+#include <dlfcn.h>
+
 #include "bindings.hpp"
+#include "fracdem/session.hpp"
 #include "fracdem/version.hpp"
 
 PYBIND11_MODULE(_fracdem, m) {
@@ -12,4 +15,15 @@ PYBIND11_MODULE(_fracdem, m) {
   fracdem::python::bind_errors(m);
   fracdem::python::bind_scene(m);
   fracdem::python::bind_session(m);
+  m.def(
+      "_kernel_library",
+      [] {
+        // The kernel library this module is linked with: the runner and the
+        // plugins lie beside it (bin/ and lib/fracdem/plugins/).
+        Dl_info info{};
+        if (!dladdr(reinterpret_cast<void*>(&fracdem::read_checkpoint), &info) || !info.dli_fname)
+          throw std::runtime_error("cannot find the fracdem kernel library (dladdr)");
+        return std::string(info.dli_fname);
+      },
+      "the path of the kernel library (libfracdem.so) this module uses");
 }

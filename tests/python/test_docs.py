@@ -46,7 +46,7 @@ def test_every_public_name_has_a_docstring():
     import fracdem
 
     missing = [n for n in fracdem.__all__ if not inspect.getdoc(getattr(fracdem, n))]
-    for cls in (fracdem.Session, fracdem.Run, fracdem.Scene):
+    for cls in (fracdem.Session, fracdem.Run, fracdem.Scene, fracdem.Sweep):
         for name in dir(cls):
             if name.startswith("_"):
                 continue
