@@ -480,6 +480,69 @@ std::string join_sets(const std::vector<std::string>& sets) {
   return s;
 }
 
+// The output folder of a sweep (or of the one ensemble without --grid).
+fs::path sweep_folder(const Options& o) {
+  return fs::absolute(o.out.empty() ? fs::path("runs") / (fs::path(o.scene).stem().string() +
+                                                          (o.grid.empty() ? "_ensemble" : "_sweep"))
+                                    : fs::path(o.out));
+}
+
+// One ensemble, or one per point of the grid, each planned: every point's scene
+// is checked before anything runs. kOk, or the status to exit with.
+int plan_points(const Options& o, const std::vector<GridPoint>& points, const std::string& exe, int rank, int ranks,
+                std::vector<std::unique_ptr<Ensemble>>& ensembles) {
+  for (const GridPoint& p : points) {
+    Options po = o;
+    if (!o.grid.empty()) {
+      po.out = (sweep_folder(o) / p.folder).string();
+      po.sets.insert(po.sets.end(), p.sets.begin(), p.sets.end());
+    }
+    auto e = std::make_unique<Ensemble>(po, rank, ranks);
+    e->exe_ = exe;
+    int status = kOk;
+    try {
+      status = e->plan();
+    } catch (const std::exception& ex) {
+      if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", ex.what());
+      status = kBadScene;
+    }
+    if (status != kOk) {
+      if (rank == 0 && !o.grid.empty())
+        std::fprintf(stderr, "fracdem: (grid point %ld: %s)\n", p.index, join_sets(p.sets).c_str());
+      return status;
+    }
+    ensembles.push_back(std::move(e));
+  }
+  return kOk;
+}
+
+// Runs the planned ensembles in order (an interrupt stops after the one it hit:
+// the same command resumes), then the sweep's tables. The status to exit with.
+int run_points(const Options& o, const std::vector<GridPoint>& points,
+               const std::vector<std::unique_ptr<Ensemble>>& ensembles, int rank) {
+  int status = kOk;
+  for (std::size_t k = 0; k < ensembles.size(); ++k) {
+    if (rank == 0 && !o.grid.empty() && !o.quiet)
+      std::fprintf(stderr, "sweep: point %zu of %zu: %s\n", k + 1, ensembles.size(), join_sets(points[k].sets).c_str());
+    int s = kOk;
+    try {
+      s = rank == 0 ? ensembles[k]->run_coordinator() : ensembles[k]->run_worker();
+    } catch (const std::exception& ex) {
+      std::fprintf(stderr, "fracdem: error: ensemble: %s\n", ex.what());
+      s = kFailed;
+    }
+    if (s != kOk && (status == kOk || s == kFailed)) status = s;  // a failed point outweighs failed runs
+    if (g_signal.load()) break;
+  }
+  if (rank == 0 && !o.grid.empty()) {
+    const fs::path out = sweep_folder(o);
+    fs::create_directories(out);
+    write_sweep_tables(out, o.grid, points);
+    if (!o.quiet) std::fprintf(stderr, "sweep: %s/sweep.csv\n", out.c_str());
+  }
+  return status;
+}
+
 int ensemble_main(int argc, char** argv) {
   const bool mpi = launched_by_mpi();
   int rank = 0, ranks = 1;
@@ -512,61 +575,15 @@ int ensemble_main(int argc, char** argv) {
     std::fprintf(stderr, "fracdem: error: cannot find the fracdem executable (/proc/self/exe)\n");
     return done(kFailed);
   }
-  // One ensemble, or one per point of the grid; every point's scene is checked
-  // before anything runs.
   const std::vector<GridPoint> points = grid_points(o.grid);
-  const fs::path sweep_out =
-      fs::absolute(o.out.empty() ? fs::path("runs") / (fs::path(o.scene).stem().string() +
-                                                       (o.grid.empty() ? "_ensemble" : "_sweep"))
-                                 : fs::path(o.out));
   std::vector<std::unique_ptr<Ensemble>> ensembles;
-  for (const GridPoint& p : points) {
-    Options po = o;
-    if (!o.grid.empty()) {
-      po.out = (sweep_out / p.folder).string();
-      po.sets.insert(po.sets.end(), p.sets.begin(), p.sets.end());
-    }
-    auto e = std::make_unique<Ensemble>(po, rank, ranks);
-    e->exe_ = exe;
-    int status = kOk;
-    try {
-      status = e->plan();
-    } catch (const std::exception& ex) {
-      if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", ex.what());
-      status = kBadScene;
-    }
-    if (status != kOk) {
-      if (rank == 0 && !o.grid.empty())
-        std::fprintf(stderr, "fracdem: (grid point %ld: %s)\n", p.index, join_sets(p.sets).c_str());
-      return done(status);
-    }
-    ensembles.push_back(std::move(e));
-  }
+  if (const int status = plan_points(o, points, exe, rank, ranks, ensembles); status != kOk) return done(status);
   struct sigaction sa {};
   sa.sa_handler = on_ensemble_signal;  // the scheduler loops see g_signal within a few milliseconds
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
-  int status = kOk;
-  for (std::size_t k = 0; k < ensembles.size(); ++k) {
-    if (rank == 0 && !o.grid.empty() && !o.quiet)
-      std::fprintf(stderr, "sweep: point %zu of %zu: %s\n", k + 1, ensembles.size(), join_sets(points[k].sets).c_str());
-    int s = kOk;
-    try {
-      s = rank == 0 ? ensembles[k]->run_coordinator() : ensembles[k]->run_worker();
-    } catch (const std::exception& ex) {
-      std::fprintf(stderr, "fracdem: error: ensemble: %s\n", ex.what());
-      s = kFailed;
-    }
-    if (s != kOk && (status == kOk || s == kFailed)) status = s;  // a failed point outweighs failed runs
-    if (g_signal.load()) break;  // interrupted: the same command resumes the sweep
-  }
-  if (rank == 0 && !o.grid.empty()) {
-    fs::create_directories(sweep_out);
-    write_sweep_tables(sweep_out, o.grid, points);
-    if (!o.quiet) std::fprintf(stderr, "sweep: %s/sweep.csv\n", sweep_out.c_str());
-  }
-  return done(status);
+  return done(run_points(o, points, ensembles, rank));
 }
 
 }  // namespace fracdem::runner

@@ -118,6 +118,55 @@ void put_if(CheckpointWriter& w, const std::string& name, const std::vector<T>& 
   if (!v.empty()) w.put(name, v);
 }
 
+void save_particles(CheckpointWriter& w, const ParticleState& P) {
+  w.put("particles/n", static_cast<std::uint64_t>(P.n));
+  for (auto [name, col] : particle_columns(P)) put_if(w, std::string("particles/") + name, *col);
+  for (auto [name, col] : rotation_columns(P)) put_if(w, std::string("particles/") + name, *col);
+  put_if(w, "particles/vertex_x", P.vertex_x);
+  put_if(w, "particles/vertex_y", P.vertex_y);
+  w.put("particles/group", P.group);
+  put_if(w, "particles/vertex_offset", P.vertex_offset);
+}
+
+void save_bonds(CheckpointWriter& w, const std::vector<BondTable>& tables) {
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    const BondTable& T = tables[t];
+    const std::string pre = "bonds[" + std::to_string(t) + "]/";
+    w.put(pre + "i", T.i);
+    w.put(pre + "j", T.j);
+    w.put(pre + "id", T.id);
+    w.put(pre + "broken", T.broken);
+    for (auto [name, col] : bond_columns(T)) put_if(w, pre + name, *col);
+  }
+}
+
+void save_contacts(CheckpointWriter& w, const ContactTable& C) {
+  w.put("contacts/i", C.i);
+  w.put("contacts/j", C.j);
+  w.put("contacts/dt", C.dt);
+  for (auto [name, col] : contact_columns(C)) put_if(w, std::string("contacts/") + name, *col);
+}
+
+void save_breaks(CheckpointWriter& w, const std::vector<BreakEvent>& breaks) {
+  std::vector<std::int64_t> bstep;
+  std::vector<double> btime, bx, by;
+  std::vector<std::uint64_t> belement;
+  std::vector<std::uint32_t> btable, bbond;
+  std::vector<std::uint8_t> bcause;
+  for (const auto& e : breaks) {
+    bstep.push_back(e.step), btime.push_back(e.time), belement.push_back(e.element), btable.push_back(e.table);
+    bbond.push_back(e.bond), bx.push_back(e.x), by.push_back(e.y), bcause.push_back(static_cast<std::uint8_t>(e.cause));
+  }
+  w.put("breaks/step", bstep);
+  w.put("breaks/time", btime);
+  w.put("breaks/element", belement);
+  w.put("breaks/table", btable);
+  w.put("breaks/bond", bbond);
+  w.put("breaks/x", bx);
+  w.put("breaks/y", by);
+  w.put("breaks/cause", bcause);
+}
+
 // What differs between the checkpoint's scene and plugins and this run's: one
 // line each, empty when the run may continue as the same run.
 std::vector<std::string> differences(const CheckpointReader& r, const Scene& scene) {
@@ -237,8 +286,8 @@ std::vector<std::vector<double>> read_until_history(CheckpointReader& r, const s
 }  // namespace
 
 std::vector<CheckpointSection> Simulation::checkpoint() const {
+  // The order of the sections is the file's layout: kept as it has always been.
   CheckpointWriter w;
-  const auto plugins = plugins_.checkpointed();
   w.put_text("meta/fracdem", kVersion);
   w.put("meta/abi", static_cast<std::int64_t>(kAbiVersion));
   w.put_text("meta/plugins", plugin_list(scene_));
@@ -248,57 +297,27 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
   w.put("meta/step", world_.step);
   w.put("meta/time", world_.time);
   w.put("meta/dt", world_.dt);
-
-  const auto& P = world_.particles;
-  w.put("particles/n", static_cast<std::uint64_t>(P.n));
-  for (auto [name, col] : particle_columns(P)) put_if(w, std::string("particles/") + name, *col);
-  for (auto [name, col] : rotation_columns(P)) put_if(w, std::string("particles/") + name, *col);
-  put_if(w, "particles/vertex_x", P.vertex_x);
-  put_if(w, "particles/vertex_y", P.vertex_y);
-  w.put("particles/group", P.group);
-  put_if(w, "particles/vertex_offset", P.vertex_offset);
-
-  for (std::size_t t = 0; t < world_.bonds.size(); ++t) {
-    const BondTable& T = world_.bonds[t];
-    const std::string pre = "bonds[" + std::to_string(t) + "]/";
-    w.put(pre + "i", T.i);
-    w.put(pre + "j", T.j);
-    w.put(pre + "id", T.id);
-    w.put(pre + "broken", T.broken);
-    for (auto [name, col] : bond_columns(T)) put_if(w, pre + name, *col);
-  }
-
-  const ContactTable& C = world_.contacts;
-  w.put("contacts/i", C.i);
-  w.put("contacts/j", C.j);
-  w.put("contacts/dt", C.dt);
-  for (auto [name, col] : contact_columns(C)) put_if(w, std::string("contacts/") + name, *col);
+  save_particles(w, world_.particles);
+  save_bonds(w, world_.bonds);
+  save_contacts(w, world_.contacts);
   if (const BroadPhase* bp = assembly_.broad_phase.get()) {
     w.prefix = "broad_phase/";
     bp->save(w);
     w.prefix.clear();
   }
-
-  std::vector<std::int64_t> bstep;
-  std::vector<double> btime, bx, by;
-  std::vector<std::uint64_t> belement;
-  std::vector<std::uint32_t> btable, bbond;
-  std::vector<std::uint8_t> bcause;
-  for (const auto& e : world_.breaks) {
-    bstep.push_back(e.step), btime.push_back(e.time), belement.push_back(e.element), btable.push_back(e.table);
-    bbond.push_back(e.bond), bx.push_back(e.x), by.push_back(e.y), bcause.push_back(static_cast<std::uint8_t>(e.cause));
+  save_breaks(w, world_.breaks);
+  save_run_state(w);
+  for (const auto& [prefix, plugin] : plugins_.checkpointed()) {
+    w.prefix = "plugin/" + prefix;
+    plugin->save(w);
   }
-  w.put("breaks/step", bstep);
-  w.put("breaks/time", btime);
-  w.put("breaks/element", belement);
-  w.put("breaks/table", btable);
-  w.put("breaks/bond", bbond);
-  w.put("breaks/x", bx);
-  w.put("breaks/y", by);
-  w.put("breaks/cause", bcause);
+  return std::move(w.sections);
+}
 
-  // A dynamic run writes the quasi-static driver's fields at their defaults:
-  // one layout for every checkpoint.
+// The drivers' and the recorder's counters, the stability estimate. A dynamic
+// run writes the quasi-static driver's fields at their defaults: one layout for
+// every checkpoint.
+void Simulation::save_run_state(CheckpointWriter& w) const {
   static const QuasiStaticDriver::State kNoLoadSteps{};
   const QuasiStaticDriver::State& qs = qs_ ? qs_->state : kNoLoadSteps;
   const ModeEstimate& mode = health_.mode();
@@ -326,12 +345,6 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
   w.put("run/mode_rotation", mode.rotation);
   w.put("run/mode_x", mode.x);
   w.put("run/mode_y", mode.y);
-
-  for (const auto& [prefix, plugin] : plugins) {
-    w.prefix = "plugin/" + prefix;
-    plugin->save(w);
-  }
-  return std::move(w.sections);
 }
 
 void Simulation::restore(const std::vector<CheckpointSection>& sections, const std::string& file, bool allow_changes) {

@@ -122,6 +122,7 @@ class Simulation {
   void register_observables();
   void warn_unsaved_history();
   void write_checkpoint();
+  void save_run_state(CheckpointWriter& w) const;                        // checkpoint.cpp
   void restore_run_state(CheckpointReader& r, const std::string& file);  // checkpoint.cpp
 
   const Scene& scene_;
