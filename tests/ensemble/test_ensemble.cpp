@@ -161,6 +161,33 @@ TEST(Ensemble, MpirunWithTwoRanksWritesTheStatisticsOfTheLocalRun) {
 #endif
 }
 
+// A sweep of two grid points (ensemble_sweep.hpp) under mpirun -np 2 writes, for
+// each point, the statistics of the same point run locally, and one sweep.csv
+// row per run; a point's ranks stay in step with the coordinator point by point.
+TEST(Ensemble, AGridSweepUnderMpirunEqualsTheLocalSweep) {
+#ifndef FRACDEM_HAVE_MPI
+  GTEST_SKIP() << "this build has no MPI (libopenmpi-dev missing at configure time)";
+#else
+  const fs::path local = scratch("grid_local"), mpi = scratch("grid_mpi");
+  const std::string grid = kSmall + " --realizations 2 --no-plots --grid 'bonds[0].k=1.0,1.5' --out ";
+  int st = 0;
+  std::string out = ensemble(grid + local.string() + " --jobs 2", st);
+  ASSERT_EQ(st, 0) << out;
+  const std::string launcher =
+      "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun -np 2 ";
+  out = ensemble(grid + mpi.string(), st, launcher);
+  ASSERT_EQ(st, 0) << out;
+  for (const char* point : {"point_0000", "point_0001"})
+    expect_same_statistics(local / point, mpi / point, std::string("mpirun -np 2 against 2 local jobs, ") + point);
+  EXPECT_EQ(read_file(local / "points.csv"), read_file(mpi / "points.csv"));
+  const std::string table = read_file(mpi / "sweep.csv");
+  EXPECT_EQ(count(table, ",completed,"), 4) << table;
+  EXPECT_EQ(table.rfind("point,bonds[0].k,realization,seed,status,", 0), 0u) << table;
+  if (!HasFailure()) fs::remove_all(local), fs::remove_all(mpi);
+#endif
+}
+
 TEST(Ensemble, AFailedRealisationIsReportedTheOthersFinishAndARerunResumes) {
   const fs::path d = scratch("failing");
   const std::string base = kSmall + " --realizations 4 --jobs 2 --no-plots --out " + d.string();
