@@ -239,3 +239,13 @@ def test_a_named_group_moves_rigidly(tmp_path):
     np.testing.assert_allclose(s.particles["y"][members] - before[members], 1e-6, rtol=1e-9)
     with pytest.raises(fracdem.SessionError, match="no group 'nowhere'; the model has"):
         s.move_group("nowhere", 0, 0)
+
+
+def test_stepping_on_two_threads_gives_the_one_threads_state_bit_for_bit(lattice_scene):
+    one, two = fracdem.Session(lattice_scene, threads=1), fracdem.Session(lattice_scene, threads=2)
+    for s in (one, two):
+        s.prepare()
+        s.step(1200)
+    for name in ("x", "y", "vx", "vy", "fx", "fy"):
+        assert np.array_equal(one.particles[name], two.particles[name]), name
+    assert np.array_equal(one.breaks, two.breaks)
