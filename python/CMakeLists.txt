@@ -12,6 +12,7 @@ set(FRACDEM_PY_SOURCES
   fracdem/run_reader.py
   fracdem/reference.py
   fracdem/sweep.py
+  fracdem/study.py
 )
 
 pybind11_add_module(fracdem_python MODULE NO_EXTRAS
