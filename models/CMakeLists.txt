@@ -21,6 +21,6 @@ fracdem_add_plugin(hpfrcc generator SOURCES hpfrcc/hpfrcc.cpp hpfrcc/fiber_place
   LIBRARIES fracdem_random_lattice)
 fracdem_add_plugin(hpfrcc analysis SOURCES hpfrcc/hpfrcc_analysis.cpp)
 
-# The ring profile behind the plots of docs/models/wood.md (scripts/study-wood).
+# The ring profile behind the plots of docs/models/wood.md (scripts/study_wood.py).
 add_executable(wood_ring_profile wood/ring_profile.cpp)
 set_target_properties(wood_ring_profile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,5 +1,5 @@
 // Prints the cells of one radial file across a year ring as CSV, for the profile
-// plots of docs/models/wood.md (scripts/study-wood): the same layout and wall
+// plots of docs/models/wood.md (scripts/study_wood.py): the same layout and wall
 // widths the wood generator builds (ring_layout.hpp, cell_wall.hpp), with the
 // constitutive scene's table and Eq. 13's constants.
 //   wood_ring_profile [cell_angle_deg]   (default 8)
