@@ -3,7 +3,7 @@
 // docs/models/transverse_ply.md):
 // ⟨L⟩ ∝ ε^−α while cracks form independently (sparse regime) and ⟨L⟩ ∝ ε^−β,
 // β = α/(α+2) predicted, once they form between existing ones (dense regime).
-// The rule, the same as scripts/study-transverse-ply's: the events are the load
+// The rule, the same as scripts/study_transverse_ply.py's: the events are the load
 // steps at which N_seg grows, with ⟨L⟩ after the step; sparse: events with
 // ⟨L⟩ ≥ c t, dense: events with ⟨L⟩ < c t (t the ply thickness, c = 3 by
 // default); each is a least-squares line of log ⟨L⟩ against log ε. A regime with

@@ -276,3 +276,94 @@ class Report:
             self.check(f"{', '.join(names)} not drawn: {type(e).__name__}: {e}")
             print("warning:", self.checks[-1], file=sys.stderr)
             return None
+
+
+# ------------------------------------------------------------- realisations, frames, curves
+
+def columns(run):
+    """A completed fracdem.Run's observables as columns, with run.json under "run" and the Run under "result"."""
+    d = dict(run.observables)
+    d["run"], d["result"] = run.info, run
+    return d
+
+
+def rows(table):
+    """A table of columns ({name: array}, as fracdem.Run.tables holds) as a list of row dicts."""
+    return [dict(zip(table, r)) for r in zip(*table.values())]
+
+
+def frame_step(path):
+    """The step of a VTK frame from its file name (bonds_NNNNNN.vtp: NNNNNN)."""
+    return int(os.path.basename(path).rsplit("_", 1)[1].split(".")[0])
+
+
+def frames_by_step(run, part="bonds"):
+    """A fracdem.Run's frames as [(step, {part: (time, file)})] by step, only the steps with a frame of part."""
+    by = {}
+    for t, p, f in run.frames:
+        by.setdefault(frame_step(f), {})[p] = (t, f)
+    return [(s, v) for s, v in sorted(by.items()) if part in v]
+
+
+def read_frame(files, part):
+    """The frame of part from one entry {part: (time, file)} of frames_by_step(), as a fracdem Frame."""
+    from .run_reader import Frame
+    t, f = files[part]
+    return Frame(f, t, part)
+
+
+def stats(values):
+    """{"mean", "std" (ddof 1; 0 for one value), "n"} of the finite values (None and NaN left out)."""
+    import numpy as np
+    v = np.array([x for x in values if x is not None and np.isfinite(x)], dtype=float)
+    if len(v) == 0:
+        return {"mean": float("nan"), "std": float("nan"), "n": 0}
+    return {"mean": float(v.mean()), "std": float(v.std(ddof=1)) if len(v) > 1 else 0.0, "n": int(len(v))}
+
+
+def fmt_stats(s, nd=4):
+    """A stats() value for a Markdown table: "mean ± std (n)", "–" when there is none."""
+    if s is None or s["n"] == 0:
+        return "–"
+    return f"{s['mean']:.{nd}g} ± {s['std']:.2g} ({s['n']})"
+
+
+def step_grid(datas, step, x="strain"):
+    """0, step, 2 step, ... up to the largest end of column x over the runs' columns."""
+    import numpy as np
+    return np.arange(0.0, max(d[x][-1] for d in datas) + 0.5 * step, step)
+
+
+def step_curves(datas, col, grid, x="strain"):
+    """Matrix (runs x grid) of column col as a step function of column x, the last value held after a run's end."""
+    import numpy as np
+    out = []
+    for d in datas:
+        k = np.searchsorted(d[x], grid + 1e-12, side="right") - 1
+        out.append(d[col][np.clip(k, 0, len(d[col]) - 1)])
+    return np.array(out)
+
+
+def band(ax, x, y, label, color, log=False):
+    """The mean of the rows of y against x, with a band of ± 1 std (log: only where the mean is > 0, band floor 5 %)."""
+    import numpy as np
+    mu, sd = y.mean(0), (y.std(0, ddof=1) if len(y) > 1 else np.zeros(y.shape[1]))
+    lo, hi = mu - sd, mu + sd
+    keep = (mu > 0) if log else np.ones_like(mu, bool)
+    if log:
+        lo = np.maximum(lo, mu * 0.05)
+    ax.plot(x[keep], mu[keep], color=color, lw=1.4, label=label)
+    ax.fill_between(x[keep], lo[keep], hi[keep], color=color, alpha=0.15, lw=0)
+
+
+def history_md(history):
+    """Markdown lines of record_history()'s list, one per call."""
+    return [f"- {h['started']}: `{h['command']}`: run phase {h['run_phase_seconds']:.0f} s, ran {h['ran']}, "
+            f"skipped {h['skipped']}, failed {h['failed']}" for h in history]
+
+
+def copy_figures(names, src, dst):
+    """Copies the files names from folder src to folder dst (made if missing)."""
+    Path(dst).mkdir(parents=True, exist_ok=True)
+    for f in names:
+        shutil.copy2(Path(src) / f, Path(dst) / f)

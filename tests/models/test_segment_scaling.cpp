@@ -1,6 +1,6 @@
 // Seed Eq. 12 in small (issue 6): the dense-regime exponent β of ⟨L⟩ ∝ ε^−β agrees
 // with α/(α+2) from the sparse-regime α, within the scatter of the realisations.
-// The study (scripts/study-transverse-ply, docs/models/transverse_ply.md) does it
+// The study (scripts/study_transverse_ply.py, docs/models/transverse_ply.md) does it
 // at the paper's size: n_x = 800, α = 8.7 ± 1.1, β = 0.70 ± 0.27, α/(α+2) = 0.81 ± 0.02.
 // Here: four realisations of a ply half as long (n_x = 400, 20 s each on one core),
 // to ε = 0.02 (the crack events end by then). And the fit itself on exact power laws.
