@@ -2,7 +2,7 @@
 """Study of the HPFRCC model: fibre pull-out, tension and bending (docs/physics.md
 "Fibre pull-out", docs/models/hpfrcc.md).
 
-Runs the HPFRCC scenes with the release runner, in parallel, then draws the figures of
+Runs the HPFRCC scenes on the Python module (fracdem.study: worker processes), then draws the figures of
 docs/models/hpfrcc.md (after seed Figs. 17-22) and writes summary.json / summary.md next to
 them:
 
@@ -24,18 +24,21 @@ them:
                        intact fibres thin blue, pulled-out fibres grey (seed Fig. 19)
   cracks_bending.png   the same for the beams (seed Fig. 21)
 
-Runs: OUT/runs/<key>/ (default OUT = build/study-hpfrcc), each with the runner's files
-(observables.csv, breaks.csv, run.json, scene.pvd and the VTK frames) and run.log. Runs
-whose folder holds a run.json with status "completed" are not run again; a folder without
-one (an interrupted run) is cleared and run again. Every run gets OMP_NUM_THREADS=1;
---jobs of them run at a time (default 2). The pull-out runs take seconds, the tension and
+Run it from the repository: /usr/bin/python3 scripts/study_hpfrcc.py [--quick]. If `import
+fracdem` fails, the module is taken from <repo>/build/release/python (built by scripts/build).
+--fracdem RUNNER runs the runner's command line instead of the module.
+
+Runs: OUT/runs/<key>/ (default OUT = build/study-hpfrcc), each with the run's files
+(observables.csv, breaks.csv, run.json, scene.pvd and the VTK frames) and run.log. A folder
+that holds a completed run.json of the same resolved scene is not run again; any other is
+cleared and run again. Every run has one kernel thread; --jobs of them run at a time (default 2). The pull-out runs take seconds, the tension and
 bending runs minutes each. The realisations are the runner's --seed 1 and --seed 2; the
 tension runs use --set quasi_static.strain_step (default 5e-4, twice the scene's 2.5e-4,
 so that the study fits in about 45 minutes with two jobs; --strain-step 2.5e-4 for the
 scene's). The inclined pull-out runs get stop.max_time 1.1 L_e / (v cos theta), past their
 full pull-out (the scene's 0.05 s covers theta = 0 only).
 
-The crack figures read the last polygons_NNNNNN.vtp and bonds_NNNNNN.vtp of scene.pvd. The
+The crack figures read the last polygons and bonds frames of scene.pvd (fracdem.read_run). The
 VTK output writes only every few load steps (tension) or every 5000 steps (bending), so the
 breaks after that frame are taken from breaks.csv (table by its family, bond index within
 the table; the mapping is checked on the breaks the frame holds) and drawn on the frame's
@@ -58,29 +61,24 @@ only (their own folders, *_quick). Its figures and summary go to OUT/quick unles
 --figures is given, so the documented figures are not replaced.
 """
 
-import argparse
-import concurrent.futures as cf
-import csv
-import json
 import math
-import os
 import re
-import shutil
-import subprocess
 import sys
 import time
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
+try:
+    from fracdem import study
+except ImportError:  # not installed: the module of the build tree
+    sys.path.insert(0, str(ROOT / "build/release/python"))
+    from fracdem import study
+from fracdem.study import plt  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
 PULLOUT = "scenes/fiber_pullout.yaml"
 TENSION = "scenes/hpfrcc_tension.yaml"
 BENDING = "scenes/hpfrcc_bending.yaml"
@@ -107,10 +105,7 @@ DPI = 120
 
 def rel(p):
     """A path relative to the repository root where possible (for the summary)."""
-    try:
-        return str(Path(p).resolve().relative_to(ROOT))
-    except ValueError:
-        return str(p)
+    return study.rel(p, ROOT)
 
 
 def vf_label(vf):
@@ -118,26 +113,6 @@ def vf_label(vf):
 
 
 # ---------------------------------------------------------------------------- runs
-
-class Run:
-    """One runner call: a key (its folder), a scene, its --set overrides and --seed."""
-
-    def __init__(self, key, scene, sets=(), seed=None, cost=4.0, label=None):
-        self.key, self.scene, self.sets, self.seed, self._cost = key, scene, list(sets), seed, cost
-        self.label = label or key
-
-    def cost(self):
-        """Rough wall time in seconds on one core (for the order and the estimate)."""
-        return self._cost
-
-    def command(self, fracdem, out_dir):
-        cmd = [str(fracdem), "run", self.scene, "--out", str(out_dir), "--quiet"]
-        if self.seed is not None:
-            cmd += ["--seed", str(self.seed)]
-        for s in self.sets:
-            cmd += ["--set", s]
-        return cmd
-
 
 def pullout_time(theta):
     """stop.max_time of a pull-out run: 1.1 times the in-plane opening of full pull-out, L_e / cos theta."""
@@ -150,83 +125,28 @@ def pullout_run(theta, quick):
     t = pullout_time(theta)
     if t > PO_TIME:
         sets.append(f"stop.max_time={t:.4g}")
-    return Run(f"pullout_theta{theta:g}" + ("_quick" if quick else ""), PULLOUT, sets, cost=1.0 + 20.0 * t,
+    return study.Run(f"pullout_theta{theta:g}" + ("_quick" if quick else ""), PULLOUT, sets, cost=1.0 + 20.0 * t,
                label=f"θ = {theta:g}°")
 
 
 def tension_run(vf, seed, quick, strain_step):
     sets = [f"model.fiber_volume_fraction={vf:g}", f"quasi_static.strain_step={strain_step:g}"]
     sets += QUICK_TENSION if quick else []
-    return Run(f"tension_vf{vf:g}_s{seed}" + ("_quick" if quick else ""), TENSION, sets, seed=seed,
+    return study.Run(f"tension_vf{vf:g}_s{seed}" + ("_quick" if quick else ""), TENSION, sets, seed=seed,
                cost=(30.0 if quick else 300.0 * 2.5e-4 / strain_step) * (1.0 + vf), label=vf_label(vf))
 
 
 def bending_run(vf, seed, quick):
     sets = [f"model.fiber_volume_fraction={vf:g}"] + (QUICK_BENDING if quick else [])
-    return Run(f"bending_vf{vf:g}_s{seed}" + ("_quick" if quick else ""), BENDING, sets, seed=seed,
+    return study.Run(f"bending_vf{vf:g}_s{seed}" + ("_quick" if quick else ""), BENDING, sets, seed=seed,
                cost=(30.0 if quick else 240.0) * (1.0 + 0.5 * vf), label=vf_label(vf))
-
-
-def completed(run_dir):
-    try:
-        return json.loads((run_dir / "run.json").read_text()).get("status") == "completed"
-    except (OSError, ValueError):
-        return False
-
-
-def execute(run, fracdem, run_dir):
-    """Runs one scene (unless already completed); returns (run, seconds, state)."""
-    if completed(run_dir):
-        return run, 0.0, "skipped"
-    if run_dir.exists():
-        shutil.rmtree(run_dir)  # a partial run: start again in a clean folder
-    run_dir.mkdir(parents=True)
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    t0 = time.time()
-    with open(run_dir / "run.log", "w") as log:
-        rc = subprocess.run(run.command(fracdem, run_dir), cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT).returncode
-    dt = time.time() - t0
-    (run_dir / "wall_seconds.txt").write_text(f"{dt:.3f}\n")  # the wall time seen from here (run.json has the runner's)
-    if rc != 0 or not completed(run_dir):
-        return run, dt, f"failed (exit {rc}, see {rel(run_dir / 'run.log')})"
-    return run, dt, "ran"
-
-
-def run_all(runs, fracdem, runs_dir, jobs):
-    queue = sorted(runs, key=lambda r: -r.cost())  # longest first packs the cores best
-    states = {}
-    t0 = time.time()
-    left = sum(r.cost() for r in queue if not completed(runs_dir / r.key))
-    print(f"{len(queue)} runs, {jobs} at a time; estimated {left / 60:.0f} core-minutes to run", flush=True)
-    with cf.ThreadPoolExecutor(max_workers=jobs) as ex:
-        futs = [ex.submit(execute, r, fracdem, runs_dir / r.key) for r in queue]
-        for n, f in enumerate(cf.as_completed(futs), 1):
-            r, dt, state = f.result()
-            states[r.key] = state
-            print(f"[{n}/{len(queue)}] {r.key}: {state}" + (f" in {dt:.0f} s" if state != "skipped" else "")
-                  + f"  (elapsed {time.time() - t0:.0f} s)", flush=True)
-    return states, time.time() - t0
 
 
 # ---------------------------------------------------------------------- analysis
 
-def load(run_dir):
-    """observables.csv as columns, plus run.json."""
-    with open(run_dir / "observables.csv") as f:
-        rows = list(csv.DictReader(f))
-    cols = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-    cols["run"] = json.loads((run_dir / "run.json").read_text())
-    return cols
-
-
-def wall_seconds(d, run_dir):
+def wall_seconds(d):
     w = d["run"].get("wall_seconds")
-    if w is not None:
-        return float(w)
-    try:
-        return float((run_dir / "wall_seconds.txt").read_text())
-    except (OSError, ValueError):
-        return float("nan")
+    return float(w) if w is not None else float("nan")
 
 
 def trapz(y, x):
@@ -257,7 +177,7 @@ def common_end(d):
     }
 
 
-def tension_metrics(d, run_dir):
+def tension_metrics(d):
     eps, sig = d["strain"], d["stress"]
     k = int(np.argmax(sig))
     peak = float(sig[k])
@@ -267,7 +187,7 @@ def tension_metrics(d, run_dir):
     E0 = float(np.sum(sig[j] * eps[j]) / np.sum(eps[j] ** 2)) if len(j) else float("nan")
     nd, kd = drops(sig, peak)
     m = {
-        "wall_seconds": wall_seconds(d, run_dir),
+        "wall_seconds": wall_seconds(d),
         "load_steps": int(d["load_step"][-1]),
         "unrelaxed_load_steps": int(np.sum(d["relaxed"] == 0)),
         "initial_modulus_MPa": E0 / 1e6,
@@ -286,7 +206,7 @@ def tension_metrics(d, run_dir):
     # broken matrix bonds next to the grips (within half a fibre length of the bar's ends), from breaks.csv
     mod = d["run"].get("scene", {}).get("model", {})
     length = float(mod.get("nx", 60)) * float(mod.get("spacing", 1e-3))
-    xb = np.array([float(r["x"]) for r in read_breaks(run_dir) if r["family"] == "matrix"])
+    xb = np.array([float(r["x"]) for r in study.rows(d["result"].breaks) if r["family"] == "matrix"])
     band = 0.5 * float(mod.get("fiber_length", 8e-3))
     m["matrix_broken_near_grips"] = int(np.sum((xb < band) | (xb > length - band))) if len(xb) else 0
     m["grip_band_mm"] = band * 1e3
@@ -298,7 +218,7 @@ def bending_curve(d):
     return -d["wall2_uy"], d["wall2_fy"]
 
 
-def bending_metrics(d, run_dir):
+def bending_metrics(d):
     u, F = bending_curve(d)
     k = int(np.argmax(F))
     peak = float(F[k])
@@ -311,7 +231,7 @@ def bending_metrics(d, run_dir):
     up = float(u[k])
     res = float(np.interp(2 * up, u, F)) if 2 * up <= u[-1] else float("nan")
     m = {
-        "wall_seconds": wall_seconds(d, run_dir),
+        "wall_seconds": wall_seconds(d),
         "initial_stiffness_N_per_mm_per_mm": K / 1e6,   # (N/m)/m -> (N/mm)/mm
         "stiffness_rows": int(len(j)),
         "peak_load_N_per_mm": peak / 1e3,
@@ -457,9 +377,7 @@ def fig_pullout(po, path):
     a2.set_ylabel("F / cos θ (N/mm per mm thickness)")
     a2.set_title("(b) fibre coordinates: A and B coincide, C ends at L_e", fontsize=9, loc="left")
     a2.legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
+    study.save(fig, path, DPI)
 
 
 # ----------------------------------------------------------------- tension, bending
@@ -498,9 +416,7 @@ def fig_stress_strain(ten, agg, path):
     ax.legend(fontsize=8)
     ax.set_title("uniaxial tension, 60 × 20 mm bar (scenes/hpfrcc_tension.yaml): mean thick, realisations thin",
                  fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
+    study.save(fig, path, DPI)
 
 
 def fig_load_deflection(ben, agg, path):
@@ -525,58 +441,25 @@ def fig_load_deflection(ben, agg, path):
     ax.legend(fontsize=8)
     ax.set_title("notched beam in three-point bending (scenes/hpfrcc_bending.yaml): mean thick, realisations thin",
                  fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
+    study.save(fig, path, DPI)
 
 
 # ---------------------------------------------------------------------- VTK frames
 
-def read_vtp(path, lines=True):
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(str(path))
-    r.Update()
-    p = r.GetOutput()
-    pts = vtk_to_numpy(p.GetPoints().GetData())[:, :2]
-    if lines:
-        conn = vtk_to_numpy(p.GetLines().GetData()).reshape(-1, 3)[:, 1:]  # every cell a 2-point line
-        cd = p.GetCellData()
-        arr = {n: vtk_to_numpy(cd.GetArray(n)).copy() for n in ("type", "broken", "break_cause")}
-        return pts, conn, arr
-    polys = p.GetPolys()
-    off = vtk_to_numpy(polys.GetOffsetsArray())
-    con = vtk_to_numpy(polys.GetConnectivityArray())
-    return [pts[con[off[i]:off[i + 1]]] for i in range(len(off) - 1)]
+def last_frame(run, part):
+    """(step, Frame) of the last frame of part (bonds, polygons) in scene.pvd."""
+    fr = study.frames_by_step(run, part)
+    if not fr:
+        raise RuntimeError(f"no {part} frame in {rel(Path(run.folder) / 'scene.pvd')}")
+    return fr[-1][0], study.read_frame(fr[-1][1], part)
 
 
-def last_frame(run_dir, name):
-    """(step, path) of the last frame named `name` (bonds, polygons) in scene.pvd."""
-    frames = []
-    for ds in ET.parse(run_dir / "scene.pvd").getroot().iter("DataSet"):
-        if ds.get("name") == name:
-            f = ds.get("file")
-            frames.append((int(f.rsplit("_", 1)[1].split(".")[0]), run_dir / f))
-    if not frames:
-        raise RuntimeError(f"no {name} frame in {rel(run_dir / 'scene.pvd')}")
-    return max(frames)
-
-
-def read_breaks(run_dir):
-    p = run_dir / "breaks.csv"
-    if not p.exists():
-        return []
-    with open(p) as f:
-        return list(csv.DictReader(f))
-
-
-def crack_state(run_dir, d):
+def crack_state(d):
     """Bonds and polygons of the last frame with every break of the run: points, bonds, type, cause (0 intact)."""
-    step, path = last_frame(run_dir, "bonds")
-    pstep, ppath = last_frame(run_dir, "polygons")
-    pts, conn, arr = read_vtp(path)
-    polys = read_vtp(ppath, lines=False)
+    step, bf = last_frame(d["result"], "bonds")
+    pstep, pf = last_frame(d["result"], "polygons")
+    pts, conn, arr = bf.points[:, :2], bf.lines, bf.cell_data
+    polys = [pf.points[c, :2] for c in pf.polys]
     cause = arr["break_cause"].astype(int)
     families = [b.get("family") for b in d["run"]["scene"]["bonds"]]
     types = arr["type"].astype(int)
@@ -593,7 +476,7 @@ def crack_state(run_dir, d):
             return None
         return offset[t] + b
 
-    rows = read_breaks(run_dir)
+    rows = study.rows(d["result"].breaks)
     earlier = [r for r in rows if int(r["step"]) <= step]
     later = [r for r in rows if int(r["step"]) > step]
     bad = 0
@@ -612,7 +495,7 @@ def crack_state(run_dir, d):
         else:
             markers.append((float(r["x"]), float(r["y"]), r["family"], CAUSE_NAMES.get(r["cause"], 4)))
     fiber_type = families.index("fiber") if "fiber" in families else -1
-    info = {"frame": rel(path), "frame_step": step, "polygons_frame_step": pstep, "run_steps": d["run"].get("steps"),
+    info = {"frame": rel(bf.file), "frame_step": step, "polygons_frame_step": pstep, "run_steps": d["run"].get("steps"),
             "breaks_in_frame": int(np.count_nonzero(arr["break_cause"])), "breaks_after_frame": len(later),
             "added_from_breaks_csv": added, "drawn_as_points": len(markers), "mapping_checked": mapping_ok,
             "breaks_csv_rows": len(rows)}
@@ -721,17 +604,15 @@ BEN_COLS = [("initial_stiffness_N_per_mm_per_mm", "K₀ (N/mm per mm)"), ("peak_
 
 
 def write_summary(fig_dir, summ):
-    (fig_dir / "summary.json").write_text(json.dumps(summ, indent=1, ensure_ascii=False, default=float) + "\n")
-    L = ["# HPFRCC study (scripts/study-hpfrcc)", ""]
+    study.write_json(fig_dir / "summary.json", summ)
+    L = ["# HPFRCC study (scripts/study_hpfrcc.py)", ""]
     L.append(f"Mode: {summ['mode']}. Command: `{summ['command']}`. Runs in `{summ['runs_dir']}`. "
              f"Wall time of this call: {summ['wall_seconds']:.0f} s ({summ['jobs']} runs at a time); sum of the runs' "
              f"own wall times (run.json): {summ['run_seconds_total']:.0f} s. Tension strain step: "
              f"{summ['tension_strain_step']:g} (the scene's: 2.5e-4). "
              f"Realisations: --seed {', '.join(str(s) for s in summ['seeds'])}; ± is half the range over them.")
     L.append("")
-    for h in summ.get("history", []):
-        L.append(f"- {h['started']}: `{h['command']}`: run phase {h['run_phase_seconds']:.0f} s, ran {h['ran']}, "
-                 f"skipped {h['skipped']}, failed {h['failed']}")
+    L += study.history_md(summ.get("history", []))
     if summ.get("history"):
         L.append("")
     if summ.get("pullout"):
@@ -747,18 +628,14 @@ def write_summary(fig_dir, summ):
                 ("pulled_out_at_opening_mm", "pulled out at Δ (mm)"), ("analytic_pullout_opening_mm", "analytic L_e/cos θ"),
                 ("max_deviation_N_per_m", "max dev. from analytic (N/m)"), ("max_deviation_rel_F1cos", "… / (cos θ F1)"),
                 ("max_deviation_at_opening_mm", "at Δ (mm)"), ("crack_complete_at_opening_mm", "crack complete at Δ (mm)")]
-        L.append("| θ (°) | " + " | ".join(t for _, t in cols) + " |")
-        L.append("|---|" + "---|" * len(cols))
-        for th, m in summ["pullout"].items():
-            L.append(f"| {th} | " + " | ".join(g(m.get(k)) for k, _ in cols) + " |")
+        L += study.md_table(["θ (°)"] + [t for _, t in cols], [[th] + [g(m.get(k)) for k, _ in cols]
+                                                               for th, m in summ["pullout"].items()])
         L.append("")
     if summ.get("tension"):
         L.append("## Uniaxial tension (scenes/hpfrcc_tension.yaml)")
         L.append("")
-        L.append("| v_f | " + " | ".join(t for _, t in TEN_COLS) + " |")
-        L.append("|---|" + "---|" * len(TEN_COLS))
-        for vf, a in summ["tension"].items():
-            L.append(f"| {vf} | " + " | ".join(pm(a, k) for k, _ in TEN_COLS) + " |")
+        L += study.md_table(["v_f"] + [t for _, t in TEN_COLS], [[vf] + [pm(a, k) for k, _ in TEN_COLS]
+                                                               for vf, a in summ["tension"].items()])
         L.append("")
         L.append(f"E₀: slope through the origin of σ(ε) over the rows with ε ≤ {MODULUS_STRAIN:g}. ∫σdε: to the end of "
                  "the run. Drops: decreases of σ between two load steps of more than 10 % of the peak. Crack zone: "
@@ -768,13 +645,12 @@ def write_summary(fig_dir, summ):
         L.append("")
         L.append("Per run:")
         L.append("")
-        L.append("| run | E₀ (MPa) | peak σ (MPa) | ε at peak | ε end | drops at ε | cracks | zone (mm) | pulled out | stop |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|")
-        for key, m in summ["tension_runs"].items():
-            L.append(f"| {key} | {g(m['initial_modulus_MPa'])} | {g(m['peak_stress_MPa'])} | {g(m['strain_at_peak'])} | "
-                     f"{g(m['strain_end'])} | {', '.join(f'{e:.4g}' for e in m['stress_drop_strains']) or '–'} | "
-                     f"{m['cracks_end']} | {g(m['crack_zone_width_mm_end'])} | {m['fibers_pulled_out_end']}/{m['fibers']} | "
-                     f"{m['stop_reason']} |")
+        L += study.md_table(["run", "E₀ (MPa)", "peak σ (MPa)", "ε at peak", "ε end", "drops at ε", "cracks", "zone (mm)",
+                             "pulled out", "stop"],
+                            [[key, g(m["initial_modulus_MPa"]), g(m["peak_stress_MPa"]), g(m["strain_at_peak"]), g(m["strain_end"]),
+                              ", ".join(f"{e:.4g}" for e in m["stress_drop_strains"]) or "–", m["cracks_end"],
+                              g(m["crack_zone_width_mm_end"]), f"{m['fibers_pulled_out_end']}/{m['fibers']}", m["stop_reason"]]
+                             for key, m in summ["tension_runs"].items()])
         L.append("")
     if summ.get("bending"):
         L.append("## Three-point bending (scenes/hpfrcc_bending.yaml)")
@@ -782,27 +658,16 @@ def write_summary(fig_dir, summ):
         L.append("Load = wall2_fy (the force of the beam on the pin, positive upwards: the pin pushes down), "
                  "deflection = −wall2_uy; N/m per unit thickness shown as N/mm per mm thickness.")
         L.append("")
-        L.append("| v_f | " + " | ".join(t for _, t in BEN_COLS) + " |")
-        L.append("|---|" + "---|" * len(BEN_COLS))
-        for vf, a in summ["bending"].items():
-            L.append(f"| {vf} | " + " | ".join(pm(a, k) for k, _ in BEN_COLS) + " |")
+        L += study.md_table(["v_f"] + [t for _, t in BEN_COLS], [[vf] + [pm(a, k) for k, _ in BEN_COLS]
+                                                               for vf, a in summ["bending"].items()])
         L.append("")
         L.append(f"K₀: line fit of load against deflection from the start to the first row at "
                  f"{STIFF_SHARE:.0%} of the peak load (N/mm of load per mm of deflection, per mm thickness). F at 2δ_peak: the "
                  "residual strength ('–' when the run ended before). Work: ∫F dδ to the end. Drops: decreases of the load "
                  "between two rows of observables.csv (every 200 steps) of more than 10 % of the peak.")
         L.append("")
-    L.append("## Checks")
-    L.append("")
-    for s in summ["checks"]:
-        L.append(f"- {s}")
-    L.append("")
-    L.append("## Figures")
-    L.append("")
-    for f in summ["figures"]:
-        L.append(f"- {f}")
-    L.append("")
-    (fig_dir / "summary.md").write_text("\n".join(L))
+    L += ["## Checks", ""] + [f"- {s}" for s in summ["checks"]] + ["", "## Figures", ""] + [f"- {f}" for f in summ["figures"]] + [""]
+    study.write_markdown(fig_dir / "summary.md", L)
 
 
 def paper_checks(tagg, bagg):
@@ -856,38 +721,22 @@ def paper_checks(tagg, bagg):
 
 # --------------------------------------------------------------------------- main
 
-def resolve(p):
-    p = Path(p)
-    if p.is_absolute():
-        return p
-    return (Path.cwd() / p) if (Path.cwd() / p).exists() else ROOT / p
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("--out", default="build/study-hpfrcc", help="folder of the run folders (default build/study-hpfrcc)")
-    ap.add_argument("--jobs", type=int, default=2, help="runs in parallel (default 2; each run has OMP_NUM_THREADS=1)")
-    ap.add_argument("--quick", action="store_true",
-                    help="30 x 10 tension bar to strain 0.01, bending to 0.02 s, seed 1 only; figures to OUT/quick")
+    """The command line: runs, figures, summary; exit status 1 if a run failed."""
+    ap = study.parser(__doc__, "build/study-hpfrcc",
+                      "30 x 10 tension bar to strain 0.01, bending to 0.02 s, seed 1 only; figures to OUT/quick",
+                      "folder of the figures and summary (default docs/models/hpfrcc; quick: OUT/quick)")
     ap.add_argument("--strain-step", type=float, default=STRAIN_STEP,
                     help=f"quasi_static.strain_step of the tension runs (default {STRAIN_STEP:g}; the scene's is 2.5e-4)")
     ap.add_argument("--skip", default="", help="comma-separated parts not to run: pullout, tension, bending "
                                                "(completed runs in OUT are still analysed and drawn)")
-    ap.add_argument("--figures", default=None, help="folder of the figures and summary (default docs/models/hpfrcc; quick: OUT/quick)")
-    ap.add_argument("--fracdem", default="build/release/bin/fracdem", help="the runner (default build/release/bin/fracdem)")
-    ap.add_argument("--no-run", action="store_true", help="only analyse the runs that exist")
     args = ap.parse_args()
-    out = Path(args.out)
-    if not out.is_absolute():
-        out = Path.cwd() / out
-    fig_dir = Path(args.figures) if args.figures else (out / "quick" if args.quick else ROOT / "docs/models/hpfrcc")
-    if not fig_dir.is_absolute():
-        fig_dir = Path.cwd() / fig_dir
+    out = Path.cwd() / args.out
+    fig_dir = Path.cwd() / args.figures if args.figures else (out / "quick" if args.quick else ROOT / "docs/models/hpfrcc")
     fig_dir.mkdir(parents=True, exist_ok=True)
-    fracdem = resolve(args.fracdem)
-    if not args.no_run and not fracdem.exists():
-        sys.exit(f"study-hpfrcc: no runner at {args.fracdem} (build it: scripts/build, or pass --fracdem)")
+    runner = study.resolve(args.fracdem, ROOT) if args.fracdem else None
+    if runner is not None and not args.no_run and not runner.exists():
+        sys.exit(f"study_hpfrcc.py: no runner at {args.fracdem} (build it: scripts/build, or leave --fracdem out)")
     runs_dir = out / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
@@ -901,46 +750,27 @@ def main():
     runs = (([] if "pullout" in skip else list(po_runs.values()))
             + ([] if "tension" in skip else [r for rs in ten_runs.values() for r in rs])
             + ([] if "bending" in skip else [r for rs in ben_runs.values() for r in rs]))
-    states = {}
-    hist_path = out / "history.json"  # one entry per call that ran (or skipped) runs
-    try:
-        history = json.loads(hist_path.read_text())
-    except (OSError, ValueError):
-        history = []
+    states, history = {}, study.read_history(out / "history.json")
     if not args.no_run:
-        states, elapsed = run_all(runs, fracdem, runs_dir, jobs)
-        count = {k: sum(1 for v in states.values() if v.startswith(k)) for k in ("ran", "skipped", "failed")}
-        history.append({"command": " ".join([Path(sys.argv[0]).name] + sys.argv[1:]),
-                        "started": time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(t0)), "run_phase_seconds": elapsed,
-                        "jobs": jobs, **count})
-        hist_path.write_text(json.dumps(history, indent=1) + "\n")
-
-    figs, checks = [], []
-
-    def draw(names, fn, *a):
-        """Draws one figure; a failure (e.g. runs missing) is reported, not fatal."""
-        try:
-            r = fn(*a)
-            figs.extend(names)
-            return r
-        except Exception as e:  # noqa: BLE001
-            checks.append(f"{', '.join(names)} not drawn: {type(e).__name__}: {e}")
-            print("warning:", checks[-1], file=sys.stderr)
-            return None
+        states, elapsed = study.run_all(runs, runs_dir, jobs, cwd=ROOT, runner=runner, say=lambda s: print(s, flush=True))
+        history = study.record_history(out / "history.json", study.command_line(), t0, elapsed, jobs, states)
 
     all_runs = list(po_runs.values()) + [r for rs in ten_runs.values() for r in rs] + [r for rs in ben_runs.values() for r in rs]
+    results = {r.key: study.result(r, runs_dir) for r in all_runs}
     failed = [f"{r.key}: {states.get(r.key, 'missing (not run here, or not completed)')}" for r in all_runs
-              if not completed(runs_dir / r.key)]
+              if results[r.key] is None]
+    report = study.Report()
+    checks, draw = report.checks, report.draw
+
     run_seconds = 0.0
 
     # pull-out
     po = {}
     for th, r in po_runs.items():
-        d_ = runs_dir / r.key
-        if completed(d_):
-            d = load(d_)
+        if results[r.key] is not None:
+            d = study.columns(results[r.key])
             m = pullout_metrics(d, th)
-            m["run_folder"], m["sets"], m["wall_seconds"] = rel(d_), r.sets, wall_seconds(d, d_)
+            m["run_folder"], m["sets"], m["wall_seconds"] = rel(runs_dir / r.key), r.sets, wall_seconds(d)
             run_seconds += m["wall_seconds"]
             po[th] = (d, m)
             if math.isnan(m["pulled_out_at_opening_mm"]):
@@ -958,12 +788,11 @@ def main():
         for vf, rs in group.items():
             lst = []
             for r in rs:
-                d_ = runs_dir / r.key
-                if not completed(d_):
+                if results[r.key] is None:
                     continue
-                d = load(d_)
-                m = metrics_fn(d, d_)
-                m["run_folder"], m["seed"], m["sets"] = rel(d_), r.seed, r.sets
+                d = study.columns(results[r.key])
+                m = metrics_fn(d)
+                m["run_folder"], m["seed"], m["sets"] = rel(runs_dir / r.key), r.seed, r.sets
                 lst.append((d, m))
                 per_key[r.key] = m
             if lst:
@@ -1009,7 +838,7 @@ def main():
         od = [v for _, v in hits if v is not None]
         checks.append(f"runner warning in {len(keys)} runs ({', '.join(keys[:4])}{', …' if len(keys) > 4 else ''}): {w}"
                       + (f"; omega_max dt {min(od):.3g}–{max(od):.3g}" if od else "")
-                      + f"; {sum(completed(runs_dir / k) for k in keys)} of them completed")
+                      + f"; {sum(results[k] is not None for k in keys)} of them completed")
     tagg = aggregate({vf: [m for _, m in lst] for vf, lst in ten.items()})
     bagg = aggregate({vf: [m for _, m in lst] for vf, lst in ben.items()})
     if ten:
@@ -1025,7 +854,7 @@ def main():
         for vf, lst in group.items():
             d, m = lst[0]
             try:
-                s = crack_state(ROOT / m["run_folder"] if not Path(m["run_folder"]).is_absolute() else Path(m["run_folder"]), d)
+                s = crack_state(d)
                 s["metrics"], s["end"] = m, endfmt(m)
                 s["walls"] = d["run"].get("scene", {}).get("walls", []) or []
                 s["wall_shift"] = {k: (float(d.get(f"wall{k}_ux", [0.0])[-1]), float(d.get(f"wall{k}_uy", [0.0])[-1]))
@@ -1040,24 +869,23 @@ def main():
         if st:
             draw([name], fig_cracks, st, fig_dir / name, title)
 
-    checks += paper_checks(tagg, bagg)
-    checks += [f"failed: {f}" for f in failed]
+    checks += paper_checks(tagg, bagg) + [f"failed: {f}" for f in failed]
     summ = {
         "mode": "quick" if args.quick else "default",
-        "command": " ".join([Path(sys.argv[0]).name] + sys.argv[1:]),
+        "command": study.command_line(),
         "runs_dir": rel(runs_dir),
         "jobs": jobs,
         "wall_seconds": time.time() - t0,
         "tension_strain_step": args.strain_step,
         "seeds": seeds,
-        "run_commands": {r.key: " ".join(r.command(rel(fracdem), rel(runs_dir / r.key))) for r in runs},
+        "run_commands": {r.key: " ".join(r.command(rel(runner) if runner else "fracdem", rel(runs_dir / r.key))) for r in runs},
         "pullout": {str(th): m for th, (_, m) in po.items()},
         "tension": {f"{vf:g}": a for vf, a in tagg.items()},
         "tension_runs": ten_keys,
         "bending": {f"{vf:g}": a for vf, a in bagg.items()},
         "bending_runs": ben_keys,
         "checks": checks,
-        "figures": figs,
+        "figures": report.figures,
         "states": states,
         "run_seconds_total": run_seconds,
         "history": history,
