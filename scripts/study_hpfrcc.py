@@ -86,7 +86,8 @@ INCLINATIONS = [0, 30, 60]
 VFS = [0.001, 0.2, 0.4, 0.81]          # the seed's Fig. 19/21 contents
 SEEDS = [1, 2]
 STRAIN_STEP = 5.0e-4                   # the study's tension strain step (the scene: 2.5e-4)
-QUICK_TENSION = ["model.nx=30", "model.ny=10", "quasi_static.max_strain=0.01"]
+# The quick bar is 30 mm long: its right grip moves in with it (the scene's starts at 56 mm).
+QUICK_TENSION = ["model.nx=30", "model.ny=10", "loading[1].group.x_above=26.0e-3", "quasi_static.max_strain=0.01"]
 QUICK_BENDING = ["stop.max_time=0.02"]
 # scenes/fiber_pullout.yaml (fibre from x = 8.5 to 16.5 mm, the halves split at 12 mm, pulled at 0.1 m/s)
 PO_V, PO_GAUGE, PO_L0 = 0.1, 12.0e-3, 8.0e-3

@@ -46,7 +46,7 @@ contacts:
 # Grips: the first and last 4 mm (L_f/2) of the bar move as rigid blocks. Fibres
 # must lie inside the specimen, so within L_f/2 of an end fewer of them cross a
 # section; with one-cell grips the bar broke there at v_f = 0.4 and 0.81
-# (scripts/study-hpfrcc, first run). The grips hold that depleted zone.
+# (scripts/study_hpfrcc.py, first run). The grips hold that depleted zone.
 loading:
   - {type: velocity, group: {x_below: 4.0e-3}, v: [-0.01, 0]}
   - {type: velocity, group: {x_above: 56.0e-3}, v: [0.01, 0]}
