@@ -202,6 +202,67 @@ bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
   return false;
 }
 
+// The scene (from its file, or the one a checkpoint holds), the session built
+// from it and, for --restart, the checkpoint's state put into it. Empty, with
+// `status` the exit status, after printing why, when any of it fails.
+std::optional<Session> open_session(const Args& a, const Restart& restart, const std::string& scene_name, int& status) {
+  std::optional<CheckedScene> scene;
+  try {
+    scene = a.scene.empty() ? CheckedScene::from_text(restart.file.scene_text, scene_name, a.scene_opts)
+                            : CheckedScene::from_file(a.scene, a.scene_opts);
+  } catch (const SceneError& e) {
+    const std::size_t n = e.issues().size();
+    std::fprintf(stderr, "%s\nfracdem: %zu error%s in %s; nothing was run\n", e.what(), n, n == 1 ? "" : "s",
+                 scene_name.c_str());
+    status = kExitBadScene;
+    return std::nullopt;
+  }
+  omp_set_num_threads(a.threads);
+  std::optional<Session> sim;
+  try {
+    sim.emplace(*scene);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\nfracdem: nothing was run\n", e.what());
+    status = kExitBadScene;
+    return std::nullopt;
+  }
+  if (!restart.file.path.empty()) {
+    try {
+      sim->restore(restart.file, a.allow_changes);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", e.what());
+      status = kExitBadScene;
+      return std::nullopt;
+    }
+    if (!a.quiet)
+      std::fprintf(stderr, "fracdem: restarting from %s (step %lld, t = %.6g)\n", restart.file.path.c_str(),
+                   static_cast<long long>(sim->step_count()), sim->time());
+  }
+  return sim;
+}
+
+// What a finished run says on stderr, and its exit status.
+int report_run(const Args& a, const Session& sim, const RunResult& r, const std::string& scene_name,
+               const std::string& out_dir) {
+  const World& w = sim.world();
+  if (r.status == RunStatus::Failed) {
+    std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", scene_name.c_str(),
+                 r.stop_reason.c_str(), static_cast<long long>(w.step), out_dir.c_str());
+    return kExitRunFailed;
+  }
+  if (!a.quiet)
+    std::fprintf(stderr, "fracdem: %s after %lld steps (t = %.6g), %zu broken bonds, %.2f s wall, %.0f steps/s; output in %s\n",
+                 r.stop_reason.c_str(), static_cast<long long>(w.step), w.time, w.broken_count(), r.wall_seconds,
+                 r.wall_seconds > 0 ? w.step / r.wall_seconds : 0.0, out_dir.c_str());
+  if (r.status == RunStatus::Interrupted) {
+    if (!a.quiet)
+      std::fprintf(stderr, "fracdem: restart with: fracdem run %s --restart %s/checkpoints\n", scene_name.c_str(),
+                   out_dir.c_str());
+    return 128 + (g_signal.load() ? g_signal.load() : SIGINT);  // 130 SIGINT, 143 SIGTERM
+  }
+  return kExitOk;
+}
+
 int cmd_run(const Args& a, bool check_only) {
   if (a.scene.empty() && a.restart.empty()) {
     std::fprintf(stderr, "fracdem: error: missing SCENE\n%s", kUsage);
@@ -217,35 +278,9 @@ int cmd_run(const Args& a, bool check_only) {
     }
   }
   const std::string scene_name = a.scene.empty() ? restart.file.scene_file : a.scene;
-  std::optional<CheckedScene> scene;
-  try {
-    scene = a.scene.empty() ? CheckedScene::from_text(restart.file.scene_text, scene_name, a.scene_opts)
-                            : CheckedScene::from_file(a.scene, a.scene_opts);
-  } catch (const SceneError& e) {
-    const std::size_t n = e.issues().size();
-    std::fprintf(stderr, "%s\nfracdem: %zu error%s in %s; nothing was run\n", e.what(), n, n == 1 ? "" : "s",
-                 scene_name.c_str());
-    return kExitBadScene;
-  }
-  omp_set_num_threads(a.threads);
-  std::optional<Session> sim;
-  try {
-    sim.emplace(*scene);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\nfracdem: nothing was run\n", e.what());
-    return kExitBadScene;
-  }
-  if (!restart.file.path.empty()) {
-    try {
-      sim->restore(restart.file, a.allow_changes);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", e.what());
-      return kExitBadScene;
-    }
-    if (!a.quiet)
-      std::fprintf(stderr, "fracdem: restarting from %s (step %lld, t = %.6g)\n", restart.file.path.c_str(),
-                   static_cast<long long>(sim->step_count()), sim->time());
-  }
+  int status = kExitOk;
+  std::optional<Session> sim = open_session(a, restart, scene_name, status);
+  if (!sim) return status;
   if (check_only) {
     std::printf("%s: ok (%zu particles)\n", scene_name.c_str(), sim->particles().n);
     return kExitOk;
@@ -273,24 +308,8 @@ int cmd_run(const Args& a, bool check_only) {
   ro.interrupt = &g_interrupt;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  RunResult r = sim->run(ro);
-  const World& w = sim->world();
-  if (r.status == RunStatus::Failed) {
-    std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", scene_name.c_str(),
-                 r.stop_reason.c_str(), static_cast<long long>(w.step), ro.out_dir.c_str());
-    return kExitRunFailed;
-  }
-  if (!a.quiet)
-    std::fprintf(stderr, "fracdem: %s after %lld steps (t = %.6g), %zu broken bonds, %.2f s wall, %.0f steps/s; output in %s\n",
-                 r.stop_reason.c_str(), static_cast<long long>(w.step), w.time, w.broken_count(), r.wall_seconds,
-                 r.wall_seconds > 0 ? w.step / r.wall_seconds : 0.0, ro.out_dir.c_str());
-  if (r.status == RunStatus::Interrupted) {
-    if (!a.quiet)
-      std::fprintf(stderr, "fracdem: restart with: fracdem run %s --restart %s/checkpoints\n", scene_name.c_str(),
-                   ro.out_dir.c_str());
-    return 128 + (g_signal.load() ? g_signal.load() : SIGINT);  // 130 SIGINT, 143 SIGTERM
-  }
-  return kExitOk;
+  const RunResult r = sim->run(ro);
+  return report_run(a, *sim, r, scene_name, ro.out_dir);
 }
 
 }  // namespace
