@@ -201,9 +201,7 @@ std::span<const double> Session::particle_column(std::string_view name) const {
                          "': this scene has no rotational degrees of freedom (no plugin needs them)");
     return *cols[k].second;
   }
-  std::string known;
-  for (const auto& c : particle_column_names()) known += (known.empty() ? "" : ", ") + c;
-  throw SessionError("no particle column '" + std::string(name) + "'; there are: " + known);
+  throw SessionError("no particle column '" + std::string(name) + "'; there are: " + join(particle_column_names()));
 }
 
 Observables Session::observables() const { return sim_->observe(); }
@@ -211,9 +209,7 @@ Observables Session::observables() const { return sim_->observe(); }
 double Session::observable(const std::string& name) const {
   const Observables o = sim_->observe();
   if (const double* v = o.find(name)) return *v;
-  std::string known;
-  for (const auto& n : o.names) known += (known.empty() ? "" : ", ") + n;
-  throw SessionError("no observable '" + name + "'; this session has: " + known);
+  throw SessionError("no observable '" + name + "'; this session has: " + join(o.names));
 }
 
 std::vector<std::string> Session::observable_names() const { return sim_->observe().names; }
@@ -286,12 +282,9 @@ std::size_t Session::move_group(std::string_view group, double dx, double dy) {
   World& w = sim_->mutable_world();
   const auto& names = w.group_names;
   const auto it = std::find(names.begin(), names.end(), group);
-  if (it == names.end()) {
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  if (it == names.end())
     throw SessionError("Session::move_group: no group '" + std::string(group) + "'; the model has " +
-                       (known.empty() ? std::string("no named groups") : known));
-  }
+                       (names.empty() ? std::string("no named groups") : join(names)));
   const std::uint32_t bit = 1u << (it - names.begin());
   ParticleState& P = w.particles;
   std::size_t moved = 0;

@@ -119,11 +119,7 @@ void Simulation::add_analysis(std::unique_ptr<Analysis> a) {
   for (const auto& c : columns)
     if (std::find(known.begin(), known.end(), c) != known.end() || std::count(columns.begin(), columns.end(), c) > 1)
       throw SessionError("Session::add_analysis: the column '" + c + "' exists already; the observables are " +
-                         [&] {
-                           std::string s;
-                           for (const auto& k : known) s += (s.empty() ? "" : ", ") + k;
-                           return s;
-                         }());
+                         join(known));
   measure_.add_analysis_columns(std::move(columns));
   plugins_.add_analysis(std::move(a));
 }

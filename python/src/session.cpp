@@ -105,8 +105,10 @@ struct Watcher {
       return false;
     const std::int64_t count = session.quasi_static() ? session.load_step() : session.step_count();
     const bool due = !callback.is_none() && every > 0 && count % every == 0;
-    // Signals are looked at every 64 calls: the GIL costs about a microsecond.
-    if (!due && calls % 64 != 0) return true;
+    // Signals are looked at every 64 steps of a dynamic run (the GIL costs about
+    // a microsecond) and after every load step of a quasi-static one (the
+    // watcher is called only then, and a load step can take thousands of steps).
+    if (!due && !session.quasi_static() && calls % 64 != 0) return true;
     py::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) {
       // Ctrl-C: stop as on SIGINT in `fracdem run` (checkpoint, then close),
@@ -173,13 +175,10 @@ void bind_session(py::module_& m) {
             settings.threads = threads;
             settings.quiet = quiet;
             settings.interrupt = &w.interrupt;
-            if (!callback.is_none() || until) {
-              settings.watch = std::ref(w);
-              settings.watch_every = 1;
-            } else {
-              settings.watch = std::ref(w);  // Ctrl-C only
-              settings.watch_every = 64;
-            }
+            // Every step: the watcher itself is a counter and a comparison, and
+            // takes the GIL only when its callback is due or every 64th call (Ctrl-C).
+            settings.watch = std::ref(w);
+            settings.watch_every = 1;
             RunResult r;
             {
               py::gil_scoped_release nogil;
