@@ -1,69 +1,33 @@
 #!/usr/bin/python3
-"""Parameter study of the transverse ply model (docs/models/transverse_ply.md, seed
-Figs. 7-10).
+"""Parameter study of the transverse ply model (docs/models/transverse_ply.md, "The study"; seed Figs. 7-10).
 
-Runs scenes/transverse_ply.yaml with several realisations (seeds) per parameter set on the
-Python module (fracdem.study: worker processes), then draws the figures and writes
-summary.json / summary.md:
+Runs scenes/transverse_ply.yaml with several realisations (seeds) per parameter set on the Python module
+(fracdem.study): the scaling of the segment length (fig7_scaling.png, power laws fitted in the sparse and dense
+regimes), the sweeps over a_i, m and n_y (fig8_segments, fig8_parameters, fig8_delamination, fig10_damage .png),
+the crack patterns (fig9_snapshots, fig9_stress, fig9_thick .png); summary.json / summary.md next to them.
 
-  fig7_scaling.png        N_seg and <L> against strain (log-log), n_y = 10 and 20, with
-                          power laws fitted in the sparse and dense regimes and the
-                          prediction beta = alpha/(alpha+2) of seed Eq. 12 (seed Fig. 7)
-  fig8_segments.png       crack density N_seg t/L against strain for the a_i, m and n_y
-                          sweeps (seed Fig. 8 b-d)
-  fig8_parameters.png     first-segmentation strain and saturation spacing <L>_sat/t per
-                          parameter value
-  fig8_delamination.png   delaminated interface share against strain, and micro-
-                          delamination length at the end, per a_i
-  fig10_damage.png        damage d = E_eff/E_0 against strain for several m (seed Fig. 10)
-  fig9_snapshots.png      broken bonds of one full-size run at four strains (seed Fig. 9 c-f)
-  fig9_stress.png         bond strain in the quasi-periodic state (seed Fig. 9 d)
-  fig9_thick.png          saturation pattern of a thick ply (seed Fig. 9 b)
-
-Run it from the repository: /usr/bin/python3 scripts/study_transverse_ply.py [--quick].
-If `import fracdem` fails, the module is taken from <repo>/build/release/python (built by
-scripts/build). --fracdem RUNNER runs the runner's command line instead of the module.
-
-Sizes of the default study (35 min on 2 cores, 49 runs): the Fig. 7 curves and the
-snapshots use the paper's length n_x = 800; the sweeps use n_x = 400. The expensive
-thick plies get fewer seeds (n_x = 800, n_y = 20: at most 3; n_y = 40: at most 2)
-unless --full-seeds. --ny50 adds one n_x = 400, n_y = 50 run for the thick snapshot
-(20 min or more on its own; alone it can use --jobs 1 --threads 2). --quick uses n_x = 200 (Fig. 7) and n_x = 100 (sweeps), 2 seeds.
-
-Regimes of the fit (documented rule, --regime-c, default 3): the events are the load
-steps at which N_seg grows, with <L> = L/(N_seg+1) after the step. Sparse
-(uncorrelated) regime: from the first segmentation crack while <L> >= c t (t the ply
-thickness); dense (correlated) regime: the events with <L> < c t up to the last new
-crack (saturation). Each regime is fitted per realisation by least squares of
-log <L> against log strain, <L> ~ strain^-alpha (sparse), strain^-beta (dense); a
-regime with fewer than 3 events gives no fit. The summary also gives the exponents for
-c = 2 and 4, and for the "best split": per realisation, the split of the events into two
-power laws (at least 3 events each) with the least summed squared residuals of log <L>.
-
-Runs: OUT/runs/<key>/; a folder that holds a completed run.json of the same resolved scene
-is not run again, any other is cleared and run again. OUT/history.json records every
-call's run phase. Mean curves: each run's observables are a step function of the strain;
-after a run stops (saturated or delaminated) its last values are held.
+Run it from the repository: /usr/bin/python3 scripts/study_transverse_ply.py [--quick]. The runs go to
+OUT/runs/<key>/ (OUT = build/study-transverse_ply; a completed run of the same scene is not run again), the
+figures and summary to docs/models/transverse_ply/ (--quick: OUT/quick). The default study takes about 35 min on
+2 cores (49 runs); --quick uses n_x = 200 (Fig. 7) and 100 (sweeps) and 2 seeds: a few minutes.
 """
 
 import math
 import os
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-try:
-    from fracdem import study
-except ImportError:  # not installed: the module of the build tree
-    sys.path.insert(0, str(ROOT / "build/release/python"))
-    from fracdem import study
+sys.path.append(str(ROOT / "build/release/python"))  # the build tree's module, where fracdem is not installed
+from fracdem import study  # noqa: E402
 from fracdem.study import plt
-import matplotlib  # noqa: E402
-import matplotlib.ticker  # noqa: E402,F401
-from matplotlib.collections import LineCollection  # noqa: E402
+from fracdem.run_reader import Frame
+from matplotlib.collections import LineCollection
+from matplotlib.colors import BoundaryNorm
+from matplotlib.cm import ScalarMappable
+from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullFormatter
 
 SCENE = "scenes/transverse_ply.yaml"
 STRAIN_STEP = 5.0e-5  # quasi_static.strain_step of the scene
@@ -72,27 +36,23 @@ NO_VTK = 10**9  # output[1].every for runs that need no VTK frames
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 SWEEP_TITLES = {"ai": "interface strength a_i (m = 4, n_y = 10)", "m": "Weibull shape m (a_i = 3, n_y = 10)",
                 "ny": "thickness n_y (m = 4, a_i = 3)"}
-KEYS = ["eps_first_break", "eps_first_segmentation", "broken_bulk_before_first", "clusters_before_first",
-        "eps_last_new_crack", "n_seg_end", "spacing_end_over_t", "density_end", "delaminated_fraction_end",
-        "micro_delamination_end_over_t", "damage_end", "max_damage_drop", "eps_d09", "eps_d05", "d_transition_width",
-        "broken_bulk_per_crack_row", "crack_tilt_over_t", "wall_seconds", "unrelaxed_load_steps", "max_relax_steps",
-        "eps_delamination_5pc", "spacing_at_eps002_over_t", "density_at_eps002"]
 COLS = [("eps_first_break", "ε first break"), ("eps_first_segmentation", "ε first segm."),
         ("broken_bulk_before_first", "broken bulk before 1st segm."), ("eps_last_new_crack", "ε last new crack"),
         ("n_seg_end", "N_seg end"), ("spacing_end_over_t", "⟨L⟩/t end"), ("density_end", "N_seg t/L end"),
         ("spacing_at_eps002_over_t", "⟨L⟩/t at ε=0.02"), ("eps_delamination_5pc", "ε delam. 5 %"),
         ("delaminated_fraction_end", "delam. share end"), ("micro_delamination_end_over_t", "(d1+d2)/t end"),
-        ("eps_d09", "ε(d=0.9)"), ("d_transition_width", "ε(d=0.5)−ε(d=0.9)"), ("max_damage_drop", "max Δd one step"),
+        ("eps_d09", "ε(d=0.9)"), ("d_transition_width", "ε(d=0.5)−ε(d=0.9)"),
+        ("max_damage_drop", "max Δd one step"),
         ("broken_bulk_per_crack_row", "broken bulk/(N_seg t)"), ("crack_tilt_over_t", "|x_top−x_bot|/t"),
         ("wall_seconds", "run s")]
+REGIME_RULE = ("Events: the load steps where N_seg grows, ⟨L⟩ = L/(N_seg+1) after the step. Sparse regime: events "
+               "with ⟨L⟩ ≥ c t; dense regime: events with ⟨L⟩ < c t up to the last new crack; fit of log ⟨L⟩ against "
+               "log ε per realisation (at least 3 events), c = {c:g} in the figure, c = 2, 3, 4 in the table. 'best "
+               "split': per realisation, the split of the events into two power laws (at least 3 events each) with "
+               "the least summed squared residuals of log ⟨L⟩ (no c).")
+KEYS = [k for k, _ in COLS] + ["clusters_before_first", "damage_end", "eps_d05", "unrelaxed_load_steps",
+                               "max_relax_steps", "density_at_eps002"]   # the metrics the sweep table gives
 
-
-def rel(p):
-    """A path relative to the repository root where possible (for the summary)."""
-    return study.rel(p, ROOT)
-
-
-# ---------------------------------------------------------------------------- runs
 
 class Ply(study.Run):
     """One realisation of the scene: ply size n_x x n_y, Weibull shape m, interface strength a_i, seed."""
@@ -108,7 +68,7 @@ class Ply(study.Run):
 
 
 def plan(args):
-    """Groups of runs: name -> list of (label, value, [Ply per seed])."""
+    """Groups of runs: name -> list of (label, value, [Ply per seed]); the thick plies get fewer seeds."""
     q = args.quick
     nx_big, nx_sweep = (200, 100) if q else (800, 400)
     seeds = list(range(1, args.seeds + 1))
@@ -136,11 +96,10 @@ def load(run):
     d = study.columns(run)
     d["L"] = d["mean_segment_length"][0]  # <L> with no crack: the ply length
     d["t"] = d["mean_segment_length"][0] / d["segment_aspect"][0]  # ply thickness
-    by_step = {}  # load step -> the cracks recorded there
+    d["cracks"] = {}  # load step -> the cracks recorded there
     for r in study.rows(run.tables.get("cracks", {})):
-        by_step.setdefault(int(r["load_step"]), []).append(r)
-    d["cracks"] = by_step
-    d["final_cracks"] = by_step[max(by_step)] if by_step else []
+        d["cracks"].setdefault(int(r["load_step"]), []).append(r)
+    d["final_cracks"] = d["cracks"][max(d["cracks"])] if d["cracks"] else []
     return d
 
 
@@ -155,11 +114,11 @@ def fit_regimes(d, c):
     out = {}
     for name, sel in (("sparse", lm[ev] >= c * t), ("dense", lm[ev] < c * t)):
         idx = ev[sel]
+        out[name] = None
         if len(idx) >= 3 and np.ptp(np.log(eps[idx])) > 0:
             slope, icpt = np.polyfit(np.log(eps[idx]), np.log(lm[idx]), 1)
-            out[name] = {"exponent": -slope, "log_prefactor": icpt, "eps_range": [eps[idx[0]], eps[idx[-1]]], "events": len(idx)}
-        else:
-            out[name] = None
+            out[name] = {"exponent": -slope, "log_prefactor": icpt, "eps_range": [eps[idx[0]], eps[idx[-1]]],
+                         "events": len(idx)}
     return out
 
 
@@ -184,7 +143,7 @@ def fit_breakpoint(d, least=3):
 
 
 def run_metrics(d, c):
-    """The numbers of one realisation for the summary."""
+    """The numbers of one realisation for the summary (c: the regime boundary <L> = c t of the figure)."""
     eps, n, lm, t = d["strain"], d["segmentation_cracks"], d["mean_segment_length"], d["t"]
     bb, dmg, info = d["broken_bulk"], d["damage"], d["run"]
     first = np.nonzero(n >= 1)[0]
@@ -193,41 +152,39 @@ def run_metrics(d, c):
 
     def first_eps(sel):
         k = np.nonzero(sel)[0]
-        return float(eps[k[0]]) if len(k) else float("nan")
+        return float(eps[k[0]]) if len(k) else math.nan
 
-    m = {"stop_reason": info.get("stop_reason", ""), "wall_seconds": info.get("wall_seconds", float("nan")),
+    j = min(np.searchsorted(eps, 0.02 + 1e-12, side="right") - 1, len(eps) - 1)  # held after the end
+    tilt = [abs(float(r["x_top"]) - float(r["x_bottom"])) / t for r in d["final_cracks"]]
+    m = {"stop_reason": info.get("stop_reason", ""), "wall_seconds": info.get("wall_seconds", math.nan),
          "particles": info.get("particles"), "steps": info.get("steps"),
          "unrelaxed_load_steps": int(np.sum(d["relaxed"] == 0)), "max_relax_steps": int(np.max(d["relax_steps"])),
-         "eps_end": float(eps[-1]), "eps_first_break": float(eps[fb[0]]) if len(fb) else float("nan"),
-         "eps_first_segmentation": float(eps[i1]) if i1 is not None else float("nan"),
+         "eps_end": float(eps[-1]), "eps_first_break": float(eps[fb[0]]) if len(fb) else math.nan,
+         "eps_first_segmentation": float(eps[i1]) if i1 is not None else math.nan,
          # micro cracks just before the first segmentation crack
-         "broken_bulk_before_first": float(bb[i1 - 1]) if i1 else float("nan"),
-         "clusters_before_first": float(d["crack_clusters"][i1 - 1]) if i1 else float("nan"),
-         "eps_last_new_crack": float(eps[ev[-1]]) if len(ev) else float("nan"),
+         "broken_bulk_before_first": float(bb[i1 - 1]) if i1 else math.nan,
+         "clusters_before_first": float(d["crack_clusters"][i1 - 1]) if i1 else math.nan,
+         "eps_last_new_crack": float(eps[ev[-1]]) if len(ev) else math.nan,
          "n_seg_end": float(n[-1]), "spacing_end_over_t": float(lm[-1] / t), "density_end": float(n[-1] * t / d["L"]),
          "delaminated_fraction_end": float(d["delaminated_fraction"][-1]),
          "micro_delamination_end_over_t": float((d["delamination_d1"][-1] + d["delamination_d2"][-1]) / t),
-         "damage_end": float(dmg[-1]), "max_damage_drop": float(np.max(-np.diff(dmg))) if len(dmg) > 1 else float("nan")}
-    m["eps_d09"], m["eps_d05"] = first_eps(dmg <= 0.9), first_eps(dmg <= 0.5)  # the window of the stiffness loss
-    m["eps_delamination_5pc"] = first_eps(d["delaminated_fraction"] >= 0.05)  # 5 % of an interface broken
-    j = min(np.searchsorted(eps, 0.02 + 1e-12, side="right") - 1, len(eps) - 1)  # held after the end
-    m["spacing_at_eps002_over_t"] = float(lm[j] / t)
-    m["density_at_eps002"] = float(n[j] * t / d["L"])
+         "damage_end": float(dmg[-1]), "max_damage_drop": float(np.max(-np.diff(dmg))) if len(dmg) > 1 else math.nan,
+         "eps_d09": first_eps(dmg <= 0.9), "eps_d05": first_eps(dmg <= 0.5),  # the window of the stiffness loss
+         "eps_delamination_5pc": first_eps(d["delaminated_fraction"] >= 0.05),  # 5 % of an interface broken
+         "spacing_at_eps002_over_t": float(lm[j] / t), "density_at_eps002": float(n[j] * t / d["L"]),
+         # crack path proxies at the end: broken bulk bonds per crack and fibre row, tilt of the cracks
+         "broken_bulk_per_crack_row": float(bb[-1] / (n[-1] * t)) if n[-1] > 0 else math.nan,
+         "crack_tilt_over_t": float(np.mean(tilt)) if tilt else math.nan, "fit_breakpoint": fit_breakpoint(d)}
     m["d_transition_width"] = m["eps_d05"] - m["eps_d09"]
-    # crack path proxies at the end: broken bulk bonds per crack and fibre row, tilt of the cracks
-    m["broken_bulk_per_crack_row"] = float(bb[-1] / (n[-1] * t)) if n[-1] > 0 else float("nan")
-    tilt = [abs(float(r["x_top"]) - float(r["x_bottom"])) / t for r in d["final_cracks"]]
-    m["crack_tilt_over_t"] = float(np.mean(tilt)) if tilt else float("nan")
-    for cc in sorted({2.0, 3.0, 4.0, c}):
-        m[f"fit_c{cc:g}"] = fit_regimes(d, cc)
-    m["fit_breakpoint"] = fit_breakpoint(d)
+    m.update({f"fit_c{cc:g}": fit_regimes(d, cc) for cc in sorted({2.0, 3.0, 4.0, c})})
     return m
 
 
 def fit_stats(metrics, c):
-    """The exponents of one c over the realisations."""
-    a = [mm[f"fit_c{c:g}"]["sparse"]["exponent"] if mm[f"fit_c{c:g}"]["sparse"] else None for mm in metrics]
-    b = [mm[f"fit_c{c:g}"]["dense"]["exponent"] if mm[f"fit_c{c:g}"]["dense"] else None for mm in metrics]
+    """The exponents of one boundary c over the realisations."""
+    fits = [mm[f"fit_c{c:g}"] for mm in metrics]
+    a = [f["sparse"]["exponent"] if f["sparse"] else None for f in fits]
+    b = [f["dense"]["exponent"] if f["dense"] else None for f in fits]
     return {"alpha": study.stats(a), "beta": study.stats(b),
             "alpha_over_alpha_plus_2": study.stats([x / (x + 2) if x is not None else None for x in a])}
 
@@ -235,50 +192,59 @@ def fit_stats(metrics, c):
 def breakpoint_stats(metrics):
     """The best-split exponents over the realisations."""
     f = [mm["fit_breakpoint"] for mm in metrics if mm["fit_breakpoint"]]
-    a = [x["alpha"] for x in f]
-    return {"alpha": study.stats(a), "beta": study.stats([x["beta"] for x in f]),
-            "alpha_over_alpha_plus_2": study.stats([x / (x + 2) for x in a]),
-            "break_L_over_t": study.stats([x["break_L_over_t"] for x in f]), "break_eps": study.stats([x["break_eps"] for x in f])}
+    return {**{k: study.stats([x[k] for x in f]) for k in ("alpha", "beta", "break_L_over_t", "break_eps")},
+            "alpha_over_alpha_plus_2": study.stats([x["alpha"] / (x["alpha"] + 2) for x in f])}
 
 
-def sweep_table(groups, metrics, keys):
-    """Per group, one row per parameter value: the stats of each key over its realisations."""
+def sweep_table(groups, metrics):
+    """Per group, one row per parameter value: the stats of each of KEYS over its realisations."""
     tab = {}
     for name in [k for k in ("ai", "m", "ny", "ny50", "fig7") if k in groups]:
         tab[name] = []
         for label, value, runs in groups[name]:
             ms = [metrics[r.key] for r in runs if r.key in metrics]
-            row = {"label": label, "value": value, "nx": runs[0].nx, "ny": runs[0].ny, "m": runs[0].m, "ai": runs[0].ai,
-                   "seeds": [r.seed for r in runs], "runs_analysed": len(ms)}
-            row.update({k: study.stats([mm[k] for mm in ms]) for k in keys})
-            reasons = {}
-            for mm in ms:
-                r = mm["stop_reason"].split(" at ")[0].split(" (")[0]
-                reasons[r] = reasons.get(r, 0) + 1
-            row["stop_reasons"] = reasons
-            tab[name].append(row)
+            reasons = [mm["stop_reason"].split(" at ")[0].split(" (")[0] for mm in ms]
+            tab[name].append({"label": label, "value": value, "nx": runs[0].nx, "ny": runs[0].ny, "m": runs[0].m,
+                              "ai": runs[0].ai, "seeds": [r.seed for r in runs], "runs_analysed": len(ms),
+                              **{k: study.stats([mm[k] for mm in ms]) for k in KEYS},
+                              "stop_reasons": {r: reasons.count(r) for r in dict.fromkeys(reasons)}})
     return tab
 
 
-def ensemble(runs, data):
-    """The columns of the completed runs and their strain grid."""
-    ds = [data[r.key] for r in runs if r.key in data]
-    return ds, (study.step_grid(ds, STRAIN_STEP) if ds else None)
+def run_checks(s, metrics):
+    """The checks of the single runs: stopped otherwise than by saturation or delamination, no crack."""
+    for key, mm in metrics.items():
+        stop = mm["stop_reason"]
+        if "max_strain" in stop or "saturated" not in stop and "delaminated" not in stop:
+            s.check(f"{key}: stopped by '{mm['stop_reason']}'")
+        if not math.isfinite(mm["eps_first_segmentation"]):
+            s.check(f"{key}: no segmentation crack (stop: {mm['stop_reason']})")
 
 
 # ------------------------------------------------------------------------ figures
 
+def bands(ax, entries, data, col, scale=None, log=False, counts=True):
+    """study.band of column col (times scale(columns), if given) over the realisations of each entry (label, value,
+    runs) against the strain; log: without the first grid point (strain 0)."""
+    for k, (label, _, runs) in enumerate(entries):
+        ds = [data[r.key] for r in runs if r.key in data]
+        if ds:
+            g, y = study.step_curves(ds, col, STRAIN_STEP)
+            y = y * np.array([[scale(d) if scale else 1.0] for d in ds])
+            j = 1 if log else 0
+            study.band(ax, g[j:], y[:, j:], f"{label} ({len(ds)} runs)" if counts else label, COLORS[k % len(COLORS)],
+                       log=log)
+
+
 def fig7(entries, data, metrics, c, path):
+    """fig7_scaling.png: N_seg and <L> against strain (log-log) with the fits per regime, Eq. 12's prediction."""
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4.2))
-    for k, (label, ny, runs) in enumerate(entries):
-        ds, g = ensemble(runs, data)
-        if not ds:
-            continue
-        col = COLORS[k]
-        x = g[1:]
-        study.band(a1, x, study.step_curves(ds, "segmentation_cracks", g)[:, 1:], f"{label} ({len(ds)} runs)", col, log=True)
-        study.band(a2, x, study.step_curves(ds, "mean_segment_length", g)[:, 1:], f"{label}", col, log=True)
+    bands(a1, entries, data, "segmentation_cracks", log=True)
+    bands(a2, entries, data, "mean_segment_length", log=True, counts=False)
+    for k, (label, _, runs) in enumerate(entries):
         ms = [metrics[r.key] for r in runs if r.key in metrics]
+        if not ms:
+            continue
         fs = fit_stats(ms, c)
         for reg in ("sparse", "dense"):
             fits = [mm[f"fit_c{c:g}"][reg] for mm in ms if mm[f"fit_c{c:g}"][reg]]
@@ -291,42 +257,31 @@ def fig7(entries, data, metrics, c, path):
             if reg == "dense" and fs["alpha"]["n"]:
                 al = fs["alpha"]["mean"]
                 a2.plot(xx, np.exp(a) * e0 ** (-e) * (xx / e0) ** (-al / (al + 2)), ":", color="k", lw=1.3)
-        a2.axhline(c * ds[0]["t"], color=col, lw=0.6, ls="--")
-        txt = (f"{label}: α = {fs['alpha']['mean']:.2f} ± {fs['alpha']['std']:.2f}, β = {fs['beta']['mean']:.2f} ± "
-               f"{fs['beta']['std']:.2f}, α/(α+2) = {fs['alpha_over_alpha_plus_2']['mean']:.2f} ± "
-               f"{fs['alpha_over_alpha_plus_2']['std']:.2f}")
-        a1.text(0.98, 0.03 + 0.06 * k, txt, transform=a1.transAxes, fontsize=7, color=col, ha="right")
+        a2.axhline(c * data[next(r.key for r in runs if r.key in metrics)]["t"], color=COLORS[k], lw=0.6, ls="--")
+        a1.text(0.98, 0.03 + 0.06 * k, f"{label}: " + ", ".join(
+            f"{n} = {fs[key]['mean']:.2f} ± {fs[key]['std']:.2f}"
+            for key, n in (("alpha", "α"), ("beta", "β"), ("alpha_over_alpha_plus_2", "α/(α+2)"))),
+            transform=a1.transAxes, fontsize=7, color=COLORS[k], ha="right")
     for a in (a1, a2):
-        a.set_xscale("log")
-        a.set_yscale("log")
-        a.xaxis.set_major_locator(matplotlib.ticker.FixedLocator([3e-3, 5e-3, 1e-2, 2e-2, 3e-2]))
-        a.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-        a.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-        a.set_xlabel("strain ε")
+        a.set(xscale="log", yscale="log", xlabel="strain ε", xlim=(3e-3, None))
+        a.xaxis.set_major_locator(FixedLocator([3e-3, 5e-3, 1e-2, 2e-2, 3e-2]))
+        a.xaxis.set_major_formatter(FormatStrFormatter("%g"))
+        a.xaxis.set_minor_formatter(NullFormatter())
         a.grid(True, which="both", lw=0.3, alpha=0.5)
-    a1.set_ylabel("segmentation cracks N_seg")
-    a2.set_ylabel("mean segment length ⟨L⟩")
-    a1.legend(fontsize=8, loc="upper left")
-    a2.legend(fontsize=8, loc="upper right")
-    a2.set_title(f"fits (solid), Eq. 12 prediction (dotted); dashed: ⟨L⟩ = {c:g} t", fontsize=9)
-    a1.set_title(f"n_x = {entries[0][2][0].nx}, m = 4, a_i = 3, mean ± 1 std", fontsize=9)
-    a1.set_xlim(left=3e-3)
-    a2.set_xlim(left=3e-3)
+    a1.set(ylabel="segmentation cracks N_seg", title=f"n_x = {entries[0][2][0].nx}, m = 4, a_i = 3, mean ± 1 std")
+    a2.set(ylabel="mean segment length ⟨L⟩", title=f"fits (solid), Eq. 12 prediction (dotted); dashed: ⟨L⟩ = {c:g} t")
+    a1.legend(loc="upper left")
+    a2.legend(loc="upper right")
     study.save(fig, path, 100)
 
 
 def fig8(groups, data, path):
+    """fig8_segments.png: crack density N_seg t/L against strain for the a_i, m and n_y sweeps."""
     names = [k for k in ("ai", "m", "ny") if k in groups]
     fig, axs = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.8), squeeze=False)
     for ax, name in zip(axs[0], names):
-        for k, (label, _, runs) in enumerate(groups[name]):
-            ds, g = ensemble(runs, data)
-            if ds:
-                y = np.array([c * d["t"] / d["L"] for c, d in zip(study.step_curves(ds, "segmentation_cracks", g), ds)])
-                study.band(ax, g, y, f"{label} ({len(ds)})", COLORS[k % len(COLORS)])
-        ax.set_title(SWEEP_TITLES[name], fontsize=9)
-        ax.set_xlabel("strain ε")
-        ax.set_ylabel("N_seg t / L")
+        bands(ax, groups[name], data, "segmentation_cracks", scale=lambda d: d["t"] / d["L"])
+        ax.set(title=SWEEP_TITLES[name], xlabel="strain ε", ylabel="N_seg t / L")
         study.grid(ax)
         ax.legend(fontsize=7)
     fig.suptitle(f"segmentation crack density, n_x = {groups['ai'][0][2][0].nx}, mean ± 1 std", fontsize=10)
@@ -334,114 +289,97 @@ def fig8(groups, data, path):
 
 
 def fig8_params(table, path):
+    """fig8_parameters.png: first-segmentation strain and saturation spacing <L>_sat/t per parameter value."""
     names = [k for k in ("ai", "m", "ny") if k in table]
     fig, axs = plt.subplots(2, len(names), figsize=(4.0 * len(names), 6.0), squeeze=False)
     for j, name in enumerate(names):
-        rows = table[name]
+        rows, logx, (a1, a2) = table[name], name in ("ai", "m"), axs[:, j]
         x = np.array([r["value"] for r in rows], float)
-        logx = name in ("ai", "m")
-        for i, (key, lab) in enumerate((("eps_first_segmentation", "first segmentation strain"),
-                                        ("spacing_end_over_t", "⟨L⟩/t at the end (saturation)"))):
-            ax = axs[i, j]
-            mu = np.array([r[key]["mean"] for r in rows])
-            ax.errorbar(x, mu, yerr=np.array([r[key]["std"] for r in rows]), fmt="o-", capsize=3)
-            if key == "eps_first_segmentation":
-                ax.plot(x, np.array([r["eps_first_break"]["mean"] for r in rows]), "s--", ms=4, color="gray", label="first broken bond")
-                ax.legend(fontsize=7)
+
+        def col(key, f="mean"):
+            return np.array([r[key][f] for r in rows])
+
+        a1.errorbar(x, col("eps_first_segmentation"), yerr=col("eps_first_segmentation", "std"), fmt="o-", capsize=3)
+        a1.plot(x, col("eps_first_break"), "s--", ms=4, color="gray", label="first broken bond")
+        a2.errorbar(x, col("spacing_end_over_t"), yerr=col("spacing_end_over_t", "std"), fmt="o-", capsize=3)
+        a2.errorbar(x * 1.04 if logx else x + 0.6, col("spacing_at_eps002_over_t"), fmt="s--", ms=4, capsize=2,
+                    yerr=col("spacing_at_eps002_over_t", "std"), color="gray", label="at ε = 0.02")
+        for xv, mv, r in zip(x, col("spacing_end_over_t"), rows):
+            if "delaminated_fraction" in r["stop_reasons"]:
+                a2.annotate("delam.", (xv, mv), textcoords="offset points", xytext=(3, 3), fontsize=7)
+        a1.set(ylabel="first segmentation strain", title=SWEEP_TITLES[name])
+        a2.set(ylabel="⟨L⟩/t at the end (saturation)")
+        for ax in study.grid(a1, a2):
+            ax.set_xlabel({"ai": "a_i", "m": "m", "ny": "n_y"}[name])
             if logx:
                 ax.set_xscale("log", base=2)
-            ax.set_xlabel({"ai": "a_i", "m": "m", "ny": "n_y"}[name])
-            ax.set_ylabel(lab)
-            study.grid(ax)
-            if key == "spacing_end_over_t":
-                s2 = [r["spacing_at_eps002_over_t"] for r in rows]
-                ax.errorbar(x * (1.04 if logx else 1) + (0 if logx else 0.6), np.array([s["mean"] for s in s2]),
-                            yerr=np.array([s["std"] for s in s2]), fmt="s--", ms=4, capsize=2, color="gray", label="at ε = 0.02")
-                ax.legend(fontsize=7)
-                for xv, mv, r in zip(x, mu, rows):
-                    if "delaminated_fraction" in r["stop_reasons"]:
-                        ax.annotate("delam.", (xv, mv), textcoords="offset points", xytext=(3, 3), fontsize=7)
-        axs[0, j].set_title(SWEEP_TITLES[name], fontsize=9)
+            ax.legend(fontsize=7)
     study.save(fig, path, 100)
 
 
 def fig8_delam(groups, data, table, path):
+    """fig8_delamination.png: delaminated interface share against strain, and delamination at the end, per a_i."""
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
-    for k, (label, _, runs) in enumerate(groups["ai"]):
-        ds, g = ensemble(runs, data)
-        if ds:
-            study.band(a1, g, study.step_curves(ds, "delaminated_fraction", g), label, COLORS[k % len(COLORS)])
-    a1.set_xlabel("strain ε")
-    a1.set_ylabel("delaminated share of the interface (larger side)")
-    study.grid(a1)
+    bands(a1, groups["ai"], data, "delaminated_fraction", counts=False)
+    a1.set(xlabel="strain ε", ylabel="delaminated share of the interface (larger side)")
     a1.legend(fontsize=7)
     rows = table["ai"]
-    x = [r["value"] for r in rows]
     for key, lab, mk in (("micro_delamination_end_over_t", "(d1+d2)/t at the crack roots", "o-"),
                          ("delaminated_fraction_end", "delaminated share", "s--")):
-        a2.errorbar(x, [r[key]["mean"] for r in rows], yerr=[r[key]["std"] for r in rows], fmt=mk, capsize=3, label=lab)
+        a2.errorbar([r["value"] for r in rows], [r[key]["mean"] for r in rows], yerr=[r[key]["std"] for r in rows],
+                    fmt=mk, capsize=3, label=lab)
     a2.set_xscale("log", base=2)
-    a2.set_xlabel("a_i")
-    a2.set_ylabel("at the end of the run")
-    study.grid(a2)
-    a2.legend(fontsize=8)
+    a2.set(xlabel="a_i", ylabel="at the end of the run")
+    a2.legend()
+    study.grid(a1, a2)
     fig.suptitle("delamination against the interface strength (m = 4, n_y = 10, mean ± 1 std)", fontsize=10)
     study.save(fig, path, 100)
 
 
 def fig10(groups, data, path):
+    """fig10_damage.png: damage d = E_eff/E_0 against strain for several m."""
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    for k, (label, _, runs) in enumerate(groups["m"]):
-        ds, g = ensemble(runs, data)
-        if ds:
-            study.band(ax, g, study.step_curves(ds, "damage", g), f"{label} ({len(ds)})", COLORS[k % len(COLORS)])
-    ax.set_xlabel("strain ε")
-    ax.set_ylabel("d = E_eff / E_0")
-    ax.set_ylim(0, 1.05)
+    bands(ax, groups["m"], data, "damage")
+    ax.set(xlabel="strain ε", ylabel="d = E_eff / E_0", ylim=(0, 1.05),
+           title=f"stiffness loss, n_x = {groups['m'][0][2][0].nx}, n_y = 10, a_i = 3, mean ± 1 std")
     study.grid(ax)
-    ax.legend(fontsize=8)
-    ax.set_title(f"stiffness loss, n_x = {groups['m'][0][2][0].nx}, n_y = 10, a_i = 3, mean ± 1 std", fontsize=9)
+    ax.legend()
     study.save(fig, path, 100)
 
 
 # ---------------------------------------------------------------------- snapshots
 
-def read_bonds(files):
-    """Current positions, bond end points, cell arrays and (from the particles frame) reference x of the points."""
-    f = study.read_frame(files, "bonds")
-    pts, conn = f.points[:, :2], f.lines
-    arr = {n: f.cell_data[n] for n in ("type", "strain", "broken")}
-    if "particles" in files:  # the bonds file holds the particles' points in the particles' order
-        q = study.read_frame(files, "particles")
-        if len(q.points) == len(pts):
-            arr["x_ref"] = pts[:, 0] - q.point_data["displacement"][:, 0]
-    return pts, conn, arr
+def frames_of(d):
+    """The run's frames {part: (file, time)} by step, for the steps with a bonds frame and a row; the row of a step."""
+    row, by = {int(s): i for i, s in enumerate(d["step"].astype(np.int64))}, {}
+    for t, part, f in d["result"].frames:
+        by.setdefault(study.frame_step(f), {})[part] = (f, t)
+    return [(s, f) for s, f in sorted(by.items()) if s in row and "bonds" in f], row
 
 
-def crack_x(d, i):
-    """The x of the segmentation cracks at row i."""
-    return [float(r["x"]) for r in d["cracks"].get(int(d["load_step"][i]), [])]
+def snapshot(d, step, files, row):
+    """One frame of a run: (row, (current positions, bond end points, cell arrays with the fibres' reference x
+    from the particles frame), current x of the segmentation cracks there, its summary)."""
+    f = Frame(*files["bonds"], "bonds")
+    pts, conn, arr = f.points[:, :2], f.lines, {n: f.cell_data[n] for n in ("type", "strain", "broken")}
+    q = Frame(*files["particles"], "particles") if "particles" in files else None
+    xc, i = np.zeros(0), row[step]
+    if q is not None and len(q.points) == len(pts):  # the bonds file holds the particles' points in their order
+        arr["x_ref"] = pts[:, 0] - q.point_data["displacement"][:, 0]
+        o = np.argsort(arr["x_ref"], kind="stable")  # the cracks' reference x mapped to the current x
+        xc = np.interp([float(r["x"]) for r in d["cracks"].get(int(d["load_step"][i]), [])], arr["x_ref"][o], pts[o, 0])
+    info = {"strain": float(d["strain"][i]), "step": step, "file": study.rel(f.file, ROOT),
+            "segmentation_cracks": int(d["segmentation_cracks"][i]), "broken_bulk": int(d["broken_bulk"][i])}
+    return i, (pts, conn, arr), xc, info
 
 
-def mark_cracks(ax, pts, arr, xs, ylim):
-    """Small triangles above the ply at the segmentation cracks (reference x mapped to the current x)."""
-    if "x_ref" not in arr or not xs:
-        return
-    o = np.argsort(arr["x_ref"], kind="stable")
-    xc = np.interp(np.array(xs, float), arr["x_ref"][o], pts[o, 0])
-    lo, hi = ax.get_xlim()
-    k = (xc >= lo) & (xc <= hi)
-    ax.plot(xc[k], np.full(k.sum(), ylim[1] + 0.4), "v", ms=4, color="k", clip_on=False)
-
-
-def draw_ply(ax, pts, conn, arr, xlim, ylim, color_strain=None, xs=None):
-    """Broken bonds over the ply (light band between the rails), or every intact bulk bond coloured by its strain."""
+def draw_ply(ax, bonds, xlim, ylim, xc, color_strain=None):
+    """Broken bonds over the ply (light band between the rails), or every intact bulk bond coloured by its strain;
+    segmentation cracks at the current x xc marked by triangles above the ply."""
+    pts, conn, arr = bonds
     a, b = pts[conn[:, 0]], pts[conn[:, 1]]
-    xm = 0.5 * (a[:, 0] + b[:, 0])
-    inwin = (xm >= xlim[0] - 1) & (xm <= xlim[1] + 1)
-    broken = arr["broken"].astype(bool)
-    iface = arr["type"] == 1
-    segs = np.stack([a, b], axis=1)
+    xm, broken, iface = 0.5 * (a[:, 0] + b[:, 0]), arr["broken"].astype(bool), arr["type"] == 1
+    inwin, segs = (xm >= xlim[0] - 1) & (xm <= xlim[1] + 1), np.stack([a, b], axis=1)
     if color_strain is not None:
         # the inclined bulk bonds: they carry the load along x (the bonds along y are contracted)
         intact = inwin & ~broken & ~iface & (np.abs(a[:, 0] - b[:, 0]) > 0.3)
@@ -450,278 +388,186 @@ def draw_ply(ax, pts, conn, arr, xlim, ylim, color_strain=None, xs=None):
         ax.add_collection(lc)
     else:
         ax.axhspan(ylim[0] + 0.5, ylim[1] - 0.5, color="0.9", lw=0)
-    ax.add_collection(LineCollection(segs[inwin & broken & ~iface], colors="red", lw=0.9, antialiaseds=False))
-    ax.add_collection(LineCollection(segs[inwin & broken & iface], colors="blue", lw=0.9, antialiaseds=False))
-    ax.set_xlim(*xlim)
-    ax.set_ylim(*ylim)
-    ax.set_yticks([])
+    for sel, color in ((~iface, "red"), (iface, "blue")):
+        ax.add_collection(LineCollection(segs[inwin & broken & sel], colors=color, lw=0.9, antialiaseds=False))
+    ax.set(xlim=xlim, ylim=ylim, yticks=[])
     ax.tick_params(labelsize=6, length=2, pad=1)
-    mark_cracks(ax, pts, arr, xs or [], ylim)
+    k = (xc >= xlim[0]) & (xc <= xlim[1])
+    ax.plot(xc[k], np.full(k.sum(), ylim[1] + 0.4), "v", ms=4, color="k", clip_on=False)
 
 
 def strip_axes(specs, width=11.0, top=0.3, bottom=0.1):
     """Axes of true aspect stacked top to bottom: specs = [(dy/dx, has_title)]; returns fig, axes."""
     aw, tick, head = width - 0.45, 0.2, 0.27
-    hs = [aw * r for r, _ in specs]
-    total = top + bottom + sum(h + tick + (head if t else 0.0) for h, (_, t) in zip(hs, specs))
-    fig = plt.figure(figsize=(width, total))
-    y, axs = total - top, []
-    for h, (_, t) in zip(hs, specs):
-        y -= (head if t else 0.0) + h
-        axs.append(fig.add_axes([0.3 / width, y / total, aw / width, h / total]))
+    total = top + bottom + sum(aw * r + tick + (head if t else 0.0) for r, t in specs)
+    fig, y, axs = plt.figure(figsize=(width, total)), total - top, []
+    for r, t in specs:
+        y -= (head if t else 0.0) + aw * r
+        axs.append(fig.add_axes([0.3 / width, y / total, aw / width, aw * r / total]))
         y -= tick
     return fig, axs
 
 
-def strips_of(pts, n):
-    """n equal windows along x of the current positions, and the common y range."""
-    e = np.linspace(pts[:, 0].min() - 0.5, pts[:, 0].max() + 0.5, n + 1)
-    return list(zip(e[:-1], e[1:])), (pts[:, 1].min() - 0.6, pts[:, 1].max() + 0.6)
+def strips_of(pts, n, part=1.0):
+    """n equal windows along x over the share part of the current positions, the common y range, dy/dx of one."""
+    lo, hi = pts[:, 0].min() - 0.5, pts[:, 0].max() + 0.5
+    e, yl = np.linspace(lo, lo + part * (hi - lo), n + 1), (pts[:, 1].min() - 0.6, pts[:, 1].max() + 0.6)
+    return list(zip(e[:-1], e[1:])), yl, (yl[1] - yl[0]) / (e[1] - e[0])
 
 
-def frames_of(d):
-    """The run's (step, frame files) with a row in the observables, and the row of each step."""
-    row = {int(s): i for i, s in enumerate(d["step"].astype(np.int64))}
-    return [(s, f) for s, f in study.frames_by_step(d["result"]) if s in row], row
+def fig_strips(panels, nstrips, title, path):
+    """fig9_snapshots.png, fig9_thick.png: each panel (head, bonds, crack x) as nstrips strips of the ply."""
+    windows = [strips_of(bonds[0], nstrips) for _, bonds, _ in panels]
+    fig, axs = strip_axes([(ratio, j == 0) for _, _, ratio in windows for j in range(nstrips)], top=0.35)
+    for p, ((head, bonds, xc), (xl, yl, _)) in enumerate(zip(panels, windows)):
+        for j, x in enumerate(xl):
+            draw_ply(axs[p * nstrips + j], bonds, x, yl, xc)
+        axs[p * nstrips].set_title(head, fontsize=8, pad=7)
+    fig.suptitle(title, fontsize=8, y=0.995)
+    study.save(fig, path, 100, tight=False)
 
 
-def pick_frames(d, c):
-    """The four snapshot frames of seed Fig. 9 c-f: title -> (step, frame files)."""
-    fr, row = frames_of(d)
-    n, lm, bb, t = d["segmentation_cracks"], d["mean_segment_length"], d["broken_bulk"], d["t"]
+def fig9(run, d, c, path_snap, path_stress):
+    """fig9_snapshots.png: the broken bonds of one run at four strains (seed Fig. 9 c-f): micro cracks before the
+    first segmentation crack, the first one, the quasi-periodic pattern (<L> < c t), saturation; fig9_stress.png:
+    the bond strain in the quasi-periodic state. Returns the frames' summaries."""
+    (fr, row), n, lm, bb = frames_of(d), d["segmentation_cracks"], d["mean_segment_length"], d["broken_bulk"]
     pick = {}
-    pre = [(s, b) for s, b in fr if n[row[s]] == 0 and bb[row[s]] > 0]
-    if pre:
-        pick["micro cracks before the first segmentation crack"] = pre[-1]
-    first = [(s, b) for s, b in fr if n[row[s]] >= 1]
-    if first:
-        pick["first segmentation crack"] = first[0]
-    per = [(s, b) for s, b in fr if lm[row[s]] < c * t]
-    if per:
-        pick["quasi-periodic pattern (⟨L⟩ < %g t)" % c] = per[0]
+    for title, sel, k in (("micro cracks before the first segmentation crack", lambda i: n[i] == 0 and bb[i] > 0, -1),
+                          ("first segmentation crack", lambda i: n[i] >= 1, 0),
+                          (f"quasi-periodic pattern (⟨L⟩ < {c:g} t)", lambda i: lm[i] < c * d["t"], 0)):
+        hits = [(s, f) for s, f in fr if sel(row[s])]
+        if hits:
+            pick[title] = hits[k]
     pick["saturation (end of the run)"] = fr[-1]
-    return pick, row
+    shots = {title: snapshot(d, step, files, row) for title, (step, files) in pick.items()}
+    panels = [(f"{title}: ε = {d['strain'][i]:.4f}, N_seg = {int(n[i])}, broken bulk = {int(bb[i])}, broken "
+               f"interface = {int(d['broken_interface'][i])}", bonds, xc) for title, (i, bonds, xc, _) in shots.items()]
+    fig_strips(panels, 3, f"n_x = {run.nx}, n_y = {run.ny}, m = {run.m:g}, a_i = {run.ai:g}, seed {run.seed}: broken "
+               "bulk bonds red, broken interface bonds blue, segmentation cracks ▼; the ply in 3 strips, deformed "
+               "positions", path_snap)
+    for title, (i, bonds, xc, _) in shots.items():
+        if title.startswith("quasi"):
+            fig_stress(run, d, i, bonds, xc, path_stress)
+    return {title: shot[3] for title, shot in shots.items()}
 
 
-def fig9(run, d, c, path_snap, path_stress, nstrips=3):
-    pick, row = pick_frames(d, c)
-    info = {}
-    loaded = [(title, step, bf["bonds"][1], read_bonds(bf)) for title, (step, bf) in pick.items()]
-    xl, yl = strips_of(loaded[-1][3][0], nstrips)
-    ratio = (yl[1] - yl[0]) / (xl[0][1] - xl[0][0])
-    fig, axs = strip_axes([(ratio, j == 0) for _ in loaded for j in range(nstrips)], top=0.35)
-    k = 0
-    for title, step, bf, (pts, conn, arr) in loaded:
-        i = row[step]
-        head = (f"{title}: ε = {d['strain'][i]:.4f}, N_seg = {int(d['segmentation_cracks'][i])}, "
-                f"broken bulk = {int(d['broken_bulk'][i])}, broken interface = {int(d['broken_interface'][i])}")
-        info[title] = {"strain": float(d["strain"][i]), "step": step, "file": rel(bf),
-                       "segmentation_cracks": int(d["segmentation_cracks"][i]), "broken_bulk": int(d["broken_bulk"][i])}
-        for j, x in enumerate(strips_of(pts, nstrips)[0]):
-            draw_ply(axs[k], pts, conn, arr, x, yl, xs=crack_x(d, i))
-            if j == 0:
-                axs[k].set_title(head, fontsize=8, loc="left", pad=7)
-            k += 1
-    fig.suptitle(f"n_x = {run.nx}, n_y = {run.ny}, m = {run.m:g}, a_i = {run.ai:g}, seed {run.seed}: broken bulk bonds red, "
-                 f"broken interface bonds blue, segmentation cracks ▼; the ply in {nstrips} strips, deformed positions", fontsize=8, y=0.995)
-    study.save(fig, path_snap, 100, tight=False)
-    # bond strain in the quasi-periodic state (seed Fig. 9 d)
-    per = [(t_, s_, b_, v_) for t_, s_, b_, v_ in loaded if t_.startswith("quasi")]
-    if per:
-        _, step, bf, (pts, conn, arr) = per[0]
-        i = row[step]
-        a_, b_ = pts[conn[:, 0]], pts[conn[:, 1]]
-        intact = ~arr["broken"].astype(bool) & (arr["type"] == 0) & (np.abs(a_[:, 0] - b_[:, 0]) > 0.3)
-        hi = float(f"{np.percentile(arr['strain'][intact], 99.5):.2g}")
-        norm = matplotlib.colors.BoundaryNorm(np.linspace(0.0, hi, 9), 256)  # 8 levels: small PNG
-        ns = 2
-        xl, yl = strips_of(pts, 3 * ns)
-        xl = xl[:ns]  # the left third, larger
-        ratio2 = (yl[1] - yl[0]) / (xl[0][1] - xl[0][0])
-        fig, axs = strip_axes([(ratio2, j == 0) for j in range(ns)] + [(0.012, False), (0.13, True)], top=0.1, bottom=0.4)
-        xs = crack_x(d, i)
-        for ax, x in zip(axs, xl):
-            draw_ply(ax, pts, conn, arr, x, yl, color_strain=norm, xs=xs)
-        # profile: mean strain of the intact inclined bulk bonds per fibre column, the whole ply
-        pa = axs[-1]
-        xm = 0.5 * (a_[:, 0] + b_[:, 0])
-        col = np.round((0.5 * (arr["x_ref"][conn[:, 0]] + arr["x_ref"][conn[:, 1]])) / (np.sqrt(3) / 4)).astype(int) \
-            if "x_ref" in arr else np.round(xm / (np.sqrt(3) / 4)).astype(int)
-        cs = np.unique(col[intact])
-        prof = np.array([arr["strain"][intact & (col == k)].mean() for k in cs])
-        xpos = np.array([xm[intact & (col == k)].mean() for k in cs])
-        pa.plot(xpos, prof, lw=0.6, color="k")
-        pa.set_xlim(pts[:, 0].min() - 0.5, pts[:, 0].max() + 0.5)
-        pa.set_ylim(bottom=0)
-        pa.tick_params(labelsize=6, length=2, pad=1)
-        pa.set_ylabel("mean strain", fontsize=7)
-        if "x_ref" in arr:
-            o = np.argsort(arr["x_ref"], kind="stable")
-            for xc in np.interp(np.array(xs, float), arr["x_ref"][o], pts[o, 0]):
-                pa.axvline(xc, color="red", lw=0.5, alpha=0.6)
-        pa.set_title("mean strain of the intact inclined bulk bonds per half-column along the whole ply (red: segmentation "
-                     "cracks); the strain recovers between the cracks", fontsize=8, loc="left", pad=4)
-        cb = fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap="viridis"), cax=axs[ns], orientation="horizontal")
-        cb.set_ticks(np.linspace(0.0, hi, 5))
-        cb.ax.xaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%.4f"))
-        cb.ax.tick_params(labelsize=7)
-        axs[0].set_title(f"colour: strain of the intact inclined bulk bonds (bar below), ε = {d['strain'][i]:.4f}, N_seg = "
-                         f"{int(d['segmentation_cracks'][i])} (n_x = {run.nx}, n_y = {run.ny}, seed {run.seed}); "
-                         f"broken bonds red/blue; the left third of the ply", fontsize=8, loc="left", pad=7)
-        study.save(fig, path_stress, 100, tight=False)
-    return info
+def fig_stress(run, d, i, bonds, xc, path):
+    """fig9_stress.png: the left third of the ply, intact inclined bulk bonds coloured by their strain, and the
+    profile of their mean strain per half-column along the whole ply (seed Fig. 9 d)."""
+    pts, conn, arr = bonds
+    a, b = pts[conn[:, 0]], pts[conn[:, 1]]
+    intact = ~arr["broken"].astype(bool) & (arr["type"] == 0) & (np.abs(a[:, 0] - b[:, 0]) > 0.3)
+    hi = float(f"{np.percentile(arr['strain'][intact], 99.5):.2g}")
+    norm = BoundaryNorm(np.linspace(0.0, hi, 9), 256)  # 8 levels: small PNG
+    xl, yl, ratio = strips_of(pts, 2, part=1 / 3)
+    fig, axs = strip_axes([(ratio, True), (ratio, False), (0.012, False), (0.13, True)], top=0.1, bottom=0.4)
+    for ax, x in zip(axs, xl):
+        draw_ply(ax, bonds, x, yl, xc, color_strain=norm)
+    xm = 0.5 * (a[:, 0] + b[:, 0])
+    xr = 0.5 * (arr["x_ref"][conn[:, 0]] + arr["x_ref"][conn[:, 1]]) if "x_ref" in arr else xm
+    col = np.round(xr / (np.sqrt(3) / 4)).astype(int)
+    cs, pa = np.unique(col[intact]), axs[-1]
+    pa.plot([xm[intact & (col == k)].mean() for k in cs], [arr["strain"][intact & (col == k)].mean() for k in cs],
+            lw=0.6, color="k")
+    for x in xc:
+        pa.axvline(x, color="red", lw=0.5, alpha=0.6)
+    pa.set(xlim=(pts[:, 0].min() - 0.5, pts[:, 0].max() + 0.5), ylim=(0, None))
+    pa.tick_params(labelsize=6, length=2, pad=1)
+    pa.set_ylabel("mean strain", fontsize=7)
+    pa.set_title("mean strain of the intact inclined bulk bonds per half-column along the whole ply (red: "
+                 "segmentation cracks); the strain recovers between the cracks", fontsize=8, pad=4)
+    cb = fig.colorbar(ScalarMappable(norm=norm, cmap="viridis"), cax=axs[2], orientation="horizontal")
+    cb.set_ticks(np.linspace(0.0, hi, 5))
+    cb.ax.xaxis.set_major_formatter(FormatStrFormatter("%.4f"))
+    cb.ax.tick_params(labelsize=7)
+    axs[0].set_title(f"colour: strain of the intact inclined bulk bonds (bar below), ε = {d['strain'][i]:.4f}, "
+                     f"N_seg = {int(d['segmentation_cracks'][i])} (n_x = {run.nx}, n_y = {run.ny}, seed {run.seed}); "
+                     "broken bonds red/blue; the left third of the ply", fontsize=8, pad=7)
+    study.save(fig, path, 100, tight=False)
 
 
-def fig9_thick(items, path, nstrips=2):
-    """Saturation pattern of the thick plies: items = [(run, data)]."""
-    loaded = []
+def fig9_thick(items, path):
+    """fig9_thick.png: the saturation pattern (the last frame) of the thick plies, items = [(run, columns)]."""
+    shots = {}
     for run, d in items:
         fr, row = frames_of(d)
-        step, bf = fr[-1]
-        loaded.append((run, d, row[step], bf["bonds"][1], read_bonds(bf)))
-    specs = []
-    for _, _, _, _, (pts, _, _) in loaded:
-        xl, yl = strips_of(pts, nstrips)
-        specs += [((yl[1] - yl[0]) / (xl[0][1] - xl[0][0]), j == 0) for j in range(nstrips)]
-    fig, axs = strip_axes(specs)
-    info, k = {}, 0
-    for run, d, i, bf, (pts, conn, arr) in loaded:
-        xl, yl = strips_of(pts, nstrips)
-        for j, x in enumerate(xl):
-            draw_ply(axs[k + j], pts, conn, arr, x, yl, xs=crack_x(d, i))
-        axs[k].set_title(f"n_x = {run.nx}, n_y = {run.ny}, m = {run.m:g}, a_i = {run.ai:g}, seed {run.seed}, end of the run "
-                         f"(saturated): ε = {d['strain'][i]:.4f}, N_seg = {int(d['segmentation_cracks'][i])}, broken bulk = "
-                         f"{int(d['broken_bulk'][i])}; {nstrips} strips; broken bulk bonds red, interface blue",
-                         fontsize=8, loc="left", pad=7)
-        k += nstrips
-        info[f"n_y = {run.ny}"] = {"strain": float(d["strain"][i]), "file": rel(bf),
-                                   "segmentation_cracks": int(d["segmentation_cracks"][i])}
-    study.save(fig, path, 100, tight=False)
-    return info
-
-
-# ------------------------------------------------------------------------ summary
-
-def write_summary(out, summ):
-    """summary.json and summary.md in out."""
-    study.write_json(out / "summary.json", summ)
-    f = study.fmt_stats
-    L = ["# Transverse ply study (scripts/study_transverse_ply.py)", "",
-         f"Mode: {summ['mode']}. Command: `{summ['command']}`. Wall time of this call: {summ['wall_seconds']:.0f} s; "
-         f"sum of the single-run wall times: {summ['run_seconds_total']:.0f} s ({summ['runs']} runs, {summ['jobs']} in parallel).", ""]
-    L += study.history_md(summ.get("history", [])) + ["", "Values are mean ± std (number of realisations). Sizes: " + summ["sizes"],
-                                                      "", "## Fig. 7: scaling exponents of ⟨L⟩", "", summ["regime_rule"], ""]
-    L += study.md_table(["curve", "c", "α (sparse)", "β (dense)", "α/(α+2)"],
-                        [[lab, c if c != "breakpoint" else f"best split (⟨L⟩/t there: {f(s['break_L_over_t'], 3)})",
-                          f(s["alpha"], 3), f(s["beta"], 3), f(s["alpha_over_alpha_plus_2"], 3)]
-                         for lab, byc in summ["fig7_fits"].items() for c, s in byc.items()]) + [""]
-    for name, title in (("fig7", "Fig. 7 runs"), ("ai", "Sweep a_i"), ("m", "Sweep m"), ("ny", "Sweep n_y"), ("ny50", "n_y = 50")):
-        if name in summ["table"]:
-            L += [f"## {title}", ""] + study.md_table(
-                ["set", "n_x"] + [t for _, t in COLS] + ["stop"],
-                [[r["label"], r["nx"]] + [f(r[k]) for k, _ in COLS] + [", ".join(f"{k}: {v}" for k, v in r["stop_reasons"].items())]
-                 for r in summ["table"][name]]) + [""]
-    L += ["## Checks", ""] + [f"- {s}" for s in summ["checks"]] + ["", "## Figures", ""] + [f"- {x}" for x in summ["figures"]] + [""]
-    study.write_markdown(out / "summary.md", L)
+        shots[run] = snapshot(d, *fr[-1], row)
+    fig_strips([(f"n_x = {run.nx}, n_y = {run.ny}, m = {run.m:g}, a_i = {run.ai:g}, seed {run.seed}, end of the run "
+                 f"(saturated): ε = {info['strain']:.4f}, N_seg = {info['segmentation_cracks']}, broken bulk = "
+                 f"{info['broken_bulk']}; 2 strips; broken bulk bonds red, interface blue", bonds, xc)
+                for run, (_, bonds, xc, info) in shots.items()], 2, "", path)
+    return {f"n_y = {run.ny}": shot[3] for run, shot in shots.items()}
 
 
 # --------------------------------------------------------------------------- main
 
+def markdown(summ):
+    """The study's sections of summary.md."""
+    f = study.fmt_stats
+    L = ["Values are mean ± std (number of realisations). Sizes: " + summ["sizes"], "",
+         "## Fig. 7: scaling exponents of ⟨L⟩", "", summ["regime_rule"], ""]
+    L += study.md_table(["curve", "c", "α (sparse)", "β (dense)", "α/(α+2)"],
+                        [[lab, c if c != "breakpoint" else f"best split (⟨L⟩/t there: {f(s['break_L_over_t'], 3)})",
+                          f(s["alpha"], 3), f(s["beta"], 3), f(s["alpha_over_alpha_plus_2"], 3)]
+                         for lab, byc in summ["fig7_fits"].items() for c, s in byc.items()]) + [""]
+    for name, title in (("fig7", "Fig. 7 runs"), ("ai", "Sweep a_i"), ("m", "Sweep m"), ("ny", "Sweep n_y"),
+                        ("ny50", "n_y = 50")):
+        if name in summ["table"]:
+            L += [f"## {title}", ""] + study.metric_table(
+                "set", [(r["label"], r) for r in summ["table"][name]], [("nx", "n_x")] + COLS,
+                lambda v: f(v) if isinstance(v, dict) else str(v),
+                last=("stop", lambda r: ", ".join(f"{k}: {v}" for k, v in r["stop_reasons"].items())))
+    return L
+
+
 def main():
     """The command line: runs, figures, summary; exit status 1 if a run failed."""
-    ap = study.parser(__doc__, "build/study/transverse_ply, quick: ..._quick",
-                      "small sizes (n_x 200 and 100), 2 seeds: a few minutes",
-                      "also copy the PNGs into this folder (e.g. docs/models/transverse_ply)", jobs=os.cpu_count() or 1)
-    ap.set_defaults(out=None)
+    ap = study.parser(__doc__, "build/study-transverse_ply", "small sizes (n_x 200 and 100), 2 seeds: a few minutes",
+                      jobs=os.cpu_count() or 1)
     ap.add_argument("--seeds", type=int, default=None, help="realisations per parameter set (default 4, quick 2)")
     ap.add_argument("--full-seeds", action="store_true", help="give the thick plies all seeds too (long)")
     ap.add_argument("--threads", type=int, default=1, help="kernel threads of each run (default 1)")
     ap.add_argument("--regime-c", type=float, default=3.0, help="sparse/dense boundary <L> = c t (default 3)")
-    ap.add_argument("--ny50", action="store_true", help="add one n_x 400 (quick 100), n_y 50 run for the thick snapshot")
+    ap.add_argument("--ny50", action="store_true",
+                    help="add one n_x 400 (quick 100), n_y 50 run for the thick snapshot")
     args = ap.parse_args()
-    if args.seeds is None:
-        args.seeds = 2 if args.quick else 4
-    out = Path.cwd() / args.out if args.out else ROOT / ("build/study/transverse_ply" + ("_quick" if args.quick else ""))
-    runner = study.resolve(args.fracdem, ROOT) if args.fracdem else None
-    if runner is not None and not args.no_run and not runner.exists():
-        sys.exit(f"study_transverse_ply.py: no runner at {args.fracdem}")
-    runs_dir = out / "runs"
-    runs_dir.mkdir(parents=True, exist_ok=True)
-    t0 = time.time()
-    groups = plan(args)
+    args.seeds = args.seeds or (2 if args.quick else 4)
+    s, groups, c = study.Study(args, ROOT, "docs/models/transverse_ply"), plan(args), args.regime_c
     runs = {r.key: r for entries in groups.values() for _, _, rs in entries for r in rs}
-    states, history = {}, study.read_history(out / "history.json")
-    if not args.no_run:
-        states, elapsed = study.run_all(list(runs.values()), runs_dir, max(1, args.jobs), cwd=ROOT, runner=runner,
-                                        threads=max(1, args.threads), say=lambda s: print(s, flush=True))
-        history = study.record_history(out / "history.json", study.command_line(), t0, elapsed, max(1, args.jobs), states)
-
-    data, metrics, failed, c = {}, {}, [], args.regime_c
+    s.run(runs.values(), threads=args.threads)
+    data, metrics = {}, {}
     for key, r in runs.items():
-        res = study.result(r, runs_dir)
-        if res is not None:
-            data[key] = load(res)
-            metrics[key] = run_metrics(data[key], c)
-        else:
-            failed.append(f"{key}: {states.get(key, 'missing (not run here, or not completed)')}")
-
-    report = study.Report()
-    report.draw(["fig7_scaling.png"], fig7, groups["fig7"], data, metrics, c, out / "fig7_scaling.png")
+        if s.result(r) is not None:
+            data[key] = load(s.result(r))
+            metrics[key] = {**run_metrics(data[key], c), "run_folder": s.rel(s.runs_dir / key), "seed": r.seed}
+    run_checks(s, metrics)
+    s.draw("fig7_scaling.png", fig7, groups["fig7"], data, metrics, c)
     fig7_fits = {}
     for label, _, rs in groups["fig7"]:
         ms = [metrics[r.key] for r in rs if r.key in metrics]
-        fig7_fits[label] = {f"{cc:g}": fit_stats(ms, cc) for cc in sorted({2.0, 3.0, 4.0, c})}
-        fig7_fits[label]["breakpoint"] = breakpoint_stats(ms)
-    report.draw(["fig8_segments.png"], fig8, groups, data, out / "fig8_segments.png")
-    table = sweep_table(groups, metrics, KEYS)
-    report.draw(["fig8_parameters.png"], fig8_params, table, out / "fig8_parameters.png")
-    report.draw(["fig8_delamination.png"], fig8_delam, groups, data, table, out / "fig8_delamination.png")
-    report.draw(["fig10_damage.png"], fig10, groups, data, out / "fig10_damage.png")
-
-    snap, snap_run = {}, groups["fig7"][0][2][0]
-    if snap_run.key in data:
-        snap["thin"] = report.draw(["fig9_snapshots.png", "fig9_stress.png"], fig9, snap_run, data[snap_run.key], c,
-                                   out / "fig9_snapshots.png", out / "fig9_stress.png")
-    thick = [(r, data[r.key]) for r in (groups[n][-1][2][0] for n in ("ny", "ny50") if n in groups) if r.vtk_every and r.key in data]
+        fig7_fits[label] = {**{f"{cc:g}": fit_stats(ms, cc) for cc in sorted({2.0, 3.0, 4.0, c})},
+                            "breakpoint": breakpoint_stats(ms)}
+    table = sweep_table(groups, metrics)
+    s.draw("fig8_segments.png", fig8, groups, data)
+    s.draw("fig8_parameters.png", fig8_params, table)
+    s.draw("fig8_delamination.png", fig8_delam, groups, data, table)
+    s.draw("fig10_damage.png", fig10, groups, data)
+    snap, thin = {}, groups["fig7"][0][2][0]
+    if thin.key in data:
+        snap["thin"] = s.draw(["fig9_snapshots.png", "fig9_stress.png"], fig9, thin, data[thin.key], c)
+    thick = [(r, data[r.key]) for r in (groups[n][-1][2][0] for n in ("ny", "ny50") if n in groups)
+             if r.vtk_every and r.key in data]
     if thick:
-        snap["thick"] = report.draw(["fig9_thick.png"], fig9_thick, thick, out / "fig9_thick.png")
-
-    checks = []
-    for key, mm in metrics.items():
-        if mm["unrelaxed_load_steps"]:
-            checks.append(f"{key}: {mm['unrelaxed_load_steps']} load steps not relaxed (max relax steps {mm['max_relax_steps']})")
-        if "max_strain" in mm["stop_reason"] or "saturated" not in mm["stop_reason"] and "delaminated" not in mm["stop_reason"]:
-            checks.append(f"{key}: stopped by '{mm['stop_reason']}'")
-        if not math.isfinite(mm["eps_first_segmentation"]):
-            checks.append(f"{key}: no segmentation crack (stop: {mm['stop_reason']})")
-    checks += [f"failed: {f}" for f in failed] + report.checks
-    if not checks:
-        checks.append("every run completed, every load step relaxed, every run stopped by saturation or delamination")
-
+        snap["thick"] = s.draw("fig9_thick.png", fig9_thick, thick)
     nxb, nxs = groups["fig7"][0][2][0].nx, groups["ai"][0][2][0].nx
-    summ = {
-        "mode": "quick" if args.quick else "default", "command": study.command_line(),
-        "run_command_template": " ".join(snap_run.command(rel(runner) if runner else "fracdem", "DIR", args.threads))
-        .replace(f"--seed {snap_run.seed}", "--seed N"),
-        "scene": SCENE,
-        "sizes": (f"Fig. 7 curves and snapshots n_x = {nxb}; sweeps n_x = {nxs} (ply length n_x √3/2, thickness t = n_y); "
-                  f"seeds 1..{args.seeds} (thick plies fewer unless --full-seeds, see the seeds of each row in summary.json)."),
-        "regime_rule": (f"Events: the load steps where N_seg grows, ⟨L⟩ = L/(N_seg+1) after the step. Sparse regime: events with "
-                        f"⟨L⟩ ≥ c t; dense regime: events with ⟨L⟩ < c t up to the last new crack; fit of log ⟨L⟩ against "
-                        f"log ε per realisation (at least 3 events), c = {c:g} in the figure, c = 2, 3, 4 in the table. "
-                        f"'best split': per realisation, the split of the events into two power laws (at least 3 events "
-                        f"each) with the least summed squared residuals of log ⟨L⟩ (no c)."),
-        "wall_seconds": time.time() - t0, "run_seconds_total": float(sum(m_["wall_seconds"] for m_ in metrics.values())),
-        "runs": len(runs), "jobs": args.jobs, "fig7_fits": fig7_fits, "table": table, "snapshots": snap, "checks": checks,
-        "figures": report.figures, "history": history, "per_run": metrics,
-    }
-    write_summary(out, summ)
-    if args.figures:
-        study.copy_figures(report.figures, out, Path.cwd() / args.figures)
-    print(f"figures and summary in {rel(out)} ({time.time() - t0:.0f} s)")
-    for s in checks:
-        print("check:", s)
-    return 0 if not failed else 1
+    summ = {"scene": SCENE, "runs": len(runs), "fig7_fits": fig7_fits, "table": table, "snapshots": snap,
+            "per_run": metrics, "regime_rule": REGIME_RULE.format(c=c),
+            "sizes": (f"Fig. 7 curves and snapshots n_x = {nxb}; sweeps n_x = {nxs} (ply length n_x √3/2, thickness "
+                      f"t = n_y); seeds 1..{args.seeds} (thick plies fewer unless --full-seeds, see the seeds of each "
+                      "row in summary.json).")}
+    return s.finish("Transverse ply study", summ, markdown(summ), ok="every run completed, every load step relaxed, "
+                    "every run stopped by saturation or delamination")
 
 
 if __name__ == "__main__":
