@@ -1,7 +1,7 @@
 # The kernel library (libfracdem.so) and the fracdem runner.
 add_library(fracdem_kernel SHARED
   src/assembly.cpp
-  src/atomic_file.cpp
+  src/output_file.cpp
   src/broad_phase.cpp
   src/catalog.cpp
   src/checkpoint.cpp
@@ -12,11 +12,13 @@ add_library(fracdem_kernel SHARED
   src/dry_run.cpp
   src/dynamic_driver.cpp
   src/families.cpp
+  src/folder_lock.cpp
   src/forces.cpp
   src/groups.cpp
   src/health.cpp
   src/json.cpp
   src/measurement.cpp
+  src/model_check.cpp
   src/param_parse.cpp
   src/parallel.cpp
   src/pipeline.cpp

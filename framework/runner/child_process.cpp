@@ -1,11 +1,14 @@
 #include "child_process.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -29,8 +32,17 @@ pid_t spawn_logged(const std::vector<std::string>& argv, const std::string& log_
   posix_spawnattr_init(&attr);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
   posix_spawnattr_setpgroup(&attr, 0);
+  // The child's environment: ours, and the driver's process id, so that a
+  // fracdem run child stops (SIGTERM: with a checkpoint) when the driver dies,
+  // even by SIGKILL, instead of running on as an orphan (main.cpp).
+  std::vector<std::string> env_text = {std::string(kStopWithParentVariable) + "=" + std::to_string(::getpid())};
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, kStopWithParentVariable, std::strlen(kStopWithParentVariable)) != 0) env_text.emplace_back(*e);
+  std::vector<char*> env;
+  for (auto& e : env_text) env.push_back(e.data());
+  env.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
+  const int rc = posix_spawn(&pid, args[0], &fa, &attr, args.data(), env.data());
   posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) {
@@ -38,6 +50,15 @@ pid_t spawn_logged(const std::vector<std::string>& argv, const std::string& log_
     return -1;
   }
   return pid;
+}
+
+bool stop_with_parent() {
+  const char* v = std::getenv(kStopWithParentVariable);
+  if (!v || !*v) return true;
+  const long parent = std::strtol(v, nullptr, 10);
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  // The parent may have died before prctl: then nobody would send the signal.
+  return ::getppid() == static_cast<pid_t>(parent);
 }
 
 std::string ChildExit::describe() const {

@@ -18,6 +18,13 @@ namespace fracdem::runner {
 // `err` saying why.
 pid_t spawn_logged(const std::vector<std::string>& argv, const std::string& log_file, std::string& err);
 
+// Set in each child's environment to the parent's process id; `fracdem run`
+// then asks the kernel for SIGTERM when its parent dies (stop_with_parent).
+inline constexpr const char* kStopWithParentVariable = "FRACDEM_STOP_WITH_PARENT";
+// In the child: SIGTERM when the process named by kStopWithParentVariable
+// ends; false when it has ended already.
+bool stop_with_parent();
+
 // How a child ended, from waitpid's status.
 struct ChildExit {
   bool exited = false;  // by exit(): code is the status

@@ -40,7 +40,8 @@
 #include "ensemble_mpi.hpp"
 #include "ensemble_options.hpp"
 #include "ensemble_realization.hpp"
-#include "fracdem/atomic_file.hpp"
+#include "fracdem/folder_lock.hpp"
+#include "fracdem/output_file.hpp"
 #include "fracdem/json_text.hpp"
 #include "fracdem/session.hpp"
 #include "fracdem/version.hpp"
@@ -129,6 +130,8 @@ class Ensemble {
     }
     return kOk;
   }
+
+  const fs::path& out_dir() const { return out_; }
 
   int run_coordinator() {
     std::error_code ec;
@@ -520,6 +523,17 @@ int plan_points(const Options& o, const std::vector<GridPoint>& points, const st
 // the same command resumes), then the sweep's tables. The status to exit with.
 int run_points(const Options& o, const std::vector<GridPoint>& points,
                const std::vector<std::unique_ptr<Ensemble>>& ensembles, int rank) {
+  // One ensemble (or sweep) per folder at a time: a second one would run the
+  // same realisations in the same folders and mix their files.
+  FolderLock lock;
+  if (rank == 0) {
+    try {
+      lock = FolderLock::acquire((o.grid.empty() ? ensembles.at(0)->out_dir() : sweep_folder(o)).string(), "ensemble");
+    } catch (const std::exception& ex) {
+      std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", ex.what());
+      return kFailed;
+    }
+  }
   int status = kOk;
   for (std::size_t k = 0; k < ensembles.size(); ++k) {
     if (rank == 0 && !o.grid.empty() && !o.quiet)
@@ -581,8 +595,8 @@ int ensemble_main(int argc, char** argv) {
   struct sigaction sa {};
   sa.sa_handler = on_ensemble_signal;  // the scheduler loops see g_signal within a few milliseconds
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGUSR1, SIGXCPU}) sigaction(sig, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);  // a closed terminal or pipe must not end the ensemble
   return done(run_points(o, points, ensembles, rank));
 }
 

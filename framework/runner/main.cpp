@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "child_process.hpp"
 #include "ensemble.hpp"
 #include "fracdem/catalog.hpp"
 #include "fracdem/session.hpp"
@@ -26,13 +27,14 @@ using namespace fracdem;
 namespace {
 
 // Exit statuses, documented in docs/user-guide.md.
-// An interrupted run exits with 128 + the signal: 130 (SIGINT), 143 (SIGTERM).
+// An interrupted run exits with 128 + the signal: 130 (SIGINT), 143 (SIGTERM),
+// 129 (SIGHUP), 138 (SIGUSR1), 152 (SIGXCPU).
 constexpr int kExitOk = 0, kExitUsage = 1, kExitBadScene = 2, kExitRunFailed = 3;
 
 std::atomic<bool> g_interrupt{false};
 std::atomic<int> g_signal{0};
 
-// The first SIGINT/SIGTERM asks the run to stop after the current step (it then
+// The first stop signal asks the run to stop after the current step (it then
 // writes a checkpoint and its final output); a second one ends the process at once.
 extern "C" void on_signal(int sig) {
   g_signal.store(sig);
@@ -40,6 +42,16 @@ extern "C" void on_signal(int sig) {
     std::signal(sig, SIG_DFL);  // a second signal ends the process at once
     std::raise(sig);
   }
+}
+
+// The signals a user or a batch system sends to end a job (Slurm and PBS
+// send SIGTERM or SIGUSR1 before SIGKILL, a CPU limit SIGXCPU, a closed
+// terminal SIGHUP) all stop the run cleanly with a checkpoint. A closed pipe
+// on stdout or stderr must not kill a simulation: SIGPIPE is ignored, and
+// the progress line stops once its stream fails (run_report.cpp); main()
+// ignores SIGPIPE before it prints anything.
+void catch_stop_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGUSR1, SIGXCPU}) std::signal(sig, on_signal);
 }
 
 const char* kUsageFormat =
@@ -306,15 +318,25 @@ int cmd_run(const Args& a, bool check_only) {
   ro.quiet = a.quiet;
   ro.profile = a.profile;
   ro.interrupt = &g_interrupt;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const RunResult r = sim->run(ro);
+  catch_stop_signals();
+  if (!runner::stop_with_parent()) {
+    std::fprintf(stderr, "fracdem: error: the ensemble that started this run has ended; nothing was run\n");
+    return kExitRunFailed;
+  }
+  RunResult r;
+  try {
+    r = sim->run(ro);
+  } catch (const std::exception& e) {  // the folder is taken, or a restart cannot continue its files
+    std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", scene_name.c_str(), e.what());
+    return kExitRunFailed;
+  }
   return report_run(a, *sim, r, scene_name, ro.out_dir);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is an error on a write, never the end of a run
   Args a;
   std::string err;
   if (argc >= 2 && (std::strcmp(argv[1], "--version") == 0)) {

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "build_error.hpp"
+#include "model_check.hpp"
 #include "resources.hpp"
 
 namespace fracdem {
@@ -66,10 +67,8 @@ void complete_particles(const Scene& scene, World& world, const GeneratedModel& 
   P.x0 = P.x;
   P.y0 = P.y;
   if (rotations) P.theta0 = P.theta;
+  check_particles(scene, P);  // masses, radii, inertias usable, no two particles at one place
   for (std::size_t p = 0; p < P.n; ++p) {
-    if (!(P.mass[p] > 0))
-      fail(scene.model(), "", "particle " + std::to_string(p) + " has mass " + std::to_string(P.mass[p]) +
-                                 "; every particle needs a positive mass");
     P.inv_mass_x[p] = P.inv_mass_y[p] = 1.0 / P.mass[p];
     if (rotations) P.inv_inertia[p] = P.inertia[p] > 0 ? 1.0 / P.inertia[p] : 0.0;
   }
@@ -197,6 +196,7 @@ Assembly assemble(const Scene& scene, PluginSet& ps, World& world) {
   a.rotations = generate(scene, ps, world, model);
   complete_particles(scene, world, model, a.rotations);
   a.dropped_bonds = assign_bonds(scene, ps, world, model, a.rotations);
+  check_bonds(scene, world);  // rest lengths usable
   a.bond_energies = need_bond_energies(scene, ps, world);
   init_plugins(scene, ps, world, a);
   return a;

@@ -26,6 +26,10 @@ void located(const Block& b, F&& f) {
     // Plugins name the key themselves ("loading[0].group: ..."); keep theirs.
     if (msg.rfind(b.path, 0) == 0) throw BuildError(Diagnostic{b.where, "", msg}.format());
     fail(b, "", msg);
+  } catch (...) {
+    fail(b, "", "plugin '" + b.type + "'" + (b.plugin && !b.plugin->library.empty() ? " from " + b.plugin->library : std::string()) +
+                    " threw something that is not a std::exception; plugins must throw std::exception "
+                    "(std::runtime_error with a message)");
   }
 }
 

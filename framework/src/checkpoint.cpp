@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iterator>
@@ -364,6 +365,15 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   }
   for (const auto& d : differs) health_.warnings().push_back(file + ": restarting despite a change: " + d);
 
+  // A valid checksum proves the file is as written, not that it was written
+  // by fracdem: a hand-edited clock is refused before anything is applied.
+  const auto step = r.scalar<std::int64_t>("meta/step");
+  const auto time = r.scalar<double>("meta/time");
+  const auto dt = r.scalar<double>("meta/dt");
+  if (step < 0 || !std::isfinite(time) || time < 0 || !std::isfinite(dt) || !(dt > 0))
+    throw CheckpointError(file + ": its clock is impossible (step " + std::to_string(step) + ", time " +
+                          std::to_string(time) + ", dt " + std::to_string(dt) +
+                          "): a step and time >= 0 and a finite dt > 0 are expected; the file was edited or damaged");
   restore_particles(r, world_.particles, file);
   restore_bonds(r, world_.bonds, file);
   restore_contacts(r, world_.contacts, world_.particles, file);
@@ -374,9 +384,9 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   }
   restore_breaks(r, world_, file);
   world_.seed = r.scalar<std::uint64_t>("meta/seed");
-  world_.step = r.scalar<std::int64_t>("meta/step");
-  world_.time = r.scalar<double>("meta/time");
-  world_.dt = r.scalar<double>("meta/dt");
+  world_.step = step;
+  world_.time = time;
+  world_.dt = dt;
   restore_run_state(r, file);
 
   // Bond energies are a function of the restored positions: recomputed, not stored.

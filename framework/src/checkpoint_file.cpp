@@ -1,10 +1,11 @@
 #include "checkpoint_file.hpp"
 
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
-#include "fracdem/atomic_file.hpp"
+#include "fracdem/output_file.hpp"
 
 namespace fracdem {
 
@@ -38,8 +39,13 @@ std::size_t element_size(std::uint8_t t) {
   return 0;
 }
 
-std::uint64_t fnv1a(const char* p, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
+// FNV-1a, 64 bit, from its offset basis 14695981039346656037. Format 1 files
+// were written from 1469598103934665603 (the basis with its last digit lost);
+// they are still read, checked with the basis they were written with.
+constexpr std::uint64_t kFnvBasis = 14695981039346656037ull, kFormat1Basis = 1469598103934665603ull;
+
+std::uint64_t fnv1a(const char* p, std::size_t n, std::uint64_t basis = kFnvBasis) {
+  std::uint64_t h = basis;
   for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<unsigned char>(p[k])) * 1099511628211ull;
   return h;
 }
@@ -115,14 +121,24 @@ std::vector<CheckpointSection> parse_checkpoint(const std::string& bytes, const 
                           " by a newer fracdem; this one reads formats up to " + std::to_string(kCheckpointFormat));
   if (format == 0) throw CheckpointError(name + ": corrupted: checkpoint format 0");
   // The trailer first: a file cut short loses its end marker, a damaged one its checksum.
+  const std::uint64_t basis = format == 1 ? kFormat1Basis : kFnvBasis;
+  const auto checksum_at = [&](std::size_t body_end) {
+    std::uint64_t stored;
+    std::memcpy(&stored, bytes.data() + body_end, 8);
+    return stored == fnv1a(bytes.data(), body_end, basis);
+  };
   const std::size_t body = bytes.size() - kTail;
-  if (std::memcmp(bytes.data() + body + 8, kEnd, sizeof kEnd) != 0)
+  if (std::memcmp(bytes.data() + body + 8, kEnd, sizeof kEnd) != 0) {
+    // A complete checkpoint with bytes after it (appended to, or copied into a
+    // larger file) is not one cut short: say which.
+    const std::size_t end = bytes.rfind(std::string(kEnd, sizeof kEnd));
+    if (end != std::string::npos && end >= kHead + 8 && checksum_at(end - 8))
+      throw CheckpointError(name + ": corrupted: " + std::to_string(bytes.size() - end - sizeof kEnd) +
+                            " bytes follow its FRACDEME end marker (something was appended to the file)");
     throw CheckpointError(name + ": truncated: no FRACDEME end marker (the file was cut short at " +
                           std::to_string(bytes.size()) + " bytes, or is damaged)");
-  std::uint64_t stored;
-  std::memcpy(&stored, bytes.data() + body, 8);
-  if (stored != fnv1a(bytes.data(), body))
-    throw CheckpointError(name + ": corrupted: the checksum does not match the content");
+  }
+  if (!checksum_at(body)) throw CheckpointError(name + ": corrupted: the checksum does not match the content");
 
   Cursor c(bytes, body, name);
   c.take_bytes(sizeof kMagic + 4, "the header");
@@ -161,7 +177,7 @@ void write_checkpoint_file(const std::string& path, const std::vector<Checkpoint
 
 std::vector<CheckpointSection> read_checkpoint_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError("cannot read checkpoint " + path);
+  if (!in) throw CheckpointError("cannot read checkpoint " + path + ": " + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
   return parse_checkpoint(s.str(), path);

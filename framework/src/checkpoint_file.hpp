@@ -9,6 +9,8 @@
 //   "FRACDEMC"  u32 format  u64 section count
 //   per section: u32 name length, name, u8 type, u64 count, count × size bytes
 //   u64 FNV-1a of everything before   "FRACDEME"
+// Format 2 (since kernel ABI 9) starts FNV-1a from its true offset basis;
+// format 1 files, whose basis lost a digit, are still read.
 // Numbers are little-endian, as in memory on the machines fracdem runs on.
 
 #include <cstdint>
@@ -19,7 +21,7 @@
 
 namespace fracdem {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 std::string serialize_checkpoint(const std::vector<CheckpointSection>& sections);
 // The checksum stored before the end marker: FNV-1a (64 bit) of the n bytes.

@@ -116,13 +116,30 @@ const PluginInfo& PluginCatalog::load_file(const std::string& path, const std::s
                       "' entry point (add one FRACDEM_PLUGIN(...) line to the plugin's source)");
   }
   const PluginDescriptor* d = entry();
-  if (!d || d->abi_version != kAbiVersion) {
-    const int v = d ? d->abi_version : -1;
+  if (!d) {
+    dlclose(h);
+    throw PluginError(path + ": its entry point '" FRACDEM_PLUGIN_ENTRY_NAME
+                      "' returned no descriptor (null); register the plugin with one FRACDEM_PLUGIN(...) line");
+  }
+  if (d->abi_version != kAbiVersion) {
+    const int v = d->abi_version;
     dlclose(h);
     throw PluginError(path + " was built for kernel ABI version " + std::to_string(v) +
                       ", but this kernel has ABI version " + std::to_string(kAbiVersion) +
                       ": rebuild the plugin against this fracdem");
   }
+  // A hand-written descriptor may leave fields null; each would crash later.
+  const std::pair<const char*, bool> fields[] = {{"family", d->family != nullptr}, {"name", d->name != nullptr},
+                                                 {"version", d->version != nullptr},
+                                                 {"summary", d->summary != nullptr},
+                                                 {"describe", d->describe != nullptr},
+                                                 {"create", d->create != nullptr}};
+  for (const auto& [field, set] : fields)
+    if (!set) {
+      dlclose(h);
+      throw PluginError(path + ": its plugin descriptor has no '" + field +
+                        "' (null); register the plugin with one FRACDEM_PLUGIN(...) line");
+    }
   if (family != d->family || name != d->name) {
     const std::string declared = std::string(d->family) + "/" + d->name;
     dlclose(h);
@@ -133,7 +150,13 @@ const PluginInfo& PluginCatalog::load_file(const std::string& path, const std::s
   auto info = std::make_unique<PluginInfo>();
   info->descriptor = d;
   info->library = path;
-  d->describe(info->schema);
+  try {
+    d->describe(info->schema);
+  } catch (const std::exception& e) {
+    throw PluginError(path + ": its describe() failed: " + e.what());
+  } catch (...) {
+    throw PluginError(path + ": its describe() threw something that is not a std::exception");
+  }
   return *(loaded_[family + "/" + name] = std::move(info));
 }
 

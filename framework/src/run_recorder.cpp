@@ -6,7 +6,7 @@
 #include <regex>
 
 #include "checkpoint_file.hpp"
-#include "fracdem/atomic_file.hpp"
+#include "fracdem/output_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,6 +24,16 @@ void remove_previous_output(const std::string& dir) {
     if (it->is_regular_file() && std::regex_match(it->path().filename().string(), ours)) fs::remove(it->path(), ec);
 }
 
+// step_000000001000.fdc: 1000; -1 for a name that is not a checkpoint's.
+std::int64_t checkpoint_step(const std::string& name) {
+  static const std::regex ours(R"(step_([0-9]+)\.fdc(\.tmp)?)");
+  std::smatch m;
+  return std::regex_match(name, m, ours) ? std::stoll(m[1].str()) : -1;
+}
+
+// Space for the last run.json on a full disk (it is a few kB).
+constexpr long long kRunJsonReserve = 64 * 1024;
+
 }  // namespace
 
 RunRecorder::RunRecorder(const Scene& scene, World& world, PluginSet& plugins, const Measurement& measure,
@@ -33,21 +43,60 @@ RunRecorder::RunRecorder(const Scene& scene, World& world, PluginSet& plugins, c
 }
 
 void RunRecorder::open_folder(const std::string& out_dir, bool restarted, const std::string& run_json) {
+  FolderLock lock = FolderLock::acquire(out_dir, "run", kRunJsonReserve);
+  auto context = std::make_unique<OutputContext>(OutputContext{world_, last_, out_dir, plugins_.bond_names});
   out_dir_ = out_dir;
-  fs::create_directories(out_dir);
-  // A restarted run continues the files of the run it restarts (the outputs
-  // cut them back to the checkpoint in their restore()).
-  if (!restarted) remove_previous_output(out_dir);
+  context_ = std::move(context);
   checkpoint_dir_ = out_dir + "/checkpoints";
+  try {
+    // A restarted run continues the files of the run it restarts (the outputs
+    // cut them back to the checkpoint in their open()), once all can.
+    if (restarted) check_resume();
+    else remove_previous_output(out_dir);
+    remove_checkpoints_after(restarted ? world_.step : -1);
+    write_file_atomic(out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
+    write_run_json(run_json);
+  } catch (...) {
+    context_.reset();
+    checkpoint_dir_.clear();
+    throw;
+  }
+  lock_ = std::move(lock);
   if (scene_.checkpoint) {
     checkpoint_every_ = scene_.checkpoint->integer("every");
     checkpoint_keep_ = scene_.checkpoint->integer("keep");
   }
-  write_file_atomic(out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
-  write_run_json(run_json);
-  context_ = std::make_unique<OutputContext>(OutputContext{world_, last_, out_dir, plugins_.bond_names});
 }
 
+void RunRecorder::check_resume() const {
+  for (const auto* o : plugins_.outputs) o->check_resume(*context_);
+  for (const auto* a : plugins_.analyses) a->check_resume(out_dir_);
+}
+
+// Checkpoints of an earlier run (from the start: all; restarted at `step`:
+// those past it) belong to another timeline: left there, the rotation would
+// keep them and delete this run's own.
+void RunRecorder::remove_checkpoints_after(std::int64_t step) const {
+  std::error_code ec;
+  for (fs::directory_iterator it(checkpoint_dir_, ec), end; !ec && it != end; it.increment(ec))
+    if (checkpoint_step(it->path().filename().string()) > step) fs::remove(it->path(), ec);
+}
+
+std::string RunRecorder::finish_folder(const std::string& run_json) noexcept {
+  std::string error;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      write_run_json(run_json);
+      error.clear();
+      break;
+    } catch (const std::exception& e) {
+      error = e.what();
+      release_space_reserve();  // a full disk: the reserve makes room for run.json
+    }
+  }
+  lock_.release();
+  return error;
+}
 void RunRecorder::write_run_json(const std::string& text) { write_file_atomic(out_dir_ + "/run.json", text); }
 
 void RunRecorder::reset_schedule() {
@@ -108,10 +157,9 @@ void RunRecorder::write_checkpoint(const std::function<std::vector<CheckpointSec
   // Keep the newest `keep`: names sort by step.
   std::vector<fs::path> all;
   std::error_code ec;
-  for (fs::directory_iterator it(checkpoint_dir_, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string f = it->path().filename().string();
-    if (f.rfind("step_", 0) == 0 && it->path().extension() == ".fdc") all.push_back(it->path());
-  }
+  for (fs::directory_iterator it(checkpoint_dir_, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".fdc" && checkpoint_step(it->path().filename().string()) >= 0)
+      all.push_back(it->path());
   std::sort(all.begin(), all.end());
   for (std::size_t k = 0; k + static_cast<std::size_t>(checkpoint_keep_) < all.size(); ++k) fs::remove(all[k], ec);
 }

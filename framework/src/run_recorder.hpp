@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fracdem/folder_lock.hpp"
 #include "fracdem/checkpoint.hpp"
 #include "measurement.hpp"
 
@@ -22,9 +23,15 @@ class RunRecorder {
   RunRecorder(const Scene& scene, World& world, PluginSet& plugins, const Measurement& measure,
               const std::int64_t* load_step);
 
-  // The folder with scene.resolved.yaml and run.json ("running"); a run from
-  // the start removes the files an earlier run left there (restarted: false).
+  // Takes the folder for this process (FolderLock), then, for a restart,
+  // checks that every output can continue its files before touching any;
+  // then writes scene.resolved.yaml and run.json ("running"). A run from the
+  // start removes the files and checkpoints an earlier run left there; a
+  // restart removes the checkpoints past its own step (another timeline).
   void open_folder(const std::string& out_dir, bool restarted, const std::string& run_json);
+  // The last run.json, then the folder's lock released. On a full disk the
+  // space reserve is freed to write it; returns the error when even that fails.
+  std::string finish_folder(const std::string& run_json) noexcept;
   bool folder_open() const { return context_ != nullptr; }
   const std::string& out_dir() const { return out_dir_; }
   void reset_schedule();  // nothing written yet (a run from the start)
@@ -50,6 +57,8 @@ class RunRecorder {
 
  private:
   bool due(std::size_t k, bool force) const;
+  void check_resume() const;
+  void remove_checkpoints_after(std::int64_t step) const;
 
   const Scene& scene_;
   World& world_;
@@ -57,6 +66,7 @@ class RunRecorder {
   const Measurement& measure_;
   const std::int64_t* load_step_;
   std::string out_dir_;
+  FolderLock lock_;  // while a folder is open
   Observables last_;
   std::unique_ptr<OutputContext> context_;  // while a folder is open
   std::size_t outputs_opened_ = 0, analyses_opened_ = 0;

@@ -41,9 +41,11 @@ void ProgressLine::update(const World& w, const std::function<double()>& strain)
                                          std::to_string(static_cast<long>(left) % 60) + "s";
   const std::string load =
       load_step_ ? "load step " + std::to_string(*load_step_) + "  " : std::string();
-  std::fprintf(stderr, "%s%sstep %lld  t %.4g  strain %.4g  broken %zu  %.0f steps/s  ETA %s%s", tty_ ? "\r" : "",
-               load.c_str(), static_cast<long long>(w.step), w.time, eps, w.broken_count(), rate, eta.c_str(),
-               tty_ ? "   " : "\n");
+  const int n = std::fprintf(stderr, "%s%sstep %lld  t %.4g  strain %.4g  broken %zu  %.0f steps/s  ETA %s%s",
+                             tty_ ? "\r" : "", load.c_str(), static_cast<long long>(w.step), w.time, eps,
+                             w.broken_count(), rate, eta.c_str(), tty_ ? "   " : "\n");
+  // A closed pipe or terminal (SIGPIPE ignored: EPIPE, EIO): the run goes on without a progress line.
+  if (n < 0 || std::fflush(stderr) != 0) quiet_ = true;
   printed_ = true;
 }
 

@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -202,11 +203,22 @@ class SceneReader {
     else if (auto val = parse_param(version, v, "fracdem", L_.reporter()))
       scene_.format_version = static_cast<int>(std::get<std::int64_t>(*val));
     if (YAML::Node v = get("seed"); v.IsDefined()) {
-      ParamSpec seed;
-      seed.type = ParamType::Integer;
-      seed.min = 0;
-      if (auto val = parse_param(seed, v, "seed", L_.reporter()))
-        scene_.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(*val));
+      // Seeds are full 64-bit unsigned integers: written digit by digit, they
+      // never pass through a double (whose whole numbers end at 2^53).
+      std::uint64_t seed = 0;
+      const std::string text = v.IsScalar() ? v.Scalar() : std::string();
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+      if (!text.empty() && ec == std::errc() && end == text.data() + text.size()) {
+        scene_.seed = seed;
+      } else {
+        ParamSpec spec;  // 5.0 or 1e6 still read as whole numbers; the rest gets the usual message
+        spec.type = ParamType::Integer;
+        spec.min = 0;
+        if (ec == std::errc::result_out_of_range)
+          L_.error(v, "seed", "expected a whole number from 0 to 18446744073709551615 (2^64 - 1), found " + text);
+        else if (auto val = parse_param(spec, v, "seed", L_.reporter()))
+          scene_.seed = static_cast<std::uint64_t>(std::get<std::int64_t>(*val));
+      }
     }
     if (opts.seed) scene_.seed = *opts.seed;
   }

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "checkpoint_file.hpp"
+#include "fracdem/output_file.hpp"
 #include "scene.hpp"
 #include "simulation.hpp"
 
@@ -249,6 +250,7 @@ void Session::close_outputs() {
   r.stop_reason = "closed by the program driving the session";
   r.steps = sim_->world().step;
   sim_->finish_folder(r);
+  if (r.status == RunStatus::Failed) throw OutputError(r.stop_reason);
 }
 
 namespace {

@@ -106,10 +106,13 @@ void Simulation::write_checkpoint() {
   recorder_.write_checkpoint([this] { return checkpoint(); });
 }
 
-void Simulation::finish_folder(const RunResult& r) {
+void Simulation::finish_folder(RunResult& r) {
   const char* st = r.status == RunStatus::Completed ? "completed" : r.status == RunStatus::Interrupted ? "interrupted"
                                                                                                       : "failed";
-  recorder_.write_run_json(run_json(&r, r.wall_seconds, st));
+  const std::string error = recorder_.finish_folder(run_json(&r, r.wall_seconds, st));
+  if (error.empty()) return;
+  r.status = RunStatus::Failed;
+  r.stop_reason += (r.stop_reason.empty() ? "" : "; and ") + error;
 }
 
 void Simulation::add_analysis(std::unique_ptr<Analysis> a) {

@@ -116,7 +116,8 @@ class Simulation {
   void open_outputs() { recorder_.open_outputs(); }
   const Observables& record(bool force, bool always_observe) { return recorder_.record(force, always_observe); }
   void close_outputs() noexcept { recorder_.close_outputs(); }
-  void finish_folder(const RunResult& r);
+  // The last run.json; a failure to write it fails the run and says so in r.
+  void finish_folder(RunResult& r);
 
  private:
   void register_observables();

@@ -22,9 +22,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "crack_clusters.hpp"
+#include "fracdem/output_file.hpp"
 #include "fracdem/plugin.hpp"
 #include "transverse_ply_groups.hpp"
 
@@ -152,23 +151,14 @@ class PlyAnalysis final : public fracdem::Analysis {
     std::copy(std::begin(v), std::end(v), out);
   }
 
+  void check_resume(const std::string& out_dir) const override {
+    fracdem::AppendFile::check_resumable(out_dir + "/cracks.csv", resume_bytes_);
+  }
+
+  // A restart cuts the file back to its length at the checkpoint and appends.
   void open(const std::string& out_dir) override {
-    const std::string path = out_dir + "/cracks.csv";
-    // A restart cuts the file back to its length at the checkpoint and appends.
-    if (resume_bytes_ > 0) {
-      std::FILE* f = std::fopen(path.c_str(), "r");
-      long have = -1;
-      if (f) std::fseek(f, 0, SEEK_END), have = std::ftell(f), std::fclose(f);
-      if (have < resume_bytes_ || ::truncate(path.c_str(), resume_bytes_) != 0)
-        throw std::runtime_error("cannot continue " + path + ": the checkpoint was written when it had " +
-                                 std::to_string(resume_bytes_) + " bytes; restart into the output folder of the run "
-                                 "that wrote the checkpoint (or a copy of it)");
-    }
-    file_ = std::fopen(path.c_str(), resume_bytes_ > 0 ? "a" : "w");
-    if (!file_) throw std::runtime_error("cannot write " + path);
-    if (resume_bytes_ <= 0)
-      std::fputs("step,load_step,strain,crack,x,x_bottom,x_top,d1_bottom,d2_bottom,d1_top,d2_top\n", file_);
-    std::fflush(file_);
+    file_.open(out_dir + "/cracks.csv", resume_bytes_);
+    if (resume_bytes_ <= 0) file_.append("step,load_step,strain,crack,x,x_bottom,x_top,d1_bottom,d2_bottom,d1_top,d2_top\n");
   }
 
   // What evaluate() accumulates: the cracks in the order they spanned (their
@@ -183,9 +173,8 @@ class PlyAnalysis final : public fracdem::Analysis {
     out.put("crack_x_bottom", xb);
     out.put("crack_x_top", xt);
     out.put("e0", e0_);
-    long long bytes = 0;
-    if (file_) std::fflush(file_), ::fsync(fileno(file_)), bytes = std::ftell(file_);
-    out.put("cracks_csv_bytes", static_cast<std::int64_t>(bytes));
+    file_.sync();
+    out.put("cracks_csv_bytes", static_cast<std::int64_t>(file_.is_open() ? file_.size() : 0));
   }
   void restore(const fracdem::CheckpointReader& in) override {
     std::vector<std::uint64_t> anchor;
@@ -203,22 +192,23 @@ class PlyAnalysis final : public fracdem::Analysis {
   }
 
   void record(const fracdem::World& w, const fracdem::Observables& all) override {
-    if (!file_) return;
+    if (!file_.is_open()) return;
     const auto& cr = tracker_.cracks();
     // A dynamic run has no load steps: its load_step field stays empty.
     char load_step[24] = "";
     if (const double* ls = all.find("load_step")) std::snprintf(load_step, sizeof load_step, "%lld", static_cast<long long>(*ls));
-    for (std::size_t k = 0; k < cr.size() && k < roots_.size(); ++k)
-      std::fprintf(file_, "%lld,%s,%.12g,%zu,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n",
-                   static_cast<long long>(w.step), load_step, all.get("strain"), k,
-                   cr[k].x, cr[k].x_bottom, cr[k].x_top, roots_[k].bottom.d1, roots_[k].bottom.d2, roots_[k].top.d1,
-                   roots_[k].top.d2);
-    std::fflush(file_);
+    rows_.clear();
+    char buf[512];
+    for (std::size_t k = 0; k < cr.size() && k < roots_.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%lld,%s,%.12g,%zu,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n",
+                    static_cast<long long>(w.step), load_step, all.get("strain"), k, cr[k].x, cr[k].x_bottom,
+                    cr[k].x_top, roots_[k].bottom.d1, roots_[k].bottom.d2, roots_[k].top.d1, roots_[k].top.d2);
+      rows_ += buf;
+    }
+    if (!rows_.empty()) file_.append(rows_);  // one write of whole rows (fracdem/output_file.hpp)
   }
 
-  void close() noexcept override {
-    if (file_) std::fclose(file_), file_ = nullptr;
-  }
+  void close() noexcept override { file_.close(); }
 
  private:
   struct Ref {
@@ -246,7 +236,8 @@ class PlyAnalysis final : public fracdem::Analysis {
   tp::CrackTracker tracker_;
   double spacing_ = 1, length_ = 1, thickness_ = 1, volume_ = 1, pitch_ = 0.5, e0_ = 0;
   long long resume_bytes_ = 0;  // from restore()
-  std::FILE* file_ = nullptr;
+  fracdem::AppendFile file_;
+  std::string rows_;  // reused: no allocation per observation once grown
 };
 
 }  // namespace

@@ -10,6 +10,8 @@
 #      libfracdem_bond_misnamed.so  declares bond/other_name
 #      libfracdem_integrator_translation_only.so  an integrator without rotations
 #   b/ libfracdem_bond_twin.so      valid (version 1.0.0-b): a duplicate of a/'s
+#   e/ libfracdem_bond_{nulldesc,nullfields,describethrows,createthrows}.so
+#      broken registrations (fixtures/broken_descriptor.cpp)
 #   c/ libfracdem_generator_width_chain.so  a chain whose bonds carry widths (test_bond_widths)
 #      libfracdem_generator_fiber_pairs.so  separate fibres inclined to the plane (test_fiber_pullout)
 set(FIXTURE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/fixture_plugins)
@@ -40,6 +42,14 @@ fracdem_input_fixture(input_fixture_a_misnamed a bond misnamed fixtures/misnamed
 fracdem_input_fixture(input_fixture_a_translation a integrator translation_only fixtures/translation_only.cpp)
 fracdem_input_fixture(input_fixture_c_width_chain c generator width_chain fixtures/width_chain.cpp LINK_KERNEL)
 fracdem_input_fixture(input_fixture_c_fiber_pairs c generator fiber_pairs fixtures/fiber_pairs.cpp LINK_KERNEL)
+foreach(broken nulldesc:NULL_DESCRIPTOR nullfields:NULL_FIELDS describethrows:DESCRIBE_THROWS
+        createthrows:CREATE_THROWS)
+  string(REPLACE ":" ";" parts ${broken})
+  list(GET parts 0 name)
+  list(GET parts 1 define)
+  fracdem_input_fixture(input_fixture_e_${name} e bond ${name} fixtures/broken_descriptor.cpp
+    DEFINES BROKEN_${define} BROKEN_NAME="${name}")
+endforeach()
 fracdem_input_fixture(input_fixture_d_fuse d fracture fuse fixtures/fuse.cpp LINK_KERNEL)
 fracdem_input_fixture(input_fixture_d_forgetful d bond forgetful fixtures/forgetful.cpp LINK_KERNEL)
 
@@ -49,7 +59,8 @@ fracdem_add_test(test_plugin_loader test_plugin_loader.cpp LIBRARIES ${CMAKE_DL_
 target_compile_definitions(test_plugin_loader PRIVATE
   FIXTURE_ROOT="${FIXTURE_ROOT}"
   FIXTURE_DIR_A="${FIXTURE_ROOT}/a"
-  FIXTURE_DIR_B="${FIXTURE_ROOT}/b")
+  FIXTURE_DIR_B="${FIXTURE_ROOT}/b"
+  FIXTURE_DIR_E="${FIXTURE_ROOT}/e")
 add_dependencies(test_plugin_loader ${input_fixtures})
 
 fracdem_add_test(test_bond_widths test_bond_widths.cpp)

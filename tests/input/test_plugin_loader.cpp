@@ -104,6 +104,41 @@ TEST(InputPluginLoader, WrongAbiVersion) {
   EXPECT_EQ(get_error(c, "bond", "badabi"), expected);
 }
 
+// Broken registrations are errors naming the library, never a crash.
+TEST(InputPluginLoader, NullDescriptorOrFieldsAreRefused) {
+  const std::string dir = FIXTURE_DIR_E;
+  PluginCatalog c({dir});
+  EXPECT_EQ(get_error(c, "bond", "nulldesc"),
+            lib(dir, "nulldesc") + ": its entry point 'fracdem_plugin_entry' returned no descriptor (null); register "
+                                   "the plugin with one FRACDEM_PLUGIN(...) line");
+  EXPECT_EQ(get_error(c, "bond", "nullfields"),
+            lib(dir, "nullfields") + ": its plugin descriptor has no 'summary' (null); register the plugin with one "
+                                     "FRACDEM_PLUGIN(...) line");
+  EXPECT_EQ(get_error(c, "bond", "describethrows"),
+            lib(dir, "describethrows") + ": its describe() failed: the schema is not ready");
+}
+
+TEST(InputPluginLoader, ConstructorThrowingANonStdExceptionIsAnError) {
+  const std::string dir = FIXTURE_DIR_E;
+  const std::string scene = "fracdem: 1\nplugin_path: " + dir +
+                            "\nmodel: {type: triangular_lattice, nx: 6, ny: 4, spacing: 1.0, fibre_fraction: 0.6, density: 1.0}\n"
+                            "bonds: [{type: createthrows}]\n"
+                            "integrator: {type: velocity_verlet, dt: 0.1}\nstop: {max_steps: 10}\n";
+  PluginCatalog c;
+  Diagnostics diag;
+  const Scene s = load_scene_text(scene, "thrower.yaml", {}, c, diag);
+  ASSERT_TRUE(diag.empty()) << diag.format();
+  try {
+    Simulation sim(s, c);
+    FAIL() << "a plugin constructor that throws must fail the build";
+  } catch (const BuildError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "thrower.yaml:4:9: error: bonds[0]: plugin 'createthrows' from " + lib(dir, "createthrows") +
+                  " threw something that is not a std::exception; plugins must throw std::exception "
+                  "(std::runtime_error with a message)");
+  }
+}
+
 TEST(InputPluginLoader, DuplicateNamesBothFiles) {
   PluginCatalog c({kDirA, kDirB});
   EXPECT_EQ(get_error(c, "bond", "twin"), "duplicate bond plugin 'twin': found in " + lib(kDirA, "twin") +

@@ -7,3 +7,10 @@ find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 fracdem_add_test(test_interrupts SOURCES test_interrupts.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 fracdem_add_test(test_resources SOURCES test_resources.cpp)
+# Failed writes swept over every write of a run; hostile use of run folders,
+# pipes, signals and seeds (docs/reliability.md).
+fracdem_add_test(test_write_faults SOURCES test_write_faults.cpp
+  LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+fracdem_add_test(test_hostile_use SOURCES test_hostile_use.cpp
+  LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+fracdem_add_test(test_extreme_values SOURCES test_extreme_values.cpp)

@@ -3,6 +3,7 @@
 // length, any byte damaged, a newer format, another kernel ABI, other plugin
 // versions, another scene (the message lists what differs), another model.
 
+#include <cstring>
 #include <set>
 
 #include "checkpoint_file.hpp"
@@ -96,6 +97,48 @@ TEST(CheckpointFile, EveryDamagedByteIsRefused) {
   EXPECT_NE(refusal(bad).find("corrupted: the checksum does not match"), std::string::npos) << refusal(bad);
 }
 
+// FNV-1a from its real offset basis: the published test vectors.
+TEST(CheckpointFile, TheChecksumIsFnv1a64) {
+  EXPECT_EQ(fracdem::checkpoint_checksum("", 0), 14695981039346656037ull);
+  EXPECT_EQ(fracdem::checkpoint_checksum("a", 1), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(fracdem::checkpoint_checksum("foobar", 6), 0x85944171f73967e8ull);
+}
+
+// Format 1 checksums started from the basis with its last digit lost; such
+// files are still read (docs/reliability.md).
+TEST(CheckpointFile, Format1FilesAreStillRead) {
+  const auto sections = checkpoint_after(scene(), 3);
+  std::string bytes = serialize_checkpoint(sections);
+  bytes[8] = 1;
+  const std::size_t body = bytes.size() - 16;
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t k = 0; k < body; ++k) h = (h ^ static_cast<unsigned char>(bytes[k])) * 1099511628211ull;
+  std::memcpy(bytes.data() + body, &h, 8);
+  const auto back = parse_checkpoint(bytes, "old.fdc");
+  ASSERT_EQ(back.size(), sections.size());
+  for (std::size_t k = 0; k < back.size(); ++k) EXPECT_EQ(back[k].bytes, sections[k].bytes) << sections[k].name;
+  bytes[8] = 2;  // the same bytes claiming format 2: the checksum no longer matches
+  EXPECT_NE(refusal(bytes).find("checksum does not match"), std::string::npos);
+}
+
+TEST(CheckpointFile, BytesAppendedAfterTheEndAreNotCalledACutShortFile) {
+  const std::string bytes = serialize_checkpoint(checkpoint_after(scene(), 3)) + "junk!";
+  EXPECT_NE(refusal(bytes).find("corrupted: 5 bytes follow its FRACDEME end marker (something was appended to the "
+                                "file)"),
+            std::string::npos) << refusal(bytes);
+}
+
+TEST(CheckpointFile, AMissingFileSaysWhy) {
+  try {
+    fracdem::read_checkpoint_file("no/such/step_000000000001.fdc");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read checkpoint no/such/step_000000000001.fdc: No such file or "
+                                         "directory"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(CheckpointFile, ANewerFormatIsRefusedNamingBothFormats) {
   std::string bytes = serialize_checkpoint(checkpoint_after(scene(), 3));
   bytes[8] = 7;  // the u32 format after the magic
@@ -152,6 +195,26 @@ TEST(CheckpointRestore, AnotherModelIsRefusedEvenWithTheOverride) {
   EXPECT_NE(why.find("model.nx: 4 in the checkpoint, 5 now"), std::string::npos) << why;
   const std::string forced = restore_error(scene("100.0", 5), s, true);
   EXPECT_NE(forced.find("the checkpoint has 12 particles, this scene builds 15"), std::string::npos) << forced;
+}
+
+// A valid checksum does not make impossible values possible.
+TEST(CheckpointRestore, AHandEditedClockIsRefused) {
+  const auto s = checkpoint_after(scene(), 10);
+  for (const auto& [name, value] : std::vector<std::pair<std::string, double>>{{"meta/dt", -0.005},
+                                                                                {"meta/time", std::nan("")}}) {
+    auto edited = s;
+    for (auto& x : edited)
+      if (x.name == name) std::memcpy(x.bytes.data(), &value, 8);
+    const std::string why = restore_error(scene(), edited);
+    EXPECT_NE(why.find("ck.fdc: its clock is impossible"), std::string::npos) << name << ": " << why;
+  }
+  auto step = s;
+  for (auto& x : step)
+    if (x.name == "meta/step") {
+      const std::int64_t v = -3;
+      std::memcpy(x.bytes.data(), &v, 8);
+    }
+  EXPECT_NE(restore_error(scene(), step).find("(step -3,"), std::string::npos) << restore_error(scene(), step);
 }
 
 TEST(CheckpointRunner, RestartTakesTheNewestReadableCheckpointOfAFolder) {

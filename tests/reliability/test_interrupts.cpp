@@ -7,15 +7,13 @@
 
 #include <signal.h>
 #include <sys/wait.h>
-#include <vtkNew.h>
-#include <vtkPolyData.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <chrono>
 #include <random>
 #include <thread>
 
 #include "checkpoint_file.hpp"
+#include "readable_outputs.hpp"
 #include "run_files.hpp"
 
 using namespace fracdem::test;
@@ -56,38 +54,6 @@ int wait_for(const Child& c) {
 // Waits until the run has written its first checkpoint (or gives up after 20 s).
 void wait_for_checkpoint(const fs::path& out) {
   for (int k = 0; k < 2000 && checkpoints_of(out).empty(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-}
-
-// Readable outputs: CSV rows whole and of the header's width, every frame the
-// .pvd lists present and readable by VTK.
-void expect_readable_outputs(const fs::path& out, const std::string& what) {
-  for (const char* csv : {"observables.csv", "breaks.csv"}) {
-    if (!fs::exists(out / csv)) continue;
-    const std::string text = read_bytes(out / csv);
-    if (text.empty()) continue;
-    EXPECT_EQ(text.back(), '\n') << what << ": " << csv << " ends in the middle of a row";
-    std::size_t width = 0, line = 0, at = 0;
-    while (at < text.size()) {
-      const std::size_t e = text.find('\n', at);
-      const std::string row = text.substr(at, e - at);
-      const std::size_t fields = 1 + std::count(row.begin(), row.end(), ',');
-      if (line == 0) width = fields;
-      else EXPECT_EQ(fields, width) << what << ": " << csv << " row " << line << " is cut";
-      ++line;
-      at = e == std::string::npos ? text.size() : e + 1;
-    }
-  }
-  if (!fs::exists(out / "scene.pvd")) return;
-  const std::string pvd = read_bytes(out / "scene.pvd");
-  EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << what << ": scene.pvd is cut";
-  for (std::size_t at = pvd.find("file=\""); at != std::string::npos; at = pvd.find("file=\"", at + 1)) {
-    const std::string f = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
-    ASSERT_TRUE(fs::exists(out / f)) << what << ": scene.pvd lists " << f << ", which is missing";
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName((out / f).string().c_str());
-    r->Update();
-    EXPECT_GT(r->GetOutput()->GetNumberOfPoints(), 0) << what << ": " << f << " does not read back";
-  }
 }
 
 class Interrupts : public ::testing::Test {

@@ -1,9 +1,4 @@
 #pragma once
-// Writes a whole file so that readers see the old or the new content, never a
-// torn one: temporary file, fsync, rename. Output plugins use it for index files.
-
-#include <string>
-
-namespace fracdem {
-void write_file_atomic(const std::string& path, const std::string& content);
-}
+// write_file_atomic moved to the file layer, fracdem/output_file.hpp; this
+// header stays for plugins written against it.
+#include "fracdem/output_file.hpp"

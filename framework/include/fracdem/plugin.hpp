@@ -260,6 +260,10 @@ class Analysis : public Plugin {
   // open() before the first observation, record() on each written one with the
   // values evaluate() just produced, close() on every exit.
   virtual void open(const std::string& out_dir) { (void)out_dir; }
+  // A restarted run asks every analysis and output whether it can continue its
+  // files in out_dir (throw what is missing) before any file is touched: a
+  // refused restart changes nothing.
+  virtual void check_resume(const std::string& out_dir) const { (void)out_dir; }
   virtual void record(const World& world, const Observables& all) { (void)world; (void)all; }
   virtual void close() noexcept {}
 };
@@ -274,6 +278,8 @@ struct OutputContext {
 class Output : public Plugin {
  public:
   virtual std::int64_t every() const = 0;
+  // As Analysis::check_resume: called on a restart before any file is touched.
+  virtual void check_resume(const OutputContext& ctx) const { (void)ctx; }
   virtual void open(const OutputContext& ctx) { (void)ctx; }
   virtual void write(const OutputContext& ctx) = 0;
   // Called on every exit, an error included: leave complete, valid files.

@@ -1,75 +1,18 @@
 // CSV output: observables.csv (one row per observation, header first) and
 // breaks.csv (one row per broken bond). Every write goes to the file in one
-// write(2) of whole rows, so the files are complete up to the last
-// observation after any exit, a SIGKILL included: never a row cut in half.
+// write(2) of whole rows (fracdem/output_file.hpp), so the files are complete
+// up to the last observation after any exit, a SIGKILL or a full disk
+// included: never a row cut in half.
 // A checkpoint records how long each file was; a restart cuts the files back
 // to that length and appends, so the rows continue without gap or duplicate.
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <stdexcept>
 #include <string>
 
+#include "fracdem/output_file.hpp"
 #include "fracdem/plugin.hpp"
 
 namespace {
-
-// A file appended to in whole rows.
-class RowFile {
- public:
-  ~RowFile() { close(); }
-  // Truncates to `keep` bytes (0: a new file) and appends from there. A file
-  // shorter than `keep` is not the one the checkpoint was written beside.
-  void open(const std::string& path, long long keep) {
-    path_ = path;
-    if (keep > 0) {
-      struct stat st {};
-      const long long have = ::stat(path.c_str(), &st) == 0 ? static_cast<long long>(st.st_size) : -1;
-      if (have < keep)
-        throw std::runtime_error(
-            "cannot continue " + path + ": the checkpoint was written when it had " + std::to_string(keep) +
-            " bytes, it has " + (have < 0 ? std::string("none (missing)") : std::to_string(have)) +
-            "; restart into the output folder of the run that wrote the checkpoint (or a copy of it)");
-    }
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | (keep > 0 ? 0 : O_TRUNC), 0644);
-    if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    if (keep > 0 && ::ftruncate(fd_, keep) != 0)
-      throw std::runtime_error("cannot cut " + path + " back to its checkpoint: " + std::strerror(errno));
-    size_ = keep > 0 ? keep : 0;
-    ::lseek(fd_, size_, SEEK_SET);
-  }
-  void append(const std::string& rows) {
-    std::size_t done = 0;
-    while (done < rows.size()) {
-      const ssize_t w = ::write(fd_, rows.data() + done, rows.size() - done);
-      if (w < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-      }
-      done += static_cast<std::size_t>(w);
-    }
-    size_ += static_cast<long long>(rows.size());
-  }
-  // On disk before a checkpoint names this length.
-  void sync() const {
-    if (fd_ >= 0) ::fsync(fd_);
-  }
-  void close() {
-    if (fd_ >= 0) ::close(fd_), fd_ = -1;
-  }
-  bool is_open() const { return fd_ >= 0; }
-  long long size() const { return size_; }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-  long long size_ = 0;
-};
 
 class CsvOutput final : public fracdem::Output {
  public:
@@ -81,6 +24,11 @@ class CsvOutput final : public fracdem::Output {
     s.boolean("breaks").fallback(true).doc("also write breaks.csv: step, time, element, position, cause of every break");
   }
   std::int64_t every() const override { return every_; }
+
+  void check_resume(const fracdem::OutputContext& ctx) const override {
+    fracdem::AppendFile::check_resumable(ctx.out_dir + "/observables.csv", resume_obs_);
+    if (breaks_) fracdem::AppendFile::check_resumable(ctx.out_dir + "/breaks.csv", resume_brk_);
+  }
 
   void open(const fracdem::OutputContext& ctx) override {
     obs_.open(ctx.out_dir + "/observables.csv", resume_obs_);
@@ -96,7 +44,6 @@ class CsvOutput final : public fracdem::Output {
     if (!header_) {
       for (std::size_t k = 0; k < o.names.size(); ++k) (row_ += k ? "," : "") += o.names[k];
       row_ += '\n';
-      header_ = true;
     }
     char buf[40];
     for (std::size_t k = 0; k < o.values.size(); ++k) {
@@ -105,6 +52,7 @@ class CsvOutput final : public fracdem::Output {
     }
     row_ += '\n';
     obs_.append(row_);
+    header_ = true;  // only once written: a failed write leaves the file empty
     write_breaks(ctx);
   }
 
@@ -128,6 +76,9 @@ class CsvOutput final : public fracdem::Output {
   void restore(const fracdem::CheckpointReader& in) override {
     resume_obs_ = in.scalar<std::int64_t>("observables_bytes");
     resume_brk_ = in.scalar<std::int64_t>("breaks_bytes");
+    if (resume_obs_ < 0 || resume_brk_ < 0)
+      throw fracdem::CheckpointError(in.file() + ": csv: negative file lengths (" + std::to_string(resume_obs_) +
+                                     ", " + std::to_string(resume_brk_) + "): the file was edited or damaged");
     header_ = in.scalar<bool>("header");
     written_ = in.scalar<std::uint64_t>("breaks_written");
   }
@@ -139,8 +90,8 @@ class CsvOutput final : public fracdem::Output {
     if (written_ >= br.size()) return;
     row_.clear();
     char buf[512];
-    for (; written_ < br.size(); ++written_) {
-      const auto& e = br[written_];
+    for (std::size_t k = written_; k < br.size(); ++k) {
+      const auto& e = br[k];
       const std::string& fam = ctx.world.bonds[e.table].family;
       std::snprintf(buf, sizeof buf, "%lld,%.12g,%llu,%s,%s,%u,%.12g,%.12g,%s\n", static_cast<long long>(e.step), e.time,
                     static_cast<unsigned long long>(e.element), ctx.bond_law_names[e.table].c_str(),
@@ -148,12 +99,13 @@ class CsvOutput final : public fracdem::Output {
       row_ += buf;
     }
     brk_.append(row_);
+    written_ = br.size();  // only once written: a failed write tries these rows again
   }
 
   std::int64_t every_;
   bool breaks_;
   bool header_ = false;
-  RowFile obs_, brk_;
+  fracdem::AppendFile obs_, brk_;
   std::size_t written_ = 0;
   long long resume_obs_ = 0, resume_brk_ = 0;  // from restore(): lengths to cut back to
   std::string row_;                             // reused: no allocation per row once grown

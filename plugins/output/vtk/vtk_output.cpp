@@ -40,7 +40,7 @@
 #include <utility>
 #include <vector>
 
-#include "fracdem/atomic_file.hpp"
+#include "fracdem/output_file.hpp"
 #include "fracdem/plugin.hpp"
 
 namespace {
@@ -133,17 +133,18 @@ class VtkOutput final : public fracdem::Output {
   }
   std::int64_t every() const override { return every_; }
 
-  void open(const fracdem::OutputContext& ctx) override {
-    pvd_ = ctx.out_dir + "/scene.pvd";
-    if (resume_) {
-      for (const auto& f : frames_)
-        for (const std::string* file : {&f.particles, &f.bonds, &f.polygons})
-          if (!file->empty() && !std::filesystem::exists(ctx.out_dir + "/" + *file))
-            throw std::runtime_error("cannot continue " + pvd_ + ": its frame " + *file +
+  void check_resume(const fracdem::OutputContext& ctx) const override {
+    for (const auto& f : frames_)
+      for (const std::string* file : {&f.particles, &f.bonds, &f.polygons})
+        if (!file->empty() && !std::filesystem::exists(ctx.out_dir + "/" + *file))
+          throw fracdem::OutputError("cannot continue " + ctx.out_dir + "/scene.pvd: its frame " + *file +
                                      " is missing; restart into the output folder of the run that wrote the "
                                      "checkpoint (or a copy of it)");
-      remove_unlisted_frames(ctx.out_dir);
-    }
+  }
+
+  void open(const fracdem::OutputContext& ctx) override {
+    pvd_ = ctx.out_dir + "/scene.pvd";
+    if (resume_) remove_unlisted_frames(ctx.out_dir);
     write_index();
   }
 
@@ -172,8 +173,14 @@ class VtkOutput final : public fracdem::Output {
       at = e + 1;
       return f;
     };
+    // Only names this output writes: a hand-edited list must not make a
+    // restart remove or read files elsewhere ("../x").
+    static const std::regex ours(R"((particles|bonds|polygons)_[0-9]+\.vtp)");
     for (double t : times) {
       Frame f{t, next(), next(), next()};
+      for (const std::string* file : {&f.particles, &f.bonds, &f.polygons})
+        if (!file->empty() && !std::regex_match(*file, ours))
+          throw fracdem::CheckpointError(in.file() + ": vtk: '" + *file + "' is not a frame name this output writes");
       frames_.push_back(std::move(f));
     }
     resume_ = true;
@@ -268,15 +275,16 @@ class VtkOutput final : public fracdem::Output {
       write_polydata(polygons(P), ctx.out_dir + "/" + gfile);
     }
     frames_.push_back(Frame{w.time, pfile, bfile, gfile});
-    write_index();
-  }
-
-  void close(const fracdem::OutputContext&) noexcept override {
     try {
-      if (!pvd_.empty()) write_index();
+      write_index();
     } catch (...) {
+      frames_.pop_back();  // listed only once scene.pvd lists it
+      throw;
     }
   }
+
+  // Nothing to write at the end: scene.pvd was rewritten after every frame
+  // (and at open), so it lists exactly the frames there are.
 
  private:
   struct Frame {
@@ -314,15 +322,21 @@ class VtkOutput final : public fracdem::Output {
     return pd;
   }
 
+  // VTK writes the frame into memory and the kernel's file layer writes the
+  // file (fracdem/output_file.hpp): on a full disk or an unwritable name VTK's
+  // own file writer aborts the process, the file layer throws a clear error
+  // and leaves no partial frame. Not synced: a frame lost in a power cut is
+  // written again from the last checkpoint.
   void write_polydata(vtkPolyData* pd, const std::string& path) const {
     vtkNew<vtkXMLPolyDataWriter> wr;
-    wr->SetFileName(path.c_str());
+    wr->WriteToOutputStringOn();
     wr->SetInputData(pd);
     wr->SetDataModeToBinary();
     if (compression_ == "lz4") wr->SetCompressorTypeToLZ4();
     else if (compression_ == "zlib") wr->SetCompressorTypeToZLib();
     else wr->SetCompressorTypeToNone();
-    if (wr->Write() != 1) throw std::runtime_error("VTK could not write " + path);
+    if (wr->Write() != 1) throw fracdem::OutputError("VTK could not encode the frame " + path);
+    fracdem::write_file_atomic(path, wr->GetOutputString(), false);
   }
 
   void write_index() {
