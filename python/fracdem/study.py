@@ -4,7 +4,7 @@
     s.run([study.Run("rt", "scenes/wood_rt.yaml", ["quasi_static.max_strain=0.004"])])   # unless --no-run
     d = s.columns(run)                    # its observables (and run.json, the fracdem.Run), or None
     s.draw("curve.png", fig_curve, d)     # fig_curve(d, s.fig_dir / "curve.png"); a failure is a check
-    sys.exit(s.finish("Wood study", {"peak": ...}, markdown_lines))   # summary.json, summary.md
+    sys.exit(s.finish("Wood study", {"peak": ...}, ["Text.", ("Runs", "run", rows, cols)]))   # summary.json, .md
 
 A run is fracdem.Session(fracdem.load(scene, set=..., seed=...)).run(out=OUT/runs/<key>) in a worker process
 (or the runner's command line, --fracdem), its output in run.log there. A folder that holds a completed run of
@@ -29,6 +29,7 @@ import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the studies' pyplot, on Agg)
+from matplotlib.collections import LineCollection  # noqa: E402
 
 plt.rcParams.update({"legend.fontsize": 8, "axes.titlesize": 9, "axes.titlelocation": "left"})
 # breaks.csv's cause names as the frames' break_cause codes
@@ -184,15 +185,10 @@ def parser(doc, out, quick, jobs=2):
     ap.add_argument("--quick", action="store_true", help=quick + "; figures and summary to OUT/quick")
     ap.add_argument("--figures", default=None, help="folder of the figures and summary (default the documented "
                                                     "figures' folder under docs/models/; --quick: OUT/quick)")
-    ap.add_argument("--fracdem", default=None, help="run this runner's command line instead of the Python module")
+    ap.add_argument("--fracdem", default=None, help="run this runner's command line (a path from the current folder) "
+                                                    "instead of the Python module")
     ap.add_argument("--no-run", action="store_true", help="only analyse the runs that exist")
     return ap
-
-
-def resolve(path, root):
-    """A path from the command line: as is if absolute, else from the current folder if it is there, else from root."""
-    p = Path(path)
-    return p if p.is_absolute() else (Path.cwd() / p if (Path.cwd() / p).exists() else Path(root) / p)
 
 
 def command_line():
@@ -224,7 +220,7 @@ class Study:
         for d in (self.runs_dir, self.fig_dir):
             d.mkdir(parents=True, exist_ok=True)
         self.jobs, self.threads = max(1, args.jobs), 1
-        self.runner = resolve(args.fracdem, root) if args.fracdem else None
+        self.runner = Path.cwd() / args.fracdem if args.fracdem else None
         if self.runner is not None and not args.no_run and not self.runner.exists():
             sys.exit(f"{Path(sys.argv[0]).name}: no runner at {args.fracdem} (build it: scripts/build)")
         self.history = read_history(self.out / "history.json")
@@ -267,6 +263,18 @@ class Study:
         """Records a finding for the summary's checks."""
         self.checks.append(message)
 
+    def cracks(self, res, name):
+        """crack_state() of a fracdem.Run, or None; a frame not read, or one breaks.csv does not match, is a check."""
+        try:
+            c = crack_state(res, self.root)
+        except Exception as e:  # noqa: BLE001
+            self.check(f"{name}: crack frame not read: {type(e).__name__}: {e}")
+            return None
+        if not c["info"]["mapping_checked"]:
+            self.check(f"{name}: breaks.csv did not match the frame's broken bonds; "
+                       f"{c['info']['drawn_as_points']} later breaks drawn as points")
+        return c
+
     def draw(self, names, fn, *args):
         """fn(*args, *paths) draws the figures names (one or a list) into the figures folder; returns its value.
 
@@ -285,9 +293,9 @@ class Study:
     def finish(self, title, summary, sections, note="", ok="every run completed"):
         """Writes summary.json and summary.md into the figures folder, prints the checks; returns the exit status.
 
-        summary: the study's own entries (they may replace "mode"); sections: the Markdown lines between the
-        common header (mode, command, times, note, history) and the checks and figures; ok: the check when
-        there is none. The exit status is 1 if a planned run failed.
+        summary: the study's own entries; sections: a markdown() spec of what comes between the common header
+        (mode, command, times, note, history) and the checks and figures; ok: the check when there is none.
+        The exit status is 1 if a planned run failed.
         """
         failed = [r.key for r in self.planned if self.result(r) is None]
         checks = (self.checks + [f"failed: {k}: {self.states.get(k, 'missing (not run here, or not completed)')}"
@@ -307,7 +315,7 @@ class Study:
                  f"(run.json): {summ['run_seconds_total']:.0f} s. {note}".rstrip(), ""]
         lines += [f"- {h['started']}: `{h['command']}`: run phase {h['run_phase_seconds']:.0f} s, ran {h['ran']}, "
                   f"skipped {h['skipped']}, failed {h['failed']}" for h in self.history] + [""] * bool(self.history)
-        lines += sections + ["## Checks", ""] + [f"- {s}" for s in summ["checks"]]
+        lines += markdown(sections) + ["## Checks", ""] + [f"- {s}" for s in summ["checks"]]
         (self.fig_dir / "summary.md").write_text("\n".join(lines + ["", "## Figures", ""] + [f"- {f}" for f in
                                                                                            self.figures] + [""]))
         print(f"figures and summary in {self.rel(self.fig_dir)} ({time.time() - self.t0:.0f} s)")
@@ -381,15 +389,23 @@ def md_table(header, rows):
     return ["| " + " | ".join(map(str, r)) + " |" for r in [header, ["---"] * len(header)] + list(rows)]
 
 
-def metric_table(first, items, cols, cell=fmt, last=None, title=None):
+def table(title, first, items, cols, cell=fmt, last=None):
     """A Markdown table and a blank line: one row per (label, {key: value}) of items, a column per (key, title) of cols.
 
-    first: the title of the label column; cell(value): a cell's text; last: an optional (title, fn(values)) column;
-    title: a section heading before the table.
+    title: a section heading before the table (None: none); first: the title of the label column; cell(value): a
+    cell's text; last: an optional (title, fn(values)) column.
     """
     head = [first] + [t for _, t in cols] + ([last[0]] if last else [])
     return ([f"## {title}", ""] if title else []) + md_table(head, [
         [label] + [cell(m.get(k)) for k, _ in cols] + ([last[1](m)] if last else []) for label, m in items]) + [""]
+
+
+def markdown(spec):
+    """Markdown lines from a spec: a text is a paragraph (or a heading), a tuple the arguments of a table()."""
+    lines = []
+    for part in spec:
+        lines += [part, ""] if isinstance(part, str) else table(*part)
+    return lines
 
 
 def stats(values):
@@ -499,11 +515,30 @@ def band(ax, x, y, label, color, log=False):
     ax.fill_between(x[keep], lo[keep], (mu + sd)[keep], color=color, alpha=0.15, lw=0)
 
 
-def grid(*axes):
-    """The studies' light grid on each of the axes; returns them."""
-    for a in axes:
-        a.grid(True, lw=0.3, alpha=0.5)
-    return axes
+def style(ax, legend="best", size=None, grid="major", **props):
+    """ax.set(**props), the studies' light grid (of the ticks grid: "major", "both") and a legend at legend (None:
+    none) in font size size; returns ax."""
+    ax.set(**props)
+    ax.grid(True, which=grid, lw=0.3, alpha=0.5)
+    if legend:
+        ax.legend(loc=legend, fontsize=size)
+    return ax
+
+
+def crack_panel(ax, c, layers, marker=None, pad=0.0):
+    """Draws a crack_state() c on ax in mm: the bonds of each (selection, colour, width, zorder) of layers, the breaks
+    drawn as points in the colour marker(family, cause) gives (None or a false value: none); the axes' limits the
+    points' ± pad (mm), equal aspect. Returns the points in mm."""
+    P = c["pts"] * 1e3
+    segs = np.stack([P[c["conn"][:, 0]], P[c["conn"][:, 1]]], axis=1)
+    for sel, color, lw, z in layers:
+        ax.add_collection(LineCollection(segs[sel], colors=color, linewidths=lw, zorder=z))
+    for x, y, family, cause in c["markers"]:
+        if marker is not None and marker(family, cause):
+            ax.plot(x * 1e3, y * 1e3, "o", ms=2.5, color=marker(family, cause), zorder=5)
+    ax.set(xlim=(P[:, 0].min() - pad, P[:, 0].max() + pad), ylim=(P[:, 1].min() - pad, P[:, 1].max() + pad),
+           aspect="equal")
+    return P
 
 
 def save(fig, path, dpi=150, rect=None, tight=True, colors=None):

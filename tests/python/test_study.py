@@ -50,13 +50,14 @@ def test_a_study_writes_its_summary_with_the_failures_and_checks(tmp_path, monke
     assert m == {"k": 1.0, "last_step": 1500.0, "run_folder": "out/runs/good", "seed": None, "sets": SETS}
     assert s.draw("broken.png", lambda path: 1 / 0) is None and s.figures == []
     s.check("a finding")
-    assert s.finish("Test study", {"answer": 42}, ["## Section", ""]) == 1
+    sections = ["## Section", ("Table", "run", [("r1", {"a": 1})], [("a", "A")])]   # a study.markdown() spec
+    assert s.finish("Test study", {"answer": 42}, sections) == 1
     summ = json.loads((tmp_path / "figs" / "summary.json").read_text())
     assert summ["answer"] == 42 and summ["mode"] == "default" and summ["run_seconds_total"] > 0
     assert summ["checks"][:2] == ["broken.png not drawn: ZeroDivisionError: division by zero", "a finding"]
     assert summ["checks"][2].startswith("failed: bad: failed (SceneError")
     md = (tmp_path / "figs" / "summary.md").read_text()
-    assert md.startswith("# Test study") and "## Section" in md and "- a finding" in md
+    assert md.startswith("# Test study") and "## Section\n\n## Table\n\n| run | A |" in md and "- a finding" in md
 
 
 def test_stats_aggregate_and_their_table_cells():
@@ -67,8 +68,12 @@ def test_stats_aggregate_and_their_table_cells():
     agg = study.aggregate([{"a": 1, "b": True, "c": "x"}, {"a": 3, "b": False, "c": "y"}])
     assert agg == {"a": study.stats([1, 3]), "realisations": 2}
     assert [study.fmt(v) for v in (None, float("inf"), True, 1.234567, 7)] == ["–", "–", "yes", "1.235", "7"]
-    assert study.metric_table("run", [("r1", {"a": 1.5})], [("a", "A")]) == ["| run | A |", "| --- | --- |",
-                                                                            "| r1 | 1.5 |", ""]
+    table = ["| run | A |", "| --- | --- |", "| r1 | 1.5 |", ""]
+    assert study.table(None, "run", [("r1", {"a": 1.5})], [("a", "A")]) == table
+    spec = ["Some text.", ("Runs", "run", [("r1", {"a": 1.5})], [("a", "A")]),
+            (None, "run", [("r1", {"a": 1.5, "b": "x"})], [("a", "A")], str, ("B", lambda m: m["b"]))]
+    assert study.markdown(spec) == (["Some text.", "", "## Runs", ""] + table
+                                    + ["| run | A | B |", "| --- | --- | --- |", "| r1 | 1.5 | x |", ""])
 
 
 def test_trend_checks_say_whether_a_mean_grows_with_the_parameter():
@@ -116,7 +121,7 @@ def crack_run(folder, breaks):
     return fracdem.read_run(str(folder))
 
 
-def test_crack_state_adds_the_breaks_after_the_last_frame(tmp_path):
+def test_crack_state_adds_the_breaks_after_the_last_frame(tmp_path, monkeypatch):
     run = crack_run(tmp_path / "ok", [(8, "a", 1, 1.5, "strain"), (15, "b", 0, 1.0, "peeling")])
     c = study.crack_state(run, tmp_path)
     assert c["cause"].tolist() == [0, 1, study.CAUSES["peeling"]] and c["markers"] == []
@@ -129,6 +134,19 @@ def test_crack_state_adds_the_breaks_after_the_last_frame(tmp_path):
     c = study.crack_state(run, tmp_path)
     assert c["cause"].tolist() == [0, 1, 0] and c["markers"] == [(1.0, 0.5, "b", study.CAUSES["peeling"])]
     assert not c["info"]["mapping_checked"] and c["info"]["drawn_as_points"] == 1
+    # a Study's cracks(): the same state, a mismatch or a frame not read is a check
+    monkeypatch.chdir(tmp_path)
+    s = study.Study(study.parser("A test.\n\nEpilog.", "out", "fewer").parse_args([]), tmp_path, "figs")
+    assert s.cracks(run, "bad")["markers"] == c["markers"] and s.cracks(object(), "none") is None
+    assert s.checks[0] == "bad: breaks.csv did not match the frame's broken bonds; 1 later breaks drawn as points"
+    assert s.checks[1].startswith("none: crack frame not read: AttributeError")
+    # crack_panel() draws the layers in mm and the breaks drawn as points, and fits the axes to the points
+    fig, ax = study.plt.subplots()
+    P = study.crack_panel(ax, c, [(c["cause"] == 0, "0.7", 0.5, 1), (c["cause"] != 0, "red", 2.0, 2)],
+                          lambda family, cause: "blue", pad=0.1)
+    assert P.tolist() == [[0, 0], [1000, 0], [2000, 0]] and len(ax.collections) == 2 and len(ax.lines) == 1
+    assert ax.get_xlim() == (-0.1, 2000.1) and ax.get_aspect() == 1.0
+    study.plt.close(fig)
 
 
 def test_the_runners_warnings_and_unrelaxed_steps_become_checks(tmp_path):
