@@ -94,6 +94,7 @@ class Ensemble {
     };
     auto base = load(o_.sets, "");
     if (!base) return kBadScene;
+    if (!o_.key.empty() && !key_is_a_column(*base)) return kUsage;
     base_seed_ = base->seed();
     scenes_.emplace(-1, *base);
     // Realisations without overrides of their own differ only in the seed: the one load serves them all.
@@ -132,6 +133,25 @@ class Ensemble {
   }
 
   const fs::path& out_dir() const { return out_; }
+
+  // --key names a column of observables.csv: known from a session of the
+  // scene before anything runs (it used to fail after every realisation ran).
+  bool key_is_a_column(const CheckedScene& scene) const {
+    std::vector<std::string> names;
+    try {
+      names = Session(scene).observable_names();
+    } catch (const std::exception& e) {
+      if (rank_ == 0) std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", e.what());
+      return false;
+    }
+    if (std::find(names.begin(), names.end(), o_.key) != names.end()) return true;
+    std::string columns;
+    for (const auto& n : names) (columns += columns.empty() ? "" : ", ") += n;
+    if (rank_ == 0)
+      std::fprintf(stderr, "fracdem: error: --key %s: observables.csv of %s has no such column; it has: %s\n",
+                   o_.key.c_str(), o_.scene.c_str(), columns.c_str());
+    return false;
+  }
 
   int run_coordinator() {
     std::error_code ec;

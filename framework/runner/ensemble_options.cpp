@@ -68,11 +68,11 @@ bool parse_ensemble_options(int argc, char** argv, EnsembleOptions& o, std::stri
         o.realization_sets[static_cast<long>(*idx)].push_back(v->substr(colon + 1));
       } else if (auto v = value("--jobs")) {
         auto j = whole(*v, 1, 4096);
-        if (!j) { err = "--jobs expects a whole number >= 1, found '" + *v + "'"; return false; }
+        if (!j) { err = "--jobs expects a whole number from 1 to 4096, found '" + *v + "'"; return false; }
         o.jobs = static_cast<int>(*j);
       } else if (auto v = value("--threads")) {
         auto t = whole(*v, 1, 1024);
-        if (!t) { err = "--threads expects a whole number >= 1, found '" + *v + "'"; return false; }
+        if (!t) { err = "--threads expects a whole number from 1 to 1024, found '" + *v + "'"; return false; }
         o.threads = static_cast<int>(*t);
       } else if (s == "--no-plots") o.plots = false;
       else if (s == "--quiet") o.quiet = true;

@@ -54,6 +54,24 @@ void catch_stop_signals() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGUSR1, SIGXCPU}) std::signal(sig, on_signal);
 }
 
+// A FRACDEM_PLUGIN_PATH folder that does not exist is a typo more often than
+// not; its plugins would be reported unknown without a hint why.
+void warn_missing_plugin_folders() {
+  const char* env = std::getenv("FRACDEM_PLUGIN_PATH");
+  if (!env) return;
+  const std::string s = env;
+  for (std::size_t start = 0; start <= s.size();) {
+    std::size_t end = s.find(':', start);
+    if (end == std::string::npos) end = s.size();
+    const std::string dir = s.substr(start, end - start);
+    std::error_code ec;
+    if (!dir.empty() && !fs::is_directory(dir, ec))
+      std::fprintf(stderr, "fracdem: warning: FRACDEM_PLUGIN_PATH names %s, which is not a folder%s\n", dir.c_str(),
+                   fs::exists(dir, ec) ? "" : " (it does not exist)");
+    start = end + 1;
+  }
+}
+
 const char* kUsageFormat =
     "usage:\n"
     "  fracdem run SCENE [--out DIR] [--set key.path=value]... [--threads N] [--seed S]\n"
@@ -97,7 +115,7 @@ bool parse(int argc, char** argv, Args& a, std::string& err) {
         const std::string v = value("--threads");
         char* end = nullptr;
         const long t = std::strtol(v.c_str(), &end, 10);
-        if (!end || *end || t < 1 || t > 1024) { err = "--threads expects a whole number >= 1, found '" + v + "'"; return false; }
+        if (!end || *end || t < 1 || t > 1024) { err = "--threads expects a whole number from 1 to 1024, found '" + v + "'"; return false; }
         a.threads = static_cast<int>(t);
       } else if (s == "--seed" || s.rfind("--seed=", 0) == 0) {
         const std::string v = value("--seed");
@@ -347,6 +365,7 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stdout);
     return kExitOk;
   }
+  warn_missing_plugin_folders();
   // The ensemble parses its own options (and may start MPI before it does).
   if (argc >= 2 && std::strcmp(argv[1], "ensemble") == 0) return fracdem::runner::ensemble_main(argc, argv);
   if (!parse(argc, argv, a, err)) {

@@ -2,8 +2,33 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 namespace fracdem {
+
+std::string printable_message(const std::string& text, std::size_t limit) {
+  std::string out;
+  const bool cut = text.size() > limit;
+  const std::size_t head = cut ? limit * 3 / 4 : text.size(), tail = cut ? limit / 4 : 0;
+  auto put = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to; ++k) {
+      const unsigned char c = static_cast<unsigned char>(text[k]);
+      if (c < 0x20 || c == 0x7f) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02x", c);
+        out += buf;
+      } else {
+        out += static_cast<char>(c);
+      }
+    }
+  };
+  put(0, head);
+  if (cut) {
+    out += " … (" + std::to_string(text.size() - head - tail) + " characters cut) … ";
+    put(text.size() - tail, text.size());
+  }
+  return out;
+}
 
 std::string Diagnostic::format() const {
   std::string s = where.file;

@@ -72,6 +72,11 @@ const PluginInfo& PluginCatalog::get(const std::string& family, const std::strin
   for (auto& d : dirs_) {
     fs::path p = fs::path(d) / file_name(family, name);
     std::error_code ec;
+    // A link that cannot be followed (a loop, a missing target) is there but
+    // unusable: say so instead of "unknown plugin".
+    if (fs::is_symlink(fs::symlink_status(p, ec)) && !fs::exists(fs::status(p, ec)))
+      throw PluginError(p.string() + " is a symbolic link that cannot be followed (" +
+                        (ec ? ec.message() : std::string("its target is missing")) + ")");
     if (fs::exists(p, ec)) {
       const std::string canon = fs::weakly_canonical(p, ec).string();
       if (seen.insert(canon).second) found.push_back(p.string());

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace fracdem {
 
@@ -23,17 +24,20 @@ namespace {
 // polygons_settling): 848 / 944 MiB, 804 / 896 MiB, 263 / 275 MiB.
 constexpr double kParticle = 420, kRotations = 140, kBond = 190, kContacts = 3 * 80, kVertex = 80;
 
+// "8G", "512M", "64k" or a number of bytes; -1 for anything else.
 double parse_size(const std::string& text) {
   char* end = nullptr;
   double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || !(v >= 0)) return -1;
+  if (end == text.c_str() || !(v >= 0) || !std::isfinite(v)) return -1;
   switch (*end) {
-    case 'k': case 'K': v *= 1024; break;
-    case 'm': case 'M': v *= 1024.0 * 1024; break;
-    case 'g': case 'G': v *= 1024.0 * 1024 * 1024; break;
+    case 'k': case 'K': v *= 1024, ++end; break;
+    case 'm': case 'M': v *= 1024.0 * 1024, ++end; break;
+    case 'g': case 'G': v *= 1024.0 * 1024 * 1024, ++end; break;
     default: break;
   }
-  return v;
+  if (*end == 'i' || *end == 'B') ++end;  // "8GiB", "8GB"
+  if (*end == 'B') ++end;
+  return *end == '\0' ? v : -1;
 }
 
 double read_number(const char* path) {
@@ -62,8 +66,14 @@ double available_bytes(std::string& source) {
   auto take = [&](double v, const char* what) {
     if (v >= 0 && (best < 0 || v < best)) best = v, source = what;
   };
-  if (const char* env = std::getenv("FRACDEM_MEMORY_LIMIT"); env && *env)
-    take(parse_size(env), "FRACDEM_MEMORY_LIMIT");
+  if (const char* env = std::getenv("FRACDEM_MEMORY_LIMIT"); env && *env) {
+    const double limit = parse_size(env);
+    // A limit the user set and we cannot read must not be ignored in silence.
+    if (limit < 0)
+      throw std::runtime_error(std::string("FRACDEM_MEMORY_LIMIT=") + env +
+                               ": expected a size such as 8G, 512M, 64k or a number of bytes");
+    take(limit, "FRACDEM_MEMORY_LIMIT");
+  }
   const double max = read_number("/sys/fs/cgroup/memory.max"), used = read_number("/sys/fs/cgroup/memory.current");
   if (max >= 0) take(max - std::max(0.0, used), "the cgroup's memory.max");
   std::ifstream mi("/proc/meminfo");

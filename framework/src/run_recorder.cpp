@@ -16,12 +16,28 @@ namespace {
 
 // Files an earlier run left in the output folder would mix with this run's
 // frames; remove exactly the names fracdem writes, nothing else.
-void remove_previous_output(const std::string& dir) {
+bool is_output_name(const std::string& name) {
   static const std::regex ours(
       R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds|polygons)_[0-9]+\.vtp)(\.tmp)?)");
+  return std::regex_match(name, ours);
+}
+
+void remove_previous_output(const std::string& dir) {
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file() && std::regex_match(it->path().filename().string(), ours)) fs::remove(it->path(), ec);
+    if (it->is_regular_file() && is_output_name(it->path().filename().string())) fs::remove(it->path(), ec);
+}
+
+// A scene file kept in the output folder under a name the run writes
+// (run.json, scene.resolved.yaml) would be deleted or overwritten.
+void refuse_scene_among_outputs(const std::string& scene_file, const std::string& dir) {
+  std::error_code ec;
+  const fs::path scene(scene_file);
+  if (scene_file.empty() || !fs::exists(scene, ec) || !is_output_name(scene.filename().string())) return;
+  if (fs::equivalent(fs::absolute(scene).parent_path(), dir, ec))
+    throw OutputError("the scene file " + scene_file + " lies in the output folder " + dir +
+                      " under the name of a file the run writes, and would be overwritten: move or rename it, or "
+                      "give another --out");
 }
 
 // step_000000001000.fdc: 1000; -1 for a name that is not a checkpoint's.
@@ -51,6 +67,7 @@ void RunRecorder::open_folder(const std::string& out_dir, bool restarted, const 
   try {
     // A restarted run continues the files of the run it restarts (the outputs
     // cut them back to the checkpoint in their open()), once all can.
+    refuse_scene_among_outputs(scene_.file, out_dir);
     if (restarted) check_resume();
     else remove_previous_output(out_dir);
     remove_checkpoints_after(restarted ? world_.step : -1);

@@ -346,23 +346,101 @@ class SceneReader {
   const Location top_;
 };
 
+// Scene files are written by hand or by scripts: a few kB. Models are made by
+// generator plugins, never listed, so a file of many MiB is a mistake, and
+// parsing one costs a minute and gigabytes before any error could be said.
+constexpr std::size_t kMaxSceneBytes = 4u << 20;
+// Flow collections ([ and {) nested deeper than this are a mistake too; the
+// parser recurses on them.
+constexpr int kMaxNesting = 64;
+
+std::string scene_too_large(std::size_t bytes) {
+  return "the scene is " + std::to_string(bytes) + " bytes; scene files are limited to " +
+         std::to_string(kMaxSceneBytes) + " bytes (4 MiB): a model is made by its generator's parameters, not listed";
+}
+
+// Checks what the YAML parser handles badly before it runs: size and nesting.
+bool scene_text_is_sane(const std::string& text, const std::string& name, Diagnostics& diag) {
+  if (text.size() > kMaxSceneBytes) {
+    diag.error(Location{name, 0, 0}, "", scene_too_large(text.size()));
+    return false;
+  }
+  int depth = 0, line = 1, column = 0;
+  char quote = 0;
+  bool comment = false;
+  for (const char c : text) {
+    ++column;
+    if (c == '\n') {
+      ++line, column = 0, comment = false;
+      if (quote == '\'') quote = 0;  // a plain scalar's apostrophe ("don't") is not a quote
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#') comment = true;
+    else if (c == '"' || c == '\'') quote = c;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) {
+        diag.error(Location{name, line, column}, "",
+                   "nesting deeper than " + std::to_string(kMaxNesting) + " levels of [ ] or { }: a scene is a few "
+                   "levels deep; look for brackets that are not closed");
+        return false;
+      }
+    } else if (c == ']' || c == '}') {
+      depth = std::max(0, depth - 1);
+    }
+  }
+  return true;
+}
+
+// "; line 3 is indented with a tab ..." when the line of a parse error, or the
+// line before it, starts with a tab: YAML allows only spaces there.
+std::string tab_hint(const std::string& text, int error_line) {
+  int line = 1;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    if (line == error_line - 1 || line == error_line) {
+      const std::size_t first = text.find_first_not_of(' ', at);
+      if (first < end && text[first] == '\t')
+        return "; line " + std::to_string(line) + " is indented with a tab: YAML indents with spaces only";
+    }
+    if (line >= error_line) break;
+    at = end + 1;
+    ++line;
+  }
+  return "";
+}
+
 }  // namespace
 
 Scene load_scene_text(const std::string& text, const std::string& name, const SceneOptions& opts,
                       PluginCatalog& catalog, Diagnostics& diag) {
   Scene scene;
   scene.file = name;
-  YAML::Node root;
+  if (!scene_text_is_sane(text, name, diag)) return scene;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    diag.error(Location{name, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+    diag.error(Location{name, e.mark.line + 1, e.mark.column + 1}, "",
+               "malformed YAML: " + e.msg + tab_hint(text, e.mark.line + 1));
     return scene;
   } catch (const YAML::Exception& e) {
     diag.error(Location{name, 0, 0}, "", "malformed YAML: " + e.msg);
     return scene;
   }
-  return load_scene_yaml(root, name, opts, catalog, diag);
+  if (documents.size() > 1) {
+    const YAML::Mark m = documents[1].Mark();
+    diag.error(Location{name, m.line + 1, m.column + 1}, "",
+               "a second YAML document (after '---'): a scene file holds one scene; remove the '---' line and "
+               "what follows, or put the second scene in a file of its own");
+    return scene;
+  }
+  return load_scene_yaml(documents.empty() ? YAML::Node() : documents[0], name, opts, catalog, diag);
 }
 
 Scene load_scene_yaml(YAML::Node root, const std::string& name, const SceneOptions& opts, PluginCatalog& catalog,
@@ -389,6 +467,15 @@ Scene load_scene_yaml(YAML::Node root, const std::string& name, const SceneOptio
 }
 
 Scene load_scene(const std::string& file, const SceneOptions& opts, PluginCatalog& catalog, Diagnostics& diag) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) {
+    diag.error(Location{file, 0, 0}, "", "is a directory, not a scene file: give the .yaml file of the scene");
+    return Scene{};
+  }
+  if (const auto size = fs::file_size(file, ec); !ec && size > kMaxSceneBytes) {
+    diag.error(Location{file, 0, 0}, "", scene_too_large(size));
+    return Scene{};
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     diag.error(Location{file, 0, 0}, "", "cannot open the scene file: " + std::string(std::strerror(errno)));

@@ -139,7 +139,8 @@ TEST(InputBadSceneFolder, HoldsEveryRequiredCase) {
   const auto names = bad_scene_names();
   for (const char* required :
        {"unknown_key", "wrong_type", "negative_dt", "fibre_fraction_too_high", "unknown_plugin", "missing_k_or_E",
-        "missing_density", "malformed_yaml", "duplicate_key", "unknown_top_key", "bad_weibull", "many_errors"})
+        "missing_density", "malformed_yaml", "duplicate_key", "unknown_top_key", "bad_weibull", "many_errors",
+        "tab_indent", "second_document", "deep_nesting"})
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required << ".yaml is missing";
 }
 
@@ -459,4 +460,68 @@ TEST(InputSetOverride, ReachesIntoAListEntry) {
   Scene s = load_scene_text(kMaterialsScene, "materials.yaml", opts, catalog, ok);
   ASSERT_TRUE(ok.empty()) << ok.format();
   EXPECT_EQ(s.contacts().at(0).params.list("materials").at(1).number("E"), 3e10);
+}
+
+// ---------------------------------------------------------------------------
+// Hostile scene files (docs/reliability.md "Hostile input").
+
+TEST(InputHostileFile, AFolderGivenAsTheSceneIsNamedAsOne) {
+  const Proc p = run_fracdem("check " + quote(kBadDir.string()));
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.err.find(kBadDir.string() + ": error: is a directory, not a scene file"), std::string::npos) << p.err;
+}
+
+TEST(InputHostileFile, ControlCharactersAndHugeValuesAreEscapedAndCut) {
+  Diagnostics diag;
+  PluginCatalog c;
+  const std::string huge(100000, 'x');
+  load_scene_text("fracdem: 1\nmodel: {type: \"a\\e[2Jb" + huge + "\"}\n", "hostile.yaml", {}, c, diag);
+  const std::string text = diag.format();
+  EXPECT_EQ(text.find('\x1b'), std::string::npos) << "a raw escape reaches the terminal";
+  EXPECT_NE(text.find("unknown generator plugin 'a\\x1b[2Jb"), std::string::npos) << text.substr(0, 300);
+  EXPECT_NE(text.find("characters cut"), std::string::npos);
+  EXPECT_LT(text.size(), 20000u) << "a 100 kB value echoed whole";
+}
+
+TEST(InputHostileFile, AFileOfManyMegabytesIsRefusedBeforeParsing) {
+  const fs::path big = fs::path(::testing::TempDir()) / ("fracdem_big_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(big);
+    out << "fracdem: 1\nlist: [";
+    for (int k = 0; k < 2000000; ++k) out << "1, ";
+    out << "1]\n";
+  }
+  const Proc p = run_fracdem("check " + quote(big.string()));
+  fs::remove(big);
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.err.find("bytes; scene files are limited to 4194304 bytes (4 MiB)"), std::string::npos) << p.err;
+}
+
+// Options and environment out of range say the real bounds, and a setting the
+// runner cannot read is refused or warned about, never ignored in silence.
+TEST(InputHostileFile, OptionsAndEnvironmentOutOfRange) {
+  Proc p = run_fracdem("run " + quote(kValidSmall.string()) + " --threads 1025");
+  EXPECT_EQ(p.status, 1);
+  EXPECT_NE(p.err.find("--threads expects a whole number from 1 to 1024, found '1025'"), std::string::npos) << p.err;
+  p = run_fracdem("ensemble " + quote(kValidSmall.string()) + " --realizations 2 --jobs 100000");
+  EXPECT_EQ(p.status, 1);
+  EXPECT_NE(p.err.find("--jobs expects a whole number from 1 to 4096, found '100000'"), std::string::npos) << p.err;
+  p = run_fracdem("ensemble " + quote(kValidSmall.string()) + " --realizations 2 --key nope --out " +
+                  quote((fs::path(::testing::TempDir()) / "fracdem_never_made").string()));
+  EXPECT_EQ(p.status, 1);
+  EXPECT_NE(p.err.find("--key nope: observables.csv of"), std::string::npos) << p.err;
+  EXPECT_FALSE(fs::exists(fs::path(::testing::TempDir()) / "fracdem_never_made")) << "it ran before it checked";
+  p = run_fracdem("check " + quote(kValidSmall.string()));
+  ASSERT_EQ(p.status, 0) << p.err;
+  const std::string env_bogus = "FRACDEM_MEMORY_LIMIT=bogus " + quote(kRunner);
+  int rc = std::system((env_bogus + " check " + quote(kValidSmall.string()) + " >/dev/null 2>&1").c_str());
+  EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 2) << "FRACDEM_MEMORY_LIMIT=bogus was ignored";
+  const std::string missing = "/nonexistent/fracdem_plugins";
+  const fs::path err = fs::path(::testing::TempDir()) / ("fracdem_env_" + std::to_string(::getpid()));
+  rc = std::system(("FRACDEM_PLUGIN_PATH=" + missing + " " + quote(kRunner) + " check " + quote(kValidSmall.string()) +
+                    " >/dev/null 2>" + quote(err.string())).c_str());
+  EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 0);
+  EXPECT_NE(read_text(err).find("warning: FRACDEM_PLUGIN_PATH names " + missing + ", which is not a folder"),
+            std::string::npos) << read_text(err);
+  fs::remove(err);
 }

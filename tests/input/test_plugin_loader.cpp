@@ -139,6 +139,15 @@ TEST(InputPluginLoader, ConstructorThrowingANonStdExceptionIsAnError) {
   }
 }
 
+TEST(InputPluginLoader, ASymlinkLoopIsNamedAsOne) {
+  const fs::path d = scratch_dir("loop");
+  fs::create_symlink("libfracdem_bond_loop.so", d / "libfracdem_bond_loop.so");
+  PluginCatalog c({d.string()});
+  EXPECT_EQ(get_error(c, "bond", "loop"), (d / "libfracdem_bond_loop.so").string() +
+                                              " is a symbolic link that cannot be followed (Too many levels of "
+                                              "symbolic links)");
+}
+
 TEST(InputPluginLoader, DuplicateNamesBothFiles) {
   PluginCatalog c({kDirA, kDirB});
   EXPECT_EQ(get_error(c, "bond", "twin"), "duplicate bond plugin 'twin': found in " + lib(kDirA, "twin") +

@@ -187,6 +187,17 @@ TEST_F(HostileUse, AFrameThatCannotBeWrittenFailsTheRun) {
   expect_readable_outputs(out, "a frame blocked by a folder");
 }
 
+TEST_F(HostileUse, ASceneFileNamedLikeAnOutputInTheFolderIsNotOverwritten) {
+  const fs::path out = root_ / "own";
+  fs::create_directories(out);
+  fs::copy_file(scene_, out / "run.json");
+  std::string log;
+  EXPECT_EQ(fracdem_run({(out / "run.json").string(), "--out", out.string(), "--quiet"}, &log), 3) << log;
+  EXPECT_NE(log.find("lies in the output folder " + out.string() + " under the name of a file the run writes"),
+            std::string::npos) << log;
+  EXPECT_EQ(read_bytes(out / "run.json"), kScene);
+}
+
 // The progress line's pipe closed before the first line: the run goes on
 // (SIGPIPE ignored, the line switched off) and completes with all its files.
 TEST_F(HostileUse, AClosedPipeForTheProgressLineDoesNotKillTheRun) {
