@@ -76,7 +76,9 @@ class HostileUse : public ::testing::Test {
   }
   // The undisturbed run of the scene (with these --set overrides), once.
   fs::path whole(const std::vector<std::string>& sets = {}) {
-    const fs::path out = root_ / ("whole" + std::to_string(sets.size()));
+    std::string key;
+    for (const auto& x : sets) key += x;
+    const fs::path out = root_ / ("whole" + std::to_string(std::hash<std::string>{}(key)));
     if (fs::exists(out / "run.json")) return out;
     std::vector<std::string> args = {scene_.string(), "--out", out.string(), "--quiet"};
     for (const auto& s : sets) args.insert(args.end(), {"--set", s});
@@ -89,7 +91,10 @@ class HostileUse : public ::testing::Test {
 
 TEST_F(HostileUse, ASecondRunIntoABusyFolderIsRefusedAtOnceNamingTheHolder) {
   const fs::path out = root_ / "shared";
-  const pid_t first = spawn_logged({"run", scene_.string(), "--out", out.string(), "--quiet"}, root_ / "first.log");
+  // Long enough (about 4 s) to be still running on a loaded machine.
+  const pid_t first = spawn_logged({"run", scene_.string(), "--out", out.string(), "--quiet", "--set",
+                                    "stop.max_steps=100000"},
+                                   root_ / "first.log");
   ASSERT_GT(first, 0);
   wait_until([&] { return fs::exists(out / "run.json"); });
   std::string log;
@@ -101,7 +106,7 @@ TEST_F(HostileUse, ASecondRunIntoABusyFolderIsRefusedAtOnceNamingTheHolder) {
   EXPECT_NE(log.find("nothing was run"), std::string::npos) << log;
   EXPECT_EQ(exit_code(first), 0) << read_bytes(root_ / "first.log");
   // The folder holds the first run's files, and only them.
-  expect_same_outputs(whole(), out, "the run that had the folder");
+  expect_same_outputs(whole({"stop.max_steps=100000"}), out, "the run that had the folder");
 }
 
 TEST_F(HostileUse, ASecondEnsembleOnABusyFolderIsRefused) {
@@ -125,6 +130,36 @@ TEST_F(HostileUse, ASecondEnsembleOnABusyFolderIsRefused) {
   EXPECT_EQ(exit_code(first), 0) << read_bytes(root_ / "first.log");
   for (const char* r : {"realization_0000", "realization_0001"})
     EXPECT_NE(read_bytes(out / r / "run.json").find("\"status\": \"completed\""), std::string::npos) << r;
+}
+
+// A driver killed with SIGKILL used to leave its realisations running as
+// orphans; a resumed ensemble then ran the same realisation twice at once.
+TEST_F(HostileUse, RealisationsStopWithACheckpointWhenTheirEnsembleIsKilled) {
+  const fs::path out = root_ / "orphans";
+  const std::vector<std::string> args = {"ensemble", scene_.string(), "--realizations", "1", "--jobs", "1",
+                                         "--out",    out.string(),    "--no-plots",      "--quiet",
+                                         "--set",    "stop.max_steps=150000"};
+  const pid_t driver = spawn_logged(args, root_ / "driver.log");
+  const fs::path run = out / "realization_0000";
+  wait_until([&] { return !checkpoints_of(run).empty(); });
+  ASSERT_FALSE(checkpoints_of(run).empty()) << read_bytes(root_ / "driver.log");
+  ::kill(driver, SIGKILL);
+  EXPECT_EQ(exit_code(driver), 128 + SIGKILL);
+  // The child sees its parent die, stops like on SIGTERM and says so.
+  wait_until([&] { return read_bytes(run / "run.json").find("\"status\": \"running\"") == std::string::npos; });
+  EXPECT_NE(read_bytes(run / "run.json").find("\"status\": \"interrupted\""), std::string::npos)
+      << read_bytes(run / "run.json").substr(0, 400);
+  // The next ensemble continues it from its checkpoint.
+  std::string cmd = fracdem_binary();
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += shell_quote(a);
+  }
+  int status = 0;
+  const std::string log = run_command(cmd, status);
+  EXPECT_EQ(status, 0) << log;
+  EXPECT_NE(read_bytes(out / "realizations.csv").find(",completed,"), std::string::npos)
+      << read_bytes(out / "realizations.csv");
 }
 
 // Checkpoints of an earlier, larger run in the folder sort after the new run's
