@@ -9,19 +9,18 @@
 // The contract (fracdem/plugin.hpp, Output): open() once before the first
 // write, write() on the steps it is due (every() steps; load steps in a
 // quasi-static run) and at the end of a run, close() on every exit, an error
-// included: leave complete files. Each row goes to the file whole (one fwrite
-// and a flush), so the file is valid up to its last row after any exit. Its
-// place in the file is state that changes during a run: save() records the
-// length written, and a restarted run cuts the file back to it in open() and
-// appends, so rows neither repeat nor go missing.
+// included: leave complete files. The rows go through the kernel's file layer
+// (fracdem/output_file.hpp, AppendFile): each one whole in one write, cut back
+// if a write fails half-way (a full disk), so the file is valid up to its last
+// row after any exit. Its place in the file is state that changes during a
+// run: save() records the length written; a restart asks check_resume()
+// before touching any file, then open() cuts the file back to that length
+// and appends, so rows neither repeat nor go missing.
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <stdexcept>
 #include <string>
 
+#include "fracdem/output_file.hpp"
 #include "fracdem/plugin.hpp"
 
 namespace {
@@ -35,20 +34,13 @@ class EnergyTable final : public fracdem::Output {
   }
   std::int64_t every() const override { return every_; }
 
+  void check_resume(const fracdem::OutputContext& ctx) const override {
+    fracdem::AppendFile::check_resumable(ctx.out_dir + "/energies.csv", resume_);
+  }
+
   void open(const fracdem::OutputContext& ctx) override {
-    path_ = ctx.out_dir + "/energies.csv";
-    if (resume_ > 0) {  // restarted: the rows up to the checkpoint are there, the rest goes
-      std::error_code ec;
-      const auto have = std::filesystem::file_size(path_, ec);
-      if (ec || have < static_cast<std::uintmax_t>(resume_))
-        throw std::runtime_error("cannot continue " + path_ + ": the checkpoint was written when it had " +
-                                 std::to_string(resume_) + " bytes; restart into the run's own output folder");
-      std::filesystem::resize_file(path_, static_cast<std::uintmax_t>(resume_));
-    }
-    file_ = std::fopen(path_.c_str(), resume_ > 0 ? "ab" : "wb");
-    if (!file_) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-    bytes_ = resume_;
-    if (bytes_ == 0) put("step,time,kinetic,potential,total\n");
+    file_.open(ctx.out_dir + "/energies.csv", resume_);  // resume_ = 0: a new file
+    if (resume_ == 0) file_.append("step,time,kinetic,potential,total\n");
   }
 
   void write(const fracdem::OutputContext& ctx) override {
@@ -56,27 +48,20 @@ class EnergyTable final : public fracdem::Output {
     char row[160];
     std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g\n", static_cast<long long>(ctx.world.step),
                   ctx.world.time, ek, ep, ek + ep);
-    put(row);
+    file_.append(row);
   }
 
-  void close(const fracdem::OutputContext&) noexcept override {
-    if (file_) std::fclose(file_), file_ = nullptr;
-  }
+  void close(const fracdem::OutputContext&) noexcept override { file_.close(); }
 
-  void save(fracdem::CheckpointWriter& out) const override { out.put("bytes", bytes_); }
+  void save(fracdem::CheckpointWriter& out) const override {
+    file_.sync();  // on disk before the checkpoint names its length
+    out.put("bytes", static_cast<std::int64_t>(file_.size()));
+  }
   void restore(const fracdem::CheckpointReader& in) override { resume_ = in.scalar<std::int64_t>("bytes"); }
 
  private:
-  void put(const std::string& text) {
-    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0)
-      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-    bytes_ += static_cast<std::int64_t>(text.size());
-  }
-
   std::int64_t every_;
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  std::int64_t bytes_ = 0;   // written so far: the checkpoint's place in the file
+  fracdem::AppendFile file_;
   std::int64_t resume_ = 0;  // from restore(): the length to cut back to
 };
 
