@@ -22,10 +22,15 @@ bool is_output_name(const std::string& name) {
   return std::regex_match(name, ours);
 }
 
-void remove_previous_output(const std::string& dir) {
+// All of them for a run from the start; for a restart only the temporary
+// files a killed run left half-written (its complete files it continues).
+void remove_previous_output(const std::string& dir, bool temporaries_only) {
   std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file() && is_output_name(it->path().filename().string())) fs::remove(it->path(), ec);
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!it->is_regular_file() || !is_output_name(name)) continue;
+    if (!temporaries_only || it->path().extension() == ".tmp") fs::remove(it->path(), ec);
+  }
 }
 
 // A scene file kept in the output folder under a name the run writes
@@ -69,7 +74,7 @@ void RunRecorder::open_folder(const std::string& out_dir, bool restarted, const 
     // cut them back to the checkpoint in their open()), once all can.
     refuse_scene_among_outputs(scene_.file, out_dir);
     if (restarted) check_resume();
-    else remove_previous_output(out_dir);
+    remove_previous_output(out_dir, restarted);
     remove_checkpoints_after(restarted ? world_.step : -1);
     write_file_atomic(out_dir + "/scene.resolved.yaml", emit_yaml(scene_.resolved));
     write_run_json(run_json);

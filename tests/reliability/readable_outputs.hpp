@@ -13,7 +13,7 @@ namespace fracdem::test {
 
 // Readable outputs: CSV rows whole and of the header's width, every frame the
 // .pvd lists present and readable by VTK.
-inline void expect_readable_outputs(const fs::path& out, const std::string& what) {
+inline void expect_readable_outputs(const fs::path& out, const std::string& what, bool killed = false) {
   for (const char* csv : {"observables.csv", "breaks.csv"}) {
     if (!fs::exists(out / csv)) continue;
     const std::string text = read_bytes(out / csv);
@@ -30,8 +30,12 @@ inline void expect_readable_outputs(const fs::path& out, const std::string& what
       at = e == std::string::npos ? text.size() : e + 1;
     }
   }
-  for (const auto& e : fs::recursive_directory_iterator(out))
-    EXPECT_NE(e.path().extension(), ".tmp") << what << ": " << e.path() << " left behind";
+  // A failed write removes its temporary file; only a kill can leave one (the restart removes it).
+  if (!killed) {
+    for (const auto& e : fs::recursive_directory_iterator(out)) {
+      EXPECT_NE(e.path().extension(), ".tmp") << what << ": " << e.path() << " left behind";
+    }
+  }
   if (!fs::exists(out / "scene.pvd")) return;
   const std::string pvd = read_bytes(out / "scene.pvd");
   EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << what << ": scene.pvd is cut";

@@ -114,7 +114,7 @@ TEST_F(Interrupts, ASecondSignalEndsTheRunAtOnceAndTheFilesStayReadable) {
   const fs::path out = root_ / "twice";
   const int status = interrupt(out, SIGINT, 2);
   EXPECT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 130));
-  expect_readable_outputs(out, "after two signals");
+  expect_readable_outputs(out, "after two signals", /*killed=*/true);
   ASSERT_FALSE(checkpoints_of(out).empty());
   EXPECT_NO_THROW(fracdem::read_checkpoint_file(checkpoints_of(out).back().string()));
   expect_restart_completes_the_run(out, "restarted after two signals");
@@ -139,8 +139,11 @@ TEST_F(Interrupts, SigkillAtRandomMomentsLeavesAReadableCheckpointAndOutputs) {
     const auto cks = checkpoints_of(out);
     ASSERT_FALSE(cks.empty()) << what;
     EXPECT_NO_THROW(fracdem::read_checkpoint_file(cks.back().string())) << what << ": the newest checkpoint";
-    expect_readable_outputs(out, what);
+    expect_readable_outputs(out, what, /*killed=*/true);
     expect_restart_completes_the_run(out, what + ", restarted");
+    for (const auto& e : fs::recursive_directory_iterator(out)) {
+      EXPECT_NE(e.path().extension(), ".tmp") << what << ": the restart left " << e.path();
+    }
   }
   EXPECT_GE(killed, 3) << "the runs ended before the kills: the test checked nothing";
 }
