@@ -77,10 +77,15 @@ std::array<std::array<double, 6>, 6> frame_stiffness(double E, double G, double 
 }  // namespace
 
 TEST(TimoshenkoBeam, SmallDisplacementsGiveTheFrameStiffnessMatrix) {
-  // One beam of length 1 from (0,0) to (1,0), E = 2, G = E/2 (b = 2a), width 0.3.
-  const double E = 2.0, G = 1.0, h = 0.3, A = h, I = h * h * h / 12, L = 1.0;
+  // One beam of length 1 from (0,0) to (1,0), E = 2, G = E/2 (b = 2a), width 0.3; with the full
+  // section as shear area (κ = 1, the default) and with κ = 5/6: Φ = 12 EI/(κGA L²).
+  const double E = 2.0, h = 0.3, A = h, I = h * h * h / 12, L = 1.0;
+  for (double kappa : {1.0, 5.0 / 6.0})
   for (double orient : {0.0, 0.7}) {
-    auto b = build(beams(2, 1, E, h));
+    const double G = 1.0 * kappa;  // the frame matrix sees G only through the shear area
+    std::string scene = beams(2, 1, E, h);
+    if (kappa != 1.0) scene.replace(scene.find(", width: "), 9, ", shear_factor: " + num(kappa) + ", width: ");
+    auto b = build(scene);
     auto& P = b.world().particles;
     // Turn the element (and its reference) by `orient` before the test: build() set the
     // reference along x, so rotate rigidly and compare in the rotated frame.

@@ -2,7 +2,9 @@
 // beam").
 // The chord from i to j is the element axis at every step; the end rotations
 // are measured relative to it: φ_i = (θ_i − θ_i0) − (ψ − ψ0), wrapped to [−π, π].
-// Flexibilities a = l0/(EA), b = l0/(GA), c = l0³/(EI); Φ = 12 b/c;
+// Flexibilities a = l0/(EA), b = l0/(κGA), c = l0³/(EI); Φ = 12 b/c. κ is the
+// shear correction factor: the shear area is κA. The default κ = 1 takes the
+// full section (as the seed does); 5/6 is the usual value for a rectangle.
 // k_b = EI/(l0³(1+Φ)).
 //   axial, on i along n:  (l − l0)/a                (tension pulls i towards j)
 //   moment on i:          M_i = −k_b l0² ((4+Φ) φ_i + (2−Φ) φ_j)
@@ -36,6 +38,7 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
  public:
   explicit TimoshenkoBeam(const fracdem::Params& p) : E_(p.number("E")), where_(p.where()) {
     G_ = p.has("G") ? p.number("G") : E_ / p.number("b_over_a");
+    kappa_ = p.number("shear_factor");
     if (p.has("width") && p.has("A"))
       throw std::runtime_error(where_ + ": give width or A and I, not both");
     if (p.has("width")) {
@@ -53,6 +56,9 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
     s.number("G").unit("Pa").positive().doc("shear modulus; if absent G = E / b_over_a");
     s.number("b_over_a").unit("1").positive().fallback(2.0).doc(
         "ratio of shear to axial flexibility b/a = E/G (seed default 2: G = E/2); used without G");
+    s.number("shear_factor").unit("1").positive().max(1.0).fallback(1.0).doc(
+        "shear correction factor κ: the shear area is κA (1: the full section, as the seed; 5/6 for a "
+        "rectangular section)");
     s.number("width").unit("m").positive().doc(
         "beam width h at unit thickness: A = h, I = h³/12; or give A and I; neither when the model gives every "
         "bond its own width (wood walls)");
@@ -81,7 +87,7 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
       psi0_[b] = std::atan2(dy, dx);
       const double l0 = t.rest_length[b];
       const double A = own ? t.width[b] : A_, I = own ? t.width[b] * t.width[b] * t.width[b] / 12.0 : I_;
-      const double phi = 12.0 * E_ * I / (G_ * A * l0 * l0);  // Φ = 12 b/c
+      const double phi = 12.0 * E_ * I / (kappa_ * G_ * A * l0 * l0);  // Φ = 12 b/c, shear area κA
       const double kb = E_ * I / (l0 * l0 * l0 * (1.0 + phi));
       ka_[b] = E_ * A / l0;                 // 1/a
       kd_[b] = kb * l0 * l0 * (4.0 + phi);  // diagonal bending stiffness
@@ -151,12 +157,12 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
     const double dl = l - t.rest_length[b];
     return 0.5 * ka_[b] * dl * dl + 0.5 * (kd_[b] * (pi * pi + pj * pj) + 2.0 * ko_[b] * pi * pj);
   }
-  double E_, G_, A_ = 0, I_ = 0;  // A_ = 0: the model's per-bond widths
+  double E_, G_, kappa_, A_ = 0, I_ = 0;  // A_ = 0: the model's per-bond widths
   std::string where_;
   std::vector<double> psi0_, ka_, kd_, ko_;
 };
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.1.0", TimoshenkoBeam,
+FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.2.0", TimoshenkoBeam,
                "corotational 2D Timoshenko beam, seed Eqs. 2-3, docs/physics.md \"Timoshenko beam\"")
