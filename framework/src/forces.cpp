@@ -20,7 +20,10 @@ ForceEvaluator::ForceEvaluator(const Scene& scene, World& world, PluginSet& plug
   track_residual_ = scene_.stop.has("residual_force");
   // --profile splits stage III by contributor: which law dominates a scene.
   for (std::size_t l = 0; l < plugins_.bond_laws.size(); ++l)
-    parts_.push_back({"bonds " + plugins_.bond_names[l], "family " + world_.bonds[l].family + ", with its gather", {}});
+    parts_.push_back({"bonds " + plugins_.bond_names[l],
+                      (world_.bonds[l].family.empty() ? std::string("every bond")
+                                                      : "family " + world_.bonds[l].family) + ", with its gather",
+                      {}});
   if (plugins_.contact) parts_.push_back({"contacts " + scene_.contacts()[0].type, "with its gather", {}});
   parts_.push_back({"walls, gravity, loadings, damping", "", {}});
 }

@@ -56,16 +56,18 @@ void ProgressLine::finish() {
 void print_profile(const std::vector<Stage>& stages, const std::vector<Stage>& force_parts, std::int64_t steps,
                    double wall) {
   std::fprintf(stderr, "profile (%lld steps, %.3f s wall):\n", static_cast<long long>(steps), wall);
-  auto line = [&](const Stage& s) {
-    std::fprintf(stderr, "  %-28s %9.3f s  %5.1f %%  %s\n", s.name.c_str(), s.seconds,
+  // One name column for the stages and their indented parts, as wide as the longest name.
+  int width = 0;
+  for (const auto& s : stages) width = std::max(width, static_cast<int>(s.name.size()));
+  for (const auto& p : force_parts) width = std::max(width, static_cast<int>(p.name.size()) + 2);
+  auto line = [&](const Stage& s, int indent) {
+    std::fprintf(stderr, "  %*s%-*s %9.3f s  %5.1f %%  %s\n", indent, "", width - indent, s.name.c_str(), s.seconds,
                  100.0 * s.seconds / std::max(wall, 1e-12), s.detail.c_str());
   };
   for (auto& s : stages) {
-    line(s);
+    line(s, 0);
     if (s.name != "III forces" || force_parts.size() < 2) continue;
-    for (auto& part : force_parts)
-      std::fprintf(stderr, "    %-26s %9.3f s  %5.1f %%  %s\n", part.name.c_str(), part.seconds,
-                   100.0 * part.seconds / std::max(wall, 1e-12), part.detail.c_str());
+    for (auto& part : force_parts) line(part, 2);
   }
 }
 

@@ -280,5 +280,16 @@ TEST(EndToEnd, ProfileSplitsTheForcesByLaw) {
   for (const char* line : {"III forces", "    bonds timoshenko_beam", "    bonds fiber_pullout",
                            "    walls, gravity, loadings, damping", "V bond history", "V fracture criterion"})
     EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
+  // One column of times for stages and parts however long a name, and no empty family name.
+  EXPECT_EQ(out.find("family ,"), std::string::npos) << out;
+  std::size_t column = std::string::npos;
+  std::istringstream lines(out.substr(out.find("profile (")));
+  std::string heading;
+  std::getline(lines, heading);
+  for (std::string l; std::getline(lines, l) && l.rfind("  ", 0) == 0;) {
+    const std::size_t at = l.find(" s  ");
+    if (column == std::string::npos) column = at;
+    EXPECT_EQ(at, column) << "misaligned: " << l << "\n" << out;
+  }
   fs::remove_all(dir);
 }
