@@ -4,6 +4,7 @@
 // folders file by file (every byte of every CSV, VTK frame and index).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -17,6 +18,31 @@
 namespace fracdem::test {
 
 namespace fs = std::filesystem;
+
+// A beam lattice pulled until beams break, checkpointed every 1000 of its 40000
+// steps: about 1.5 s on one core, long enough to be interrupted or caught
+// running (test_interrupts, test_hostile_use).
+inline const char* kPulledBeamLattice =
+    "fracdem: 1\nseed: 5\n"
+    "model: {type: square_lattice, nx: 30, ny: 10, spacing: 1.0, density: 1.0}\n"
+    "bonds: [{type: timoshenko_beam, E: 100.0, width: 0.3}]\n"
+    "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: 0.05, shape: 4}}, theta_max: 0.2}]\n"
+    "loading:\n"
+    "  - {type: velocity, group: {x_below: 0.5}, v: [0, 0], dofs: xyt}\n"
+    "  - {type: velocity, group: {x_above: 28.5}, v: [0.02, 0], dofs: xyt}\n"
+    "damping: {type: viscous, gamma: 0.2}\n"
+    "integrator: {type: velocity_verlet, dt: 0.01}\n"
+    "output: [{type: csv, every: 50}, {type: vtk, every: 2000}]\n"
+    "checkpoint: {every: 1000, keep: 2}\n"
+    "stop: {max_steps: 40000}\n";
+
+// An empty folder of the test's own under the temporary directory: fracdem_<tag>_<pid>.
+inline fs::path fresh_folder(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("fracdem_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
 
 inline std::string read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -20,20 +20,7 @@ using namespace fracdem::test;
 
 namespace {
 
-// About 1.5 s on one core: long enough to be caught running.
-const char* kScene =
-    "fracdem: 1\nseed: 5\n"
-    "model: {type: square_lattice, nx: 30, ny: 10, spacing: 1.0, density: 1.0}\n"
-    "bonds: [{type: timoshenko_beam, E: 100.0, width: 0.3}]\n"
-    "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: 0.05, shape: 4}}, theta_max: 0.2}]\n"
-    "loading:\n"
-    "  - {type: velocity, group: {x_below: 0.5}, v: [0, 0], dofs: xyt}\n"
-    "  - {type: velocity, group: {x_above: 28.5}, v: [0.02, 0], dofs: xyt}\n"
-    "damping: {type: viscous, gamma: 0.2}\n"
-    "integrator: {type: velocity_verlet, dt: 0.01}\n"
-    "output: [{type: csv, every: 50}, {type: vtk, every: 2000}]\n"
-    "checkpoint: {every: 1000, keep: 2}\n"
-    "stop: {max_steps: 40000}\n";
+const char* const kScene = kPulledBeamLattice;
 
 // Starts `fracdem ARGS...` in the background with stdout and stderr into `log`.
 pid_t spawn_logged(const std::vector<std::string>& args, const fs::path& log) {
@@ -65,9 +52,7 @@ void wait_until(const std::function<bool()>& ready) {
 class HostileUse : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("fracdem_hostile_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = fresh_folder("hostile");
     scene_ = root_ / "scene.yaml";
     std::ofstream(scene_) << kScene;
   }

@@ -59,9 +59,7 @@ const char* kPly =
 class WriteFaults : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("fracdem_write_faults_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = fresh_folder("write_faults");
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(root_);
