@@ -27,6 +27,8 @@ add_library(fracdem_kernel SHARED
   src/quasi_static.cpp
   src/reference_pages.cpp
   src/resources.cpp
+  src/run_log.cpp
+  src/run_progress.cpp
   src/run_recorder.cpp
   src/run_report.cpp
   src/scene.cpp
@@ -42,6 +44,14 @@ add_library(fracdem_kernel SHARED
   src/builtin/loadings.cpp
   src/builtin/viscous_damping.cpp
   src/builtin/walls.cpp)
+# The source revision run.json and --version report, refreshed at every build.
+add_custom_target(fracdem_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp
+  COMMENT "fracdem source revision")
+target_sources(fracdem_kernel PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
+add_dependencies(fracdem_kernel fracdem_revision)
 add_library(fracdem::kernel ALIAS fracdem_kernel)
 add_library(fracdem::fracdem ALIAS fracdem_kernel)  # the name programs on fracdem/session.hpp link
 set_target_properties(fracdem_kernel PROPERTIES OUTPUT_NAME fracdem EXPORT_NAME kernel)
@@ -51,20 +61,28 @@ target_include_directories(fracdem_kernel
 # CGAL (header-only; its exact predicates fall back to GMP) decides the sides in
 # the polygon overlap geometry; it stays private: no public header names it.
 find_package(CGAL REQUIRED)
-target_link_libraries(fracdem_kernel PUBLIC OpenMP::OpenMP_CXX PRIVATE yaml-cpp CGAL::CGAL ${CMAKE_DL_LIBS})
+# run.json is written (and the ensemble reads it) with nlohmann-json, header-only and private.
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(fracdem_kernel PUBLIC OpenMP::OpenMP_CXX PRIVATE yaml-cpp CGAL::CGAL nlohmann_json::nlohmann_json
+                      ${CMAKE_DL_LIBS})
 
 # Private kernel headers, for the runner, the tests and the benchmarks only.
 add_library(fracdem_kernel_private INTERFACE)
 target_include_directories(fracdem_kernel_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 
+# The command line (CLI11, header-only) in a library of its own: tests/cli
+# derives from the very application what every subcommand's help must list.
+find_package(CLI11 2.1 REQUIRED)
+add_library(fracdem_cli STATIC runner/cli.cpp runner/ensemble_sweep.cpp)
+target_include_directories(fracdem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runner)
+target_link_libraries(fracdem_cli PUBLIC fracdem_kernel CLI11::CLI11)
 add_executable(fracdem runner/main.cpp runner/ensemble.cpp runner/ensemble_aggregate.cpp runner/ensemble_mpi.cpp
-                       runner/ensemble_options.cpp runner/ensemble_realization.cpp
-                       runner/ensemble_sweep.cpp
+                       runner/ensemble_realization.cpp
                        runner/child_process.cpp)
 # The runner is a program on the public API (fracdem/session.hpp, catalog.hpp):
 # no private header, no yaml-cpp.
-target_link_libraries(fracdem PRIVATE fracdem_kernel)
+target_link_libraries(fracdem PRIVATE fracdem_kernel fracdem_cli nlohmann_json::nlohmann_json)
 # MPI only for `fracdem ensemble` under mpirun (its work queue); without it the
 # ensemble runs on the local cores and a run under mpirun is refused clearly.
 find_package(MPI COMPONENTS CXX)

@@ -19,6 +19,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -38,11 +40,11 @@
 #include "child_process.hpp"
 #include "ensemble_aggregate.hpp"
 #include "ensemble_mpi.hpp"
+#include "cli.hpp"
 #include "ensemble_options.hpp"
 #include "ensemble_realization.hpp"
 #include "fracdem/folder_lock.hpp"
 #include "fracdem/output_file.hpp"
-#include "fracdem/json_text.hpp"
 #include "fracdem/session.hpp"
 #include "fracdem/version.hpp"
 
@@ -336,8 +338,7 @@ class Ensemble {
     Realization& r = realizations_[k];
     r.wall = wall;
     r.exit = e.exited ? std::to_string(e.code) : "signal " + std::to_string(e.signal);
-    const std::string run_json = slurp(r.dir / "run.json");
-    if (auto s = json_field(run_json, "steps"); !s.empty()) r.steps = std::atoll(s.c_str());
+    if (const auto steps = read_run_json(r.dir / "run.json").steps) r.steps = *steps;
     // 130 and 143: the run caught SIGINT or SIGTERM and wrote a checkpoint (a rerun continues it).
     if (e.exited && e.code == 0) r.status = "completed", r.message = "";
     else if (e.exited && (e.code == 130 || e.code == 143)) r.status = "interrupted", r.message = "checkpoint written";
@@ -369,31 +370,32 @@ class Ensemble {
     }
     write_file_atomic((out_ / "realizations.csv").string(), csv.str());
 
-    std::ostringstream js;
-    js << "{\n  \"fracdem_version\": " << json_string(kVersion) << ",\n  \"scene_file\": " << json_string(o_.scene)
-       << ",\n  \"realizations\": " << o_.realizations << ",\n  \"seed_base\": " << seed_base_ << ",\n  \"set\": [";
-    for (std::size_t k = 0; k < o_.sets.size(); ++k) js << (k ? ", " : "") << json_string(o_.sets[k]);
-    js << "],\n  \"set_realization\": {";
-    bool first = true;
-    for (const auto& [k, v] : o_.realization_sets) {
-      js << (first ? "" : ", ") << json_string(std::to_string(k)) << ": [";
-      for (std::size_t j = 0; j < v.size(); ++j) js << (j ? ", " : "") << json_string(v[j]);
-      js << "]";
-      first = false;
-    }
+    nlohmann::ordered_json js;
+    js["fracdem_version"] = kVersion;
+    js["scene_file"] = o_.scene;
+    js["realizations"] = o_.realizations;
+    js["seed_base"] = seed_base_;
+    js["set"] = o_.sets;
+    nlohmann::ordered_json per = nlohmann::ordered_json::object();
+    for (const auto& [k, v] : o_.realization_sets) per[std::to_string(k)] = v;
+    js["set_realization"] = per;
     long done = 0, failed = 0, interrupted = 0, earlier = 0;
     for (const auto& r : realizations_) {
       done += r.status == "completed", failed += r.status == "failed", interrupted += r.status == "interrupted";
       earlier += r.earlier;
     }
-    js << "},\n  \"ranks\": " << ranks_ << ",\n  \"jobs_per_rank\": " << jobs_ << ",\n  \"threads_per_realization\": "
-       << o_.threads << ",\n  \"started\": " << json_string(started_) << ",\n  \"wall_seconds\": " << json_number(wall_)
-       << ",\n  \"completed\": " << done << ",\n  \"completed_earlier\": " << earlier << ",\n  \"failed\": " << failed
-       << ",\n  \"interrupted\": " << interrupted;
-    if (!agg_key_.empty())
-      js << ",\n  \"aggregate\": {\"key\": " << json_string(agg_key_) << ", \"realizations\": " << agg_n_ << "}";
-    js << "\n}\n";
-    write_file_atomic((out_ / "ensemble.json").string(), js.str());
+    js["ranks"] = ranks_;
+    js["jobs_per_rank"] = jobs_;
+    js["threads_per_realization"] = o_.threads;
+    js["started"] = started_;
+    js["wall_seconds"] = wall_;
+    js["completed"] = done;
+    js["completed_earlier"] = earlier;
+    js["failed"] = failed;
+    js["interrupted"] = interrupted;
+    if (!agg_key_.empty()) js["aggregate"] = {{"key", agg_key_}, {"realizations", agg_n_}};
+    write_file_atomic((out_ / "ensemble.json").string(),
+                      js.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
   }
 
   void aggregate() {
@@ -593,16 +595,13 @@ int ensemble_main(int argc, char** argv) {
     if (mpi) mpi_stop();
     return status;
   };
-  Options o;
-  std::string err;
-  if (!parse_ensemble_options(argc, argv, o, err)) {
-    if (rank == 0) std::fprintf(stderr, "fracdem: error: %s\nusage:\n%s", err.c_str(), kEnsembleUsage);
-    return done(kUsage);
+  CommandLine c;
+  const ParseOutcome parsed = parse_command_line(argc, argv, c);
+  if (parsed.exit_status >= 0) {
+    if (rank == 0) std::fputs(parsed.out.c_str(), stdout), std::fputs(parsed.err.c_str(), stderr);
+    return done(parsed.exit_status);
   }
-  if (o.help) {
-    if (rank == 0) std::printf("usage:\n%s", kEnsembleUsage);
-    return done(kOk);
-  }
+  const Options& o = c.ensemble;
   omp_set_num_threads(1);  // the driver computes nothing; its children take --threads
   const std::string exe = self_executable();
   if (exe.empty()) {

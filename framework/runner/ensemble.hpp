@@ -10,7 +10,4 @@ namespace fracdem::runner {
 // argv[1] is "ensemble". Returns the process's exit status.
 int ensemble_main(int argc, char** argv);
 
-// The usage lines of the command, for fracdem's help.
-extern const char* const kEnsembleUsage;
-
 }  // namespace fracdem::runner

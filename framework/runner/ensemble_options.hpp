@@ -1,5 +1,5 @@
 #pragma once
-// The command line of `fracdem ensemble` (usage in kEnsembleUsage).
+// The options of `fracdem ensemble` (parsed with the rest of the command line in cli.cpp).
 
 #include <cstdint>
 #include <map>
@@ -20,11 +20,7 @@ struct EnsembleOptions {
   std::vector<GridAxis> grid;  // --grid key=v1,v2,…: a sweep, one ensemble per point
   int threads = 1;
   int jobs = 0;  // 0: the cores over --threads (local), 1 per rank (MPI)
-  bool plots = true, quiet = false, help = false;
+  bool plots = true, quiet = false;
 };
-
-// argv[1] is "ensemble". False with `err` the message on a bad option or a
-// missing SCENE or --realizations (not with --help).
-bool parse_ensemble_options(int argc, char** argv, EnsembleOptions& o, std::string& err);
 
 }  // namespace fracdem::runner

@@ -2,9 +2,10 @@
 
 #include <ctime>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -36,12 +37,19 @@ std::string slurp(const fs::path& p) {
   return in ? s.str() : std::string();
 }
 
-// A field of run.json (a flat value: "status": "completed", "steps": 123).
-std::string json_field(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": (\"([^\"]*)\"|[-0-9.eE+]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) return "";
-  return m[2].matched ? m[2].str() : m[1].str();
+RunJson read_run_json(const fs::path& p) {
+  RunJson r;
+  const std::string text = slurp(p);
+  if (text.empty()) return r;
+  // A run.json cut short (a run killed while the file was replaced cannot leave
+  // one, but an old or foreign file can be anything) reads as no run.json.
+  const auto j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return r;
+  r.present = true;
+  if (auto it = j.find("status"); it != j.end() && it->is_string()) r.status = it->get<std::string>();
+  if (auto it = j.find("steps"); it != j.end() && it->is_number_integer()) r.steps = it->get<long long>();
+  if (auto it = j.find("wall_seconds"); it != j.end() && it->is_number()) r.wall_seconds = it->get<double>();
+  return r;
 }
 
 // What an earlier invocation left in a realisation's folder decides what is to do:
@@ -49,18 +57,18 @@ std::string json_field(const std::string& json, const std::string& key) {
 // machine went down) with this scene and a checkpoint → continue from it;
 // anything else (failed, another scene, nothing) → run it from the start.
 void decide(Realization& r) {
-  const std::string run_json = slurp(r.dir / "run.json");
-  if (run_json.empty()) return;
+  const RunJson run = read_run_json(r.dir / "run.json");
+  if (!run.present) return;
   const bool same_scene = slurp(r.dir / "scene.resolved.yaml") == r.resolved;
-  const std::string status = json_field(run_json, "status");
+  const std::string& status = run.status;
   if (same_scene && status == "completed") {
     r.action = Realization::Action::Skip;
     r.status = "completed";
     r.earlier = true;
     r.message = "finished earlier";
     r.exit = "0";
-    if (auto s = json_field(run_json, "steps"); !s.empty()) r.steps = std::atoll(s.c_str());
-    if (auto w = json_field(run_json, "wall_seconds"); !w.empty()) r.wall = std::atof(w.c_str());
+    if (run.steps) r.steps = *run.steps;
+    if (run.wall_seconds) r.wall = *run.wall_seconds;
   } else if (same_scene && status != "failed" && has_checkpoint(r.dir)) {
     r.action = Realization::Action::Restart;
   }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,17 @@ std::string failure_line(const std::filesystem::path& log);
 
 // Small file and text helpers of the ensemble's reports.
 std::string slurp(const std::filesystem::path& p);
-std::string json_field(const std::string& json, const std::string& key);
+
+// What the ensemble reads of a realisation's run.json (nlohmann-json); present
+// false when there is none or it does not parse.
+struct RunJson {
+  bool present = false;
+  std::string status;
+  std::optional<long long> steps;
+  std::optional<double> wall_seconds;
+};
+RunJson read_run_json(const std::filesystem::path& p);
+
 std::string csv_quoted(const std::string& s);
 std::string now_utc();
 

@@ -1,4 +1,5 @@
-// The fracdem command line: run, check, plugins; ensemble lives in ensemble.cpp.
+// The fracdem command line: run, check, plugins, help (parsed in cli.cpp);
+// ensemble lives in ensemble.cpp.
 
 #include <omp.h>
 
@@ -16,8 +17,11 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "cli.hpp"
 #include "ensemble.hpp"
 #include "fracdem/catalog.hpp"
+#include "fracdem/revision.hpp"
+#include "fracdem/run_log.hpp"
 #include "fracdem/session.hpp"
 #include "fracdem/version.hpp"
 
@@ -56,9 +60,10 @@ void catch_stop_signals() {
 
 // A FRACDEM_PLUGIN_PATH folder that does not exist is a typo more often than
 // not; its plugins would be reported unknown without a hint why.
-void warn_missing_plugin_folders() {
+std::vector<std::string> missing_plugin_folders() {
+  std::vector<std::string> warnings;
   const char* env = std::getenv("FRACDEM_PLUGIN_PATH");
-  if (!env) return;
+  if (!env) return warnings;
   const std::string s = env;
   for (std::size_t start = 0; start <= s.size();) {
     std::size_t end = s.find(':', start);
@@ -66,82 +71,14 @@ void warn_missing_plugin_folders() {
     const std::string dir = s.substr(start, end - start);
     std::error_code ec;
     if (!dir.empty() && !fs::is_directory(dir, ec))
-      std::fprintf(stderr, "fracdem: warning: FRACDEM_PLUGIN_PATH names %s, which is not a folder%s\n", dir.c_str(),
-                   fs::exists(dir, ec) ? "" : " (it does not exist)");
+      warnings.push_back("fracdem: warning: FRACDEM_PLUGIN_PATH names " + dir + ", which is not a folder" +
+                         (fs::exists(dir, ec) ? "" : " (it does not exist)"));
     start = end + 1;
   }
+  return warnings;
 }
 
-const char* kUsageFormat =
-    "usage:\n"
-    "  fracdem run SCENE [--out DIR] [--set key.path=value]... [--threads N] [--seed S]\n"
-    "                    [--dry-run] [--profile] [--quiet] [--restart CHECKPOINT [--allow-changes]]\n"
-    "  fracdem run --restart CHECKPOINT [options]   (the scene stored in the checkpoint)\n"
-    "  fracdem check SCENE [--set key.path=value]...\n"
-    "%s"
-    "  fracdem plugins [--describe NAME] [--markdown] [--reference DIR]\n"
-    "  fracdem --version\n";
-
-std::string usage_text() {
-  char buf[2048];
-  std::snprintf(buf, sizeof buf, kUsageFormat, fracdem::runner::kEnsembleUsage);
-  return buf;
-}
-const std::string kUsageText = usage_text();
-const char* const kUsage = kUsageText.c_str();
-
-struct Args {
-  std::string command, scene, out, describe, reference, restart;
-  LoadOptions scene_opts;
-  int threads = 1;
-  bool dry_run = false, profile = false, quiet = false, markdown = false, help = false, allow_changes = false;
-};
-
-bool parse(int argc, char** argv, Args& a, std::string& err) {
-  if (argc < 2) { err = "missing command"; return false; }
-  a.command = argv[1];
-  for (int k = 2; k < argc; ++k) {
-    std::string s = argv[k];
-    auto value = [&](const char* name) -> std::string {
-      const std::string eq = std::string(name) + "=";
-      if (s.rfind(eq, 0) == 0) return s.substr(eq.size());
-      if (k + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
-      return argv[++k];
-    };
-    try {
-      if (s == "--out" || s.rfind("--out=", 0) == 0) a.out = value("--out");
-      else if (s == "--set" || s.rfind("--set=", 0) == 0) a.scene_opts.set.push_back(value("--set"));
-      else if (s == "--threads" || s.rfind("--threads=", 0) == 0) {
-        const std::string v = value("--threads");
-        char* end = nullptr;
-        const long t = std::strtol(v.c_str(), &end, 10);
-        if (!end || *end || t < 1 || t > 1024) { err = "--threads expects a whole number from 1 to 1024, found '" + v + "'"; return false; }
-        a.threads = static_cast<int>(t);
-      } else if (s == "--seed" || s.rfind("--seed=", 0) == 0) {
-        const std::string v = value("--seed");
-        char* end = nullptr;
-        const unsigned long long sd = std::strtoull(v.c_str(), &end, 10);
-        if (!end || *end || v.empty() || v[0] == '-') { err = "--seed expects a whole number >= 0, found '" + v + "'"; return false; }
-        a.scene_opts.seed = sd;
-      } else if (s == "--describe" || s.rfind("--describe=", 0) == 0) a.describe = value("--describe");
-      else if (s == "--dry-run") a.dry_run = true;
-      else if (s == "--profile") a.profile = true;
-      else if (s == "--quiet") a.quiet = true;
-      else if (s == "--markdown") a.markdown = true;
-      else if (s == "--reference" || s.rfind("--reference=", 0) == 0) a.reference = value("--reference");
-      else if (s == "--help" || s == "-h") a.help = true;
-      else if (s == "--restart" || s.rfind("--restart=", 0) == 0) a.restart = value("--restart");
-      else if (s == "--allow-changes") a.allow_changes = true;
-      else if (!s.empty() && s[0] == '-') { err = "unknown option '" + s + "'"; return false; }
-      else if (a.scene.empty()) a.scene = s;
-      else { err = "unexpected argument '" + s + "'"; return false; }
-    } catch (const std::exception& e) {
-      err = e.what();
-      return false;
-    }
-  }
-  return true;
-}
+using Args = runner::CommandLine;
 
 int cmd_plugins(const Args& a) {
   std::vector<std::string> errors;
@@ -198,7 +135,7 @@ struct Restart {
   std::string out_dir;
 };
 
-bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
+bool find_checkpoint(const std::string& where, Restart& r, std::string& err, RunLog& log) {
   std::vector<fs::path> candidates;
   std::error_code ec;
   if (fs::is_directory(where, ec)) {
@@ -218,7 +155,8 @@ bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
       r.file = read_checkpoint(c.string());
       const fs::path folder = fs::absolute(c).parent_path();
       if (folder.filename() == "checkpoints") r.out_dir = folder.parent_path().string();
-      if (!skipped.empty()) std::fprintf(stderr, "%s", skipped.c_str());
+      for (std::size_t a = 0, b; (b = skipped.find('\n', a)) != std::string::npos; a = b + 1)
+        log.warn(skipped.substr(a, b - a));
       return true;
     } catch (const std::exception& e) {
       if (candidates.size() == 1) {
@@ -235,11 +173,15 @@ bool find_checkpoint(const std::string& where, Restart& r, std::string& err) {
 // The scene (from its file, or the one a checkpoint holds), the session built
 // from it and, for --restart, the checkpoint's state put into it. Empty, with
 // `status` the exit status, after printing why, when any of it fails.
-std::optional<Session> open_session(const Args& a, const Restart& restart, const std::string& scene_name, int& status) {
+std::optional<Session> open_session(const Args& a, const Restart& restart, const std::string& scene_name, int& status,
+                                    RunLog& log) {
   std::optional<CheckedScene> scene;
+  LoadOptions scene_opts;
+  scene_opts.set = a.sets;
+  scene_opts.seed = a.seed;
   try {
-    scene = a.scene.empty() ? CheckedScene::from_text(restart.file.scene_text, scene_name, a.scene_opts)
-                            : CheckedScene::from_file(a.scene, a.scene_opts);
+    scene = a.scene.empty() ? CheckedScene::from_text(restart.file.scene_text, scene_name, scene_opts)
+                            : CheckedScene::from_file(a.scene, scene_opts);
   } catch (const SceneError& e) {
     const std::size_t n = e.issues().size();
     std::fprintf(stderr, "%s\nfracdem: %zu error%s in %s; nothing was run\n", e.what(), n, n == 1 ? "" : "s",
@@ -264,52 +206,58 @@ std::optional<Session> open_session(const Args& a, const Restart& restart, const
       status = kExitBadScene;
       return std::nullopt;
     }
-    if (!a.quiet)
-      std::fprintf(stderr, "fracdem: restarting from %s (step %lld, t = %.6g)\n", restart.file.path.c_str(),
-                   static_cast<long long>(sim->step_count()), sim->time());
+    char line[512];
+    std::snprintf(line, sizeof line, "fracdem: restarting from %s (step %lld, t = %.6g)", restart.file.path.c_str(),
+                  static_cast<long long>(sim->step_count()), sim->time());
+    log.say(line, !a.quiet);
   }
   return sim;
 }
 
-// What a finished run says on stderr, and its exit status.
+// What a finished run says on stderr (and as the last lines of run.log), and its exit status.
 int report_run(const Args& a, const Session& sim, const RunResult& r, const std::string& scene_name,
-               const std::string& out_dir) {
+               const std::string& out_dir, RunLog& log) {
   const World& w = sim.world();
+  char line[4096];
   if (r.status == RunStatus::Failed) {
-    std::fprintf(stderr, "%s: error: %s\nfracdem: run stopped; output up to step %lld is in %s\n", scene_name.c_str(),
-                 r.stop_reason.c_str(), static_cast<long long>(w.step), out_dir.c_str());
+    std::snprintf(line, sizeof line, "%s: error: %s", scene_name.c_str(), r.stop_reason.c_str());
+    log.say(line);
+    std::snprintf(line, sizeof line, "fracdem: run stopped; output up to step %lld is in %s",
+                  static_cast<long long>(w.step), out_dir.c_str());
+    log.say(line);
     return kExitRunFailed;
   }
-  if (!a.quiet)
-    std::fprintf(stderr, "fracdem: %s after %lld steps (t = %.6g), %zu broken bonds, %.2f s wall, %.0f steps/s; output in %s\n",
-                 r.stop_reason.c_str(), static_cast<long long>(w.step), w.time, w.broken_count(), r.wall_seconds,
-                 r.wall_seconds > 0 ? w.step / r.wall_seconds : 0.0, out_dir.c_str());
+  std::snprintf(line, sizeof line,
+                "fracdem: %s after %lld steps (t = %.6g), %zu broken bonds, %.2f s wall, %.0f steps/s; output in %s",
+                r.stop_reason.c_str(), static_cast<long long>(w.step), w.time, w.broken_count(), r.wall_seconds,
+                r.wall_seconds > 0 ? w.step / r.wall_seconds : 0.0, out_dir.c_str());
+  log.say(line, !a.quiet);
   if (r.status == RunStatus::Interrupted) {
-    if (!a.quiet)
-      std::fprintf(stderr, "fracdem: restart with: fracdem run %s --restart %s/checkpoints\n", scene_name.c_str(),
-                   out_dir.c_str());
+    std::snprintf(line, sizeof line, "fracdem: restart with: fracdem run %s --restart %s/checkpoints",
+                  scene_name.c_str(), out_dir.c_str());
+    log.say(line, !a.quiet);
     return 128 + (g_signal.load() ? g_signal.load() : SIGINT);  // 130 SIGINT, 143 SIGTERM
   }
   return kExitOk;
 }
 
+// check_only: `fracdem check` (SCENE given, no --restart: the parser saw to it).
 int cmd_run(const Args& a, bool check_only) {
-  if (a.scene.empty() && a.restart.empty()) {
-    std::fprintf(stderr, "fracdem: error: missing SCENE\n%s", kUsage);
-    return kExitUsage;
-  }
+  // What the run says before its folder is open is kept for run.log.
+  RunLog log;
+  for (const auto& w : missing_plugin_folders()) log.warn(w);
   // A restart reads its checkpoint first: it may have to supply the scene.
   Restart restart;
   if (!a.restart.empty()) {
     std::string err;
-    if (!find_checkpoint(a.restart, restart, err)) {
+    if (!find_checkpoint(a.restart, restart, err, log)) {
       std::fprintf(stderr, "fracdem: error: %s\nfracdem: nothing was run\n", err.c_str());
       return kExitBadScene;
     }
   }
   const std::string scene_name = a.scene.empty() ? restart.file.scene_file : a.scene;
   int status = kExitOk;
-  std::optional<Session> sim = open_session(a, restart, scene_name, status);
+  std::optional<Session> sim = open_session(a, restart, scene_name, status, log);
   if (!sim) return status;
   if (check_only) {
     std::printf("%s: ok (%zu particles)\n", scene_name.c_str(), sim->particles().n);
@@ -323,7 +271,7 @@ int cmd_run(const Args& a, bool check_only) {
     std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", scene_name.c_str(), e.what());
     return kExitRunFailed;
   }
-  for (const auto& w : sim->warnings()) std::fprintf(stderr, "%s\n", w.c_str());
+  for (const auto& w : sim->warnings()) log.warn(w);
   if (a.dry_run) {
     std::fputs(sim->describe_pipeline().c_str(), stdout);
     return kExitOk;
@@ -336,6 +284,7 @@ int cmd_run(const Args& a, bool check_only) {
   ro.quiet = a.quiet;
   ro.profile = a.profile;
   ro.interrupt = &g_interrupt;
+  ro.log = &log;
   catch_stop_signals();
   if (!runner::stop_with_parent()) {
     std::fprintf(stderr, "fracdem: error: the ensemble that started this run has ended; nothing was run\n");
@@ -348,42 +297,38 @@ int cmd_run(const Args& a, bool check_only) {
     std::fprintf(stderr, "%s: error: %s\nfracdem: nothing was run\n", scene_name.c_str(), e.what());
     return kExitRunFailed;
   }
-  return report_run(a, *sim, r, scene_name, ro.out_dir);
+  return report_run(a, *sim, r, scene_name, ro.out_dir, log);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is an error on a write, never the end of a run
+  // The ensemble parses the same command line itself (it may start MPI first, and only rank 0 speaks).
+  if (argc >= 2 && std::strcmp(argv[1], "ensemble") == 0) {
+    for (const auto& w : missing_plugin_folders()) std::fprintf(stderr, "%s\n", w.c_str());
+    return fracdem::runner::ensemble_main(argc, argv);
+  }
   Args a;
-  std::string err;
-  if (argc >= 2 && (std::strcmp(argv[1], "--version") == 0)) {
-    std::printf("fracdem %s (kernel ABI %d)\n", kVersion, kAbiVersion);
+  const runner::ParseOutcome parsed = runner::parse_command_line(argc, argv, a);
+  std::fputs(parsed.out.c_str(), stdout);
+  std::fputs(parsed.err.c_str(), stderr);
+  if (a.command == "version") {
+    std::printf("fracdem %s (source revision %s, kernel ABI %d)\n", kVersion, source_revision(), kAbiVersion);
     return kExitOk;
   }
-  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-    std::fputs(kUsage, stdout);
-    return kExitOk;
-  }
-  warn_missing_plugin_folders();
-  // The ensemble parses its own options (and may start MPI before it does).
-  if (argc >= 2 && std::strcmp(argv[1], "ensemble") == 0) return fracdem::runner::ensemble_main(argc, argv);
-  if (!parse(argc, argv, a, err)) {
-    std::fprintf(stderr, "fracdem: error: %s\n%s", err.c_str(), kUsage);
-    return kExitUsage;
-  }
-  if (a.help) {  // fracdem run --help and the like
-    std::fputs(kUsage, stdout);
-    return kExitOk;
-  }
+  if (parsed.exit_status >= 0) return parsed.exit_status;
   try {
     if (a.command == "run") return cmd_run(a, false);
     if (a.command == "check") return cmd_run(a, true);
-    if (a.command == "plugins") return cmd_plugins(a);
+    if (a.command == "plugins") {
+      for (const auto& w : missing_plugin_folders()) std::fprintf(stderr, "%s\n", w.c_str());
+      return cmd_plugins(a);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fracdem: error: %s\n", e.what());
     return kExitRunFailed;
   }
-  std::fprintf(stderr, "fracdem: error: unknown command '%s'\n%s", a.command.c_str(), kUsage);
+  std::fprintf(stderr, "fracdem: error: unknown command '%s'\n", a.command.c_str());
   return kExitUsage;
 }

@@ -2,10 +2,17 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <sstream>
+
+#include "fracdem/revision.hpp"
+#include "fracdem/run_log.hpp"
+#include "fracdem/version.hpp"
 
 #include "json.hpp"
 #include "simulation.hpp"
+#include "stage.hpp"
+#include "stop_conditions.hpp"
 
 namespace fracdem {
 
@@ -90,33 +97,73 @@ std::string Simulation::describe_pipeline() const {
   return os.str();
 }
 
+// run.json (docs/user-guide.md "run.json"): written when the run starts
+// ("running"), and at its end; ensembles and the Python readers parse it.
 std::string Simulation::run_json(const RunResult* r, double wall, const std::string& status) const {
-  std::ostringstream os;
-  os << "{\n  \"fracdem_version\": " << json_string(kVersion) << ",\n  \"abi_version\": " << kAbiVersion
-     << ",\n  \"status\": " << json_string(status);
-  if (r) os << ",\n  \"stop_reason\": " << json_string(r->stop_reason);
-  os << ",\n  \"scene_file\": " << json_string(scene_.file) << ",\n  \"seed\": " << world_.seed
-     << ",\n  \"threads\": " << omp_get_max_threads() << ",\n  \"particles\": " << world_.particles.n
-     << ",\n  \"steps\": " << world_.step << ",\n  \"time\": " << json_number(world_.time)
-     << ",\n  \"wall_seconds\": " << json_number(wall)
-     << ",\n  \"steps_per_second\": " << json_number(wall > 0 ? world_.step / wall : 0.0)
-     << ",\n  \"broken_bonds\": " << world_.broken_count();
-  if (forces_.tracks_residual()) os << ",\n  \"residual_force\": " << json_number(forces_.residual());
-  if (restarted_)
-    os << ",\n  \"restarted_from\": " << json_string(restart_file_) << ",\n  \"restart_step\": " << restart_step_;
-  if (recorder_.last_checkpoint() >= 0) os << ",\n  \"last_checkpoint_step\": " << recorder_.last_checkpoint();
-  os << ",\n  \"plugins\": [";
-  bool first = true;
-  for (const auto& e : plugins_.all()) {
-    if (!e.family->in_run_json) continue;
-    const Block* b = e.block;
-    os << (first ? "\n" : ",\n") << "    {\"family\": " << json_string(b->family) << ", \"name\": " << json_string(b->type)
-       << ", \"version\": " << json_string(b->plugin->descriptor->version)
-       << ", \"library\": " << json_string(b->plugin->library) << "}";
-    first = false;
+  using J = nlohmann::ordered_json;
+  J j;
+  j["fracdem_version"] = kVersion;
+  j["abi_version"] = kAbiVersion;
+  j["source_revision"] = source_revision();
+  j["status"] = status;
+  if (r) {
+    j["stop_reason"] = r->stop_reason;
+    j["exit_reason"] = exit_reason(static_cast<int>(r->status), r->stop_reason);
   }
-  os << "\n  ],\n  \"scene\": " << yaml_to_json(scene_.resolved, 2) << "\n}\n";
-  return os.str();
+  j["scene_file"] = scene_.file;
+  j["seed"] = world_.seed;
+  j["threads"] = omp_get_max_threads();
+  j["particles"] = world_.particles.n;
+  j["steps"] = world_.step;
+  j["time"] = world_.time;
+  j["wall_seconds"] = wall;
+  j["steps_per_second"] = wall > 0 ? world_.step / wall : 0.0;
+  j["broken_bonds"] = world_.broken_count();
+  if (forces_.tracks_residual()) j["residual_force"] = forces_.residual();
+  if (restarted_) {
+    j["restarted_from"] = restart_file_;
+    j["restart_step"] = restart_step_;
+  }
+  if (recorder_.last_checkpoint() >= 0) j["last_checkpoint_step"] = recorder_.last_checkpoint();
+  j["started"] = started_.empty() ? utc_now() : started_;
+  if (!ended_.empty()) j["ended"] = ended_;
+  j["host"] = host_name();
+  j["command_line"] = run_log_ ? run_log_->command_line() : process_command_line();
+  // The kernel's own warnings (the time step, unsaved history), then the run's.
+  J warnings = J::array();
+  for (const auto& w : health_.warnings()) warnings.push_back(w);
+  if (run_log_)
+    for (const auto& w : run_log_->warnings())
+      if (std::find(health_.warnings().begin(), health_.warnings().end(), w) == health_.warnings().end())
+        warnings.push_back(w);
+  j["warnings"] = warnings;
+  J plugins = J::array(), analyses = J::array();
+  auto entry = [](const Block& b) {
+    return J{{"family", b.family}, {"name", b.type}, {"version", b.plugin->descriptor->version},
+             {"library", b.plugin->library}};
+  };
+  for (const auto& e : plugins_.all())
+    if (e.family->in_run_json) plugins.push_back(entry(*e.block));
+  for (const Block& b : scene_.analyses()) analyses.push_back(entry(b));
+  j["plugins"] = plugins;
+  j["analyses"] = analyses;
+  if (profiled_ && r) {
+    // What --profile prints: seconds per stage, stage III's parts under "parts".
+    J stages = J::array();
+    for (const Stage& s : pipeline_.stages()) {
+      J st = {{"stage", s.name}, {"seconds", s.seconds}, {"detail", s.detail}};
+      if (s.name == "III forces" && forces_.parts().size() >= 2) {
+        J parts = J::array();
+        for (const Stage& p : forces_.parts()) parts.push_back({{"part", p.name}, {"seconds", p.seconds}, {"detail", p.detail}});
+        st["parts"] = parts;
+      }
+      stages.push_back(st);
+    }
+    j["profile"] = {{"steps", world_.step}, {"wall_seconds", wall}, {"stages", stages}};
+  }
+  j["scene"] = yaml_to_json(scene_.resolved);
+  // Invalid UTF-8 in a path or a message is replaced, never a reason for run.json not to be written.
+  return j.dump(2, ' ', false, J::error_handler_t::replace) + "\n";
 }
 
 }  // namespace fracdem

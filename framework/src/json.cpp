@@ -1,63 +1,31 @@
 #include "json.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 namespace fracdem {
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          o += buf;
-        } else {
-          o += static_cast<char>(c);
-        }
-    }
-  }
-  return o + "\"";
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string yaml_to_json(const YAML::Node& n, int indent) {
-  const std::string pad(indent + 2, ' '), end(indent, ' ');
+nlohmann::ordered_json yaml_to_json(const YAML::Node& n) {
+  using J = nlohmann::ordered_json;
   if (n.IsMap()) {
-    if (n.size() == 0) return "{}";
-    std::string o = "{\n";
-    bool first = true;
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      o += (first ? "" : ",\n") + pad + json_string(it->first.Scalar()) + ": " + yaml_to_json(it->second, indent + 2);
-      first = false;
-    }
-    return o + "\n" + end + "}";
+    J o = J::object();
+    for (auto it = n.begin(); it != n.end(); ++it) o[it->first.Scalar()] = yaml_to_json(it->second);
+    return o;
   }
   if (n.IsSequence()) {
-    if (n.size() == 0) return "[]";
-    std::string o = "[";
-    for (std::size_t k = 0; k < n.size(); ++k) o += (k ? ", " : "") + yaml_to_json(n[k], indent + 2);
-    return o + "]";
+    J a = J::array();
+    for (std::size_t k = 0; k < n.size(); ++k) a.push_back(yaml_to_json(n[k]));
+    return a;
   }
-  if (!n.IsDefined() || n.IsNull()) return "null";
+  if (!n.IsDefined() || n.IsNull()) return nullptr;
   const std::string& s = n.Scalar();
-  if (s == "true" || s == "false") return s;
-  double d;
-  if (n.Tag() != "!" && YAML::convert<double>::decode(n, d) && std::isfinite(d)) return json_number(d);
-  return json_string(s);
+  if (s == "true" || s == "false") return s == "true";
+  if (n.Tag() != "!") {  // "!": a quoted scalar, a string whatever it reads like
+    long long i;
+    if (s.find_first_of(".eE") == std::string::npos && YAML::convert<long long>::decode(n, i)) return i;
+    double d;
+    if (YAML::convert<double>::decode(n, d) && std::isfinite(d)) return d;  // .inf stays text, as it was written
+  }
+  return s;
 }
 
 }  // namespace fracdem

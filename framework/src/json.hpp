@@ -1,12 +1,11 @@
 #pragma once
-// Minimal JSON writing for run.json: strings escaped, YAML trees converted.
+// run.json's pieces on nlohmann-json: the resolved scene (a YAML tree) as JSON.
 
 #include <yaml-cpp/yaml.h>
 
-#include <string>
-
-#include "fracdem/json_text.hpp"
+#include <nlohmann/json.hpp>
 
 namespace fracdem {
-std::string yaml_to_json(const YAML::Node& n, int indent = 0);
+// Keys in scene order; scalars as booleans, whole numbers, finite numbers or strings.
+nlohmann::ordered_json yaml_to_json(const YAML::Node& n);
 }  // namespace fracdem

@@ -224,10 +224,9 @@ void QuasiStaticDriver::run(DriverContext& c) {
     if (!state.relaxed) {
       ++state.unrelaxed_steps;
       if (state.unrelaxed_steps == 1)
-        std::fprintf(stderr, "%s: warning: quasi_static: load step %lld did not relax within max_relax_steps = %lld "
-                             "(recorded with relaxed = 0); raise max_relax_steps or the damping\n",
-                     scene_.file.c_str(), static_cast<long long>(state.load_step),
-                     static_cast<long long>(q.integer("max_relax_steps")));
+        c.progress.warn(scene_.file + ": warning: quasi_static: load step " + std::to_string(state.load_step) +
+                        " did not relax within max_relax_steps = " + std::to_string(q.integer("max_relax_steps")) +
+                        " (recorded with relaxed = 0); raise max_relax_steps or the damping");
     }
     const auto t_obs = std::chrono::steady_clock::now();
     // Every load step is observed (its stop conditions need the analyses); the

@@ -47,6 +47,7 @@ class RunRecorder {
   bool checkpoint_due(std::int64_t counter) const { return checkpoint_every_ > 0 && counter % checkpoint_every_ == 0; }
   void write_checkpoint(const std::function<std::vector<CheckpointSection>()>& state);
   std::int64_t last_checkpoint() const { return last_checkpoint_; }
+  const Observables& last() const { return last_; }  // the last observation (the progress line shows it)
 
   // The schedule's memory (checkpointed): the step each output last wrote, and
   // the step the analyses last recorded.

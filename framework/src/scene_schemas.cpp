@@ -42,6 +42,9 @@ void describe_measure(Schema& s) {
   s.string("axis").fallback(std::string("x")).choices({"x", "y"}).doc(
       "load axis: strain is the relative displacement of the two outermost loading groups along it, "
       "stress the force on the upper group over the section");
+  s.string("progress").doc(
+      "observables shown on the progress line, by their observables.csv names, e.g. \"strain, stress, "
+      "segmentation_cracks\" (default: strain and broken bonds); an unknown name stops the run before its first step");
 }
 
 void describe_quasi_static(Schema& s) {

@@ -9,6 +9,7 @@
 #include <chrono>
 
 #include "driver_context.hpp"
+#include "fracdem/run_log.hpp"
 #include "run_report.hpp"
 
 namespace fracdem {
@@ -30,9 +31,11 @@ Simulation::Simulation(const Scene& scene, PluginCatalog& catalog)
       stops_(scene, world_, measure_, health_, forces_, plugins_),
       recorder_(scene, world_, plugins_, measure_, qs_ ? &qs_->state.load_step : nullptr) {
   register_observables();
+  pipeline_.set_break_strain([this] { return measure_.strain(); });
   // The until conditions name observables: checked before any step (the
   // analyses evaluate once here, as they always have).
   if (qs_) qs_->setup(measure_.observe().names);
+  check_progress_names();
 }
 
 Simulation::~Simulation() = default;
@@ -141,12 +144,20 @@ RunResult Simulation::run(const RunOptions& opts) {
   RunResult result;
   const auto t0 = Clock::now();
   const bool write = !opts.out_dir.empty();
-  if (write) open_folder(opts.out_dir);
+  // run.log: the runner's (with what it said before the run), or the run's own (a Python session).
+  RunLog own_log;
+  RunLog* log = write ? (opts.log ? opts.log : &own_log) : nullptr;
+  run_log_ = log;
+  started_ = log ? log->started() : utc_now();
+  ended_.clear();
+  profiled_ = opts.profile;
+  if (write) {
+    open_folder(opts.out_dir);
+    log->open(opts.out_dir, restarted_);
+  }
   if (!restarted_) recorder_.reset_schedule();
-  const std::int64_t max_steps = scene_.stop.has("max_steps") ? scene_.stop.integer("max_steps") : -1;
-  const double max_time = scene_.stop.has("max_time") ? scene_.stop.number("max_time") : -1;
-  ProgressLine progress(opts.quiet, max_steps, max_time);
-  if (qs_) progress.set_quasi_static(scene_.quasi_static->number("max_strain"), &qs_->state.load_step);
+  ProgressLine progress(opts.quiet, log);
+  setup_progress(progress);
   DriverContext c{opts, result, progress, world_, pipeline_, stops_, recorder_, measure_, [this] { write_checkpoint(); }};
   // Quasi-static runs observe every load step (their stop conditions need it).
   const bool always_observe = qs_ != nullptr;
@@ -176,8 +187,10 @@ RunResult Simulation::run(const RunOptions& opts) {
   result.steps = world_.step;
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   progress.finish();
+  ended_ = utc_now();
   if (write) finish_folder(result);
-  if (opts.profile) print_profile(pipeline_.stages(), forces_.parts(), world_.step, result.wall_seconds);
+  if (opts.profile) print_profile(pipeline_.stages(), forces_.parts(), world_.step, result.wall_seconds, log);
+  run_log_ = nullptr;  // own_log ends here; the runner's goes on to the final line
   return result;
 }
 

@@ -39,6 +39,9 @@ namespace fracdem {
 // The run's settings and result are the public API's (fracdem/session.hpp).
 using RunOptions = RunSettings;
 
+class ProgressLine;
+class RunLog;
+
 class Simulation {
  public:
   Simulation(const Scene& scene, PluginCatalog& catalog);
@@ -121,6 +124,8 @@ class Simulation {
 
  private:
   void register_observables();
+  void check_progress_names();                     // run_progress.cpp: measure.progress
+  void setup_progress(ProgressLine& p) const;      // its limits and observables
   void warn_unsaved_history();
   void write_checkpoint();
   void save_run_state(CheckpointWriter& w) const;                        // checkpoint.cpp
@@ -143,6 +148,12 @@ class Simulation {
   bool restarted_ = false;
   std::string restart_file_;  // for run.json
   std::int64_t restart_step_ = 0;
+  // What run.json records of the run under way (dry_run.cpp): its log (command
+  // line, warnings; set during run() only), start and end, the profile's stages.
+  const RunLog* run_log_ = nullptr;
+  std::string started_, ended_;
+  bool profiled_ = false;
+  std::vector<std::string> progress_names_;  // measure.progress, checked
 };
 
 }  // namespace fracdem

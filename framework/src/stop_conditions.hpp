@@ -8,12 +8,34 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "forces.hpp"
 #include "health.hpp"
 #include "measurement.hpp"
 
 namespace fracdem {
+
+struct Observables;
+
+// How far a run is toward each limit of its scene that can be measured, as
+// fractions done in [0, 1]: max_steps, max_time and, in a quasi-static run,
+// max_strain and every until ... at_least. A condition without such a measure
+// (broken_in_two, residual_force, until ... unchanged_for) may stop it sooner.
+struct LimitProgress {
+  std::vector<double> done;
+  bool may_stop_sooner = false;
+};
+
+// Seconds left to the nearest limit at the pace between a first sample and
+// now, `elapsed` seconds apart: for each limit elapsed (1 - f) / (f - f0), the
+// least of them; -1 when no limit has advanced (no estimate).
+double eta_seconds(double elapsed, const LimitProgress& first, const LimitProgress& now);
+
+// What ended a run, as one word for run.json's "exit_reason": the stop
+// condition (max_steps, max_time, max_strain, until, broken_in_two,
+// residual_force), "watcher", "closed", "interrupted" or "failed".
+std::string exit_reason(int status, const std::string& stop_reason);  // status: RunStatus as int
 
 class StopConditions {
  public:
@@ -27,6 +49,10 @@ class StopConditions {
   void after_step() const;
   // At the end: the guards once more, unless the last step had them.
   void final_check() const;
+
+  // The fractions done (see LimitProgress); load_step < 0 in a dynamic run, `last`
+  // the last observation (for until ... at_least), or nullptr.
+  LimitProgress progress(std::int64_t load_step, const Observables* last) const;
 
   bool stops_when_broken_in_two() const { return in_two_; }
   // Dynamic runs: after a step with a new break, at most every check_every
@@ -45,6 +71,7 @@ class StopConditions {
   static constexpr std::int64_t kFiniteEvery = 16;
 
  private:
+  const Scene& scene_;
   const World& world_;
   const Measurement& measure_;
   const HealthChecks& health_;

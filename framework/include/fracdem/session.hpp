@@ -77,12 +77,17 @@ CheckpointFile read_checkpoint(const std::string& path);
 // Writes `sections` atomically: a file of that name stays intact until the new one is on disk.
 void write_checkpoint(const std::string& path, const std::vector<CheckpointSection>& sections);
 
+class RunLog;
+
 struct RunSettings {
   std::string out_dir;   // empty: write nothing
   int threads = 1;
   bool quiet = false;    // no progress line
   bool profile = false;  // time per stage at the end
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler: stop after this step
+  // run.log of the folder (fracdem/run_log.hpp): the runner's, which has its
+  // lines said before the run; nullptr: the run keeps one of its own.
+  RunLog* log = nullptr;
   // A watcher between steps (a script's callback): called every `watch_every`
   // steps of a dynamic run and after every `watch_every`-th load step of a
   // quasi-static one, after that step's outputs. Returning false ends the run
