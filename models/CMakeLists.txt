@@ -16,7 +16,7 @@ fracdem_add_plugin(transverse_ply analysis SOURCES transverse_ply/ply_analysis.c
 fracdem_add_plugin(wood generator SOURCES wood/wood.cpp)
 fracdem_add_plugin(wood analysis SOURCES wood/wood_analysis.cpp)
 fracdem_add_plugin(pin loading SOURCES pin/pin.cpp)
-# HPFRCC (seed "Fracture in HPFRCC"): the random lattice with fibres thrown on it.
+# HPFRCC (Wittel et al. "Fracture in HPFRCC"): the random lattice with fibres thrown on it.
 fracdem_add_plugin(hpfrcc generator SOURCES hpfrcc/hpfrcc.cpp hpfrcc/fiber_placement.cpp
   LIBRARIES fracdem_random_lattice)
 fracdem_add_plugin(hpfrcc analysis SOURCES hpfrcc/hpfrcc_analysis.cpp)

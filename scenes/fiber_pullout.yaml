@@ -1,4 +1,4 @@
-# One fibre pulled out of a block: the single-fibre curve of seed Fig. 17
+# One fibre pulled out of a block: the single-fibre curve of Wittel et al. Fig. 17
 # (docs/physics.md "Fibre pull-out"; docs/models/hpfrcc.md). A block of 24 x 8 square cells
 # (L_c = 1 mm, no disorder) carries one fibre, 8 mm long, bonded at the centres
 # of the cells nearest its ends (x = 8.5 and 16.5 mm at mid-height). The left

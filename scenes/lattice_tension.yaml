@@ -9,7 +9,7 @@ model:
   nx: 200                 # particles per row
   ny: 100                 # rows
   spacing: 1.0
-  fibre_fraction: 0.6     # radius from v_f (seed Eq. 11): r = 0.4067
+  fibre_fraction: 0.6     # radius from v_f (Wittel et al. Eq. 11): r = 0.4067
   density: 1.9245         # mass = density π r² = 1.0
 
 bonds:

@@ -1,6 +1,6 @@
 # About 600 Voronoi-like random convex polygons (cells of jittered sites, 1 cm,
 # shrunk to 90 %) released from their tiling settle under gravity in a box of
-# three rigid half-planes. Overlap-area contact (seed Eqs. 5-6, docs/physics.md
+# three rigid half-planes. Overlap-area contact (Wittel et al. Eqs. 5-6, docs/physics.md
 # "Overlapping polygons") with normal damping and Coulomb friction with a
 # tangential spring, so the pile comes to rest instead of creeping. No bonds.
 # Units: SI, per unit thickness (plane model).
@@ -13,7 +13,7 @@ model:
   ny: 20                  # rows: 0.2 m of loose polygons at the start
   spacing: 0.01
   density: 2500           # mass = density × area (unit thickness)
-  jitter: 0.8             # sites uniform in 80 % of their cell (the seed's a/L_c)
+  jitter: 0.8             # sites uniform in 80 % of their cell (Wittel et al.'s a/L_c)
   shrink: 0.9             # each cell scaled to 90 % about its centroid: no initial overlap
 
 contacts:

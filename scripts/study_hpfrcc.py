@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Study of the HPFRCC model: fibre pull-out, tension and bending at four fibre contents (seed Figs. 17-22).
+"""Study of the HPFRCC model: fibre pull-out, tension and bending at four fibre contents (Wittel et al. Figs. 17-22).
 
 docs/models/hpfrcc.md, "The study", says what it runs and draws. Run it from the repository:
 /usr/bin/python3 scripts/study_hpfrcc.py [--quick]: the runs in OUT/runs/<key>/, the figures, summary.json and
-summary.md (with the checks against the seed's findings) in docs/models/hpfrcc/ (--quick: in OUT/quick).
+summary.md (with the checks against Wittel et al.'s findings) in docs/models/hpfrcc/ (--quick: in OUT/quick).
 """
 
 import math
@@ -19,7 +19,7 @@ from fracdem.study import plt
 from matplotlib.collections import PolyCollection
 
 PULLOUT, TENSION, BENDING = "scenes/fiber_pullout.yaml", "scenes/hpfrcc_tension.yaml", "scenes/hpfrcc_bending.yaml"
-INCLINATIONS, VFS, SEEDS = [0, 30, 60], [0.001, 0.2, 0.4, 0.81], [1, 2]   # VFS: the seed's Fig. 19/21 contents
+INCLINATIONS, VFS, SEEDS = [0, 30, 60], [0.001, 0.2, 0.4, 0.81], [1, 2]   # VFS: Wittel et al.'s Fig. 19/21 contents
 STRAIN_STEP = 5.0e-4                   # the study's tension strain step (the scene: 2.5e-4)
 # The quick bar is 30 mm long: its right grip moves in with it (the scene's starts at 56 mm).
 QUICK_TENSION = ["model.nx=30", "model.ny=10", "loading[1].group.x_above=26.0e-3", "quasi_static.max_strain=0.01"]
@@ -39,7 +39,7 @@ PO_COLS = [("peak_force_N_per_m", "peak F (N/m)"), ("analytic_peak_N_per_m", "an
            ("pulled_out_at_opening_mm", "pulled out at Δ (mm)"), ("analytic_pullout_opening_mm", "analytic L_e/cos θ"),
            ("max_deviation_N_per_m", "max dev. (N/m)"), ("max_deviation_rel_F1cos", "… / (cos θ F1)"),
            ("max_deviation_at_opening_mm", "at Δ (mm)"), ("crack_complete_at_opening_mm", "crack complete at Δ (mm)")]
-# the summary's columns per v_f, and the seed's findings: {metric: (finding, whether its mean grows with v_f)}
+# the summary's columns per v_f, and Wittel et al.'s findings: {metric: (finding, whether its mean grows with v_f)}
 COLS = {"tension": [("initial_modulus_MPa", "E₀ (MPa)"), ("peak_stress_MPa", "peak σ (MPa)"),
                     ("strain_at_peak", "ε at peak"), ("energy_density_kJ_m3", "∫σdε (kJ/m³)"),
                     ("cracks_end", "cracks end"), ("crack_zone_width_mm_end", "crack zone (mm)"), ("fibers", "fibres"),

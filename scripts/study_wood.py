@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Study of the spruce wood model in the RT plane: ring profile, moduli against the cell angle, fracture specimens.
 
-docs/models/wood.md, "The study", says what it runs and draws (after seed Figs. 11-14). Run it from the repository:
+docs/models/wood.md, "The study", says what it runs and draws (after Wittel et al. Figs. 11-14). Run it from the repository:
 /usr/bin/python3 scripts/study_wood.py [--quick]: the runs in OUT/runs/<key>/, the figures, summary.json and
 summary.md in docs/models/wood/ (--quick: in OUT/quick).
 """
@@ -27,7 +27,7 @@ QUICK_MAX_STRAIN = 0.004
 PAPER_RATIO, RATIO_BAND = 0.65, 0.10
 RATIO_LO, RATIO_HI = PAPER_RATIO * (1 - RATIO_BAND), PAPER_RATIO * (1 + RATIO_BAND)
 EDGE_BAND = 60.0e-6        # breaks within two tangential cell sizes of a loaded edge are counted in the checks
-# seed Eq. 13 (the generator's defaults) and the scenes' l_R table
+# Wittel et al. Eq. 13 (the generator's defaults) and the scenes' l_R table
 RHO_MIN, EQ13_A, EQ13_B, EQ13_C = 370.0, 1.85, 0.2, -6.0
 LR_TABLE_X, LR_TABLE_UM = [0.0, 0.03, 0.15, 0.3, 0.5, 1.0], [20.0, 12.0, 15.0, 28.0, 35.0, 38.0]
 MECHANISMS = [("broken_peeling", "peeling", 5, "tab:blue"), ("broken_wall_tension", "wall tension", 6, "tab:red"),
@@ -43,7 +43,7 @@ RING_PROFILE = ROOT / "build/release/bin/wood_ring_profile"   # models/wood/ring
 
 
 def rho_eq13(x):
-    """The density of seed Eq. 13 at the normalised ring positions x (kg/m^3)."""
+    """The density of Wittel et al. Eq. 13 at the normalised ring positions x (kg/m^3)."""
     return RHO_MIN * (1.0 + 2.0 * EQ13_A * x ** EQ13_B * np.exp(EQ13_C * x))
 
 
@@ -140,7 +140,7 @@ def analyse_fracture(s, frac_runs):
 
 
 def fig_ring_profile(profiles, path):
-    """ring_profile.png: density (with seed Eq. 13), radial cell size (with the input table) and double-wall width
+    """ring_profile.png: density (with Wittel et al. Eq. 13), radial cell size (with the input table) and double-wall width
     (theta 8, the scenes', and 4 and 16 degrees for scale) across one radial file of cells."""
     p, xf, xp = profiles[SCENE_THETA], np.linspace(0.0, 1.0, 2001), -EQ13_B / EQ13_C
     x, rp = p["x"], float(rho_eq13(xp))

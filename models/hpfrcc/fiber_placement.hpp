@@ -1,5 +1,5 @@
 #pragma once
-// Fibres thrown on the random lattice of the HPFRCC model (seed "Fracture in
+// Fibres thrown on the random lattice of the HPFRCC model (Wittel et al. "Fracture in
 // HPFRCC"; docs/physics.md "Fibre placement"; docs/models/hpfrcc.md).
 //
 // The composite holds fibres of length L_f and cross-section h_f per unit

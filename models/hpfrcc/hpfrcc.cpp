@@ -66,7 +66,7 @@ class Hpfrcc final : public fracdem::Generator {
     s.number("fiber_volume_fraction").unit("1").min(0).max(1).fallback(0.0).doc(
         "v_f: fibre volume per specimen volume; N = round(v_f A / (h_f L_f)) fibres are thrown, those with "
         "L_f cos Θ ≤ L_c dropped");
-    s.number("fiber_length").unit("m").positive().doc("L_f: fibre length (the seed's L_f/L_c = 8)");
+    s.number("fiber_length").unit("m").positive().doc("L_f: fibre length (Wittel et al.'s L_f/L_c = 8)");
     s.number("fiber_width").unit("m").positive().doc(
         "h_f: fibre cross-section per unit thickness (the bond width of the fiber family)");
     s.string("fiber_inclination").choices({"isotropic", "planar", "fixed"}).fallback(std::string("isotropic")).doc(
@@ -130,4 +130,4 @@ class Hpfrcc final : public fracdem::Generator {
 
 FRACDEM_PLUGIN(fracdem::family::generator, "hpfrcc", "1.0.0", Hpfrcc,
                "fibre-reinforced cement composite: random Voronoi lattice (family matrix) with fibres thrown at a "
-               "volume fraction (family fiber), seed 'Fracture in HPFRCC', docs/models/hpfrcc.md")
+               "volume fraction (family fiber), Wittel et al. 'Fracture in HPFRCC', docs/models/hpfrcc.md")

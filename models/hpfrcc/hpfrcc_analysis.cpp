@@ -1,4 +1,4 @@
-// Observables of the HPFRCC specimens (seed Figs. 19–22, docs/models/hpfrcc.md):
+// Observables of the HPFRCC specimens (Wittel et al. Figs. 19–22, docs/models/hpfrcc.md):
 // how the matrix cracks and what the fibres do.
 //  - matrix_broken: broken bonds of the `matrix` family;
 //  - fibers_intact, fibers_pulled_out, fibers_ruptured: the fibre population
@@ -13,7 +13,7 @@
 //    crack across a square lattice cuts parallel bonds one spacing apart that
 //    share no particle, so joining by shared ends would split every crack);
 //  - crack_zone_width: the 5–95 % range of the broken matrix bonds' positions
-//    along `axis` (the seed's "the larger v_f gets, the wider the crack zone").
+//    along `axis` (Wittel et al.'s "the larger v_f gets, the wider the crack zone").
 // Evaluated on observation steps only; the buffers are reused.
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Loading pin (the wood fracture specimens of the seed paper: "single loading
+// Loading pin (the wood fracture specimens of the paper of Wittel et al.: "single loading
 // pins located at a distance from the specimen are connected via rigid elements
 // to the vertical boundaries. The system is only loaded by moving the loading
 // pins in opposite direction, allowing for rotations of the specimen, as cracks
@@ -167,7 +167,7 @@ class PinLoading final : public fracdem::Loading {
       os.precision(17);
       os << where_ << ".pin: [" << pin_.x << ", " << pin_.y << "] coincides with every particle of " << where_
          << ".group (" << members_.size() << " selected): the rigid links have no length, so the pin cannot "
-         << "carry the group's moment; put the pin at a distance from the group (the seed's loading pins sit off "
+         << "carry the group's moment; put the pin at a distance from the group (Wittel et al.'s loading pins sit off "
          << "the specimen) or clamp the group with a velocity loading";
       throw std::runtime_error(os.str());
     }

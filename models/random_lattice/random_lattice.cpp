@@ -81,7 +81,7 @@
 // (Stats::pairs_without_common_side), as are pairs whose common side
 // lies wholly in a slot (Stats::cut_by_notches). Measured over 10 seeds of 100 ×
 // 100 sites (tests/framework_units/test_random_lattice.cpp): on the square lattice
-// no pair loses its side up to a = 0.55, 0.005 % at 0.6, 1.2 % at the seed's a =
+// no pair loses its side up to a = 0.55, 0.005 % at 0.6, 1.2 % at Wittel et al.'s a =
 // 0.8, 6.3 % at 1; the triangular arrangement loses more (its Delaunay edges flip
 // sooner: 0.14 % at 0.5, 5.2 % at 0.8, 11.8 % at 1).
 //

@@ -9,7 +9,7 @@
 // stream 0 of fracdem::uniform01(seed, p, ·) for x, stream 1 for y. u lies in the
 // open interval (0, 1), so the site lies strictly inside its cell for any jitter
 // ≤ 1; the sites are uniform in a square of side a = jitter · s centred on the
-// cell (the seed's a/L_c, 0.8 in its parameter table and here by default). The
+// cell (Wittel et al.'s a/L_c, 0.8 in its parameter table and here by default). The
 // same seed gives the same polygons on any machine and thread count (the
 // construction runs serially, polygon by polygon, in a fixed order).
 //

@@ -88,8 +88,8 @@ std::vector<CrackCluster> crack_clusters(const std::vector<BrokenBond>& broken, 
 }
 
 // Number of spanning cracks and the mean length of the segments they cut a ply
-// of length `length` into (N cracks: N + 1 segments, ⟨L⟩ = length/(N + 1); the
-// seed's segment length counts the pieces between cracks and the ply ends).
+// of length `length` into (N cracks: N + 1 segments, ⟨L⟩ = length/(N + 1);
+// Wittel et al.'s segment length counts the pieces between cracks and the ply ends).
 struct Segmentation {
   int cracks = 0;
   double mean_segment = 0;
@@ -164,7 +164,7 @@ class CrackTracker {
   std::vector<std::uint64_t> anchors_;  // sorted
 };
 
-// Micro-delamination at a crack root (seed Fig. 8a): along one interface, the
+// Micro-delamination at a crack root (Wittel et al. Fig. 8a): along one interface, the
 // run of consecutive broken interface bonds that holds a broken bond within
 // `reach` of the root x. Each interface bond stands for `pitch` of interface
 // length (bonds sorted by midpoint x, `pitch` apart); d1 is the run's extent to

@@ -1,4 +1,4 @@
-// Observables of the transverse ply (docs/models/transverse_ply.md, seed Figs. 7, 8
+// Observables of the transverse ply (docs/models/transverse_ply.md, Wittel et al. Figs. 7, 8
 // and 10), computed on every observation (every load step of a quasi-static run):
 //   broken_bulk, broken_interface       broken elements of each kind
 //   crack_clusters                      clusters of broken bulk bonds (micro cracks and cracks)

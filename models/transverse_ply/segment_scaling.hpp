@@ -1,5 +1,5 @@
 #pragma once
-// Scaling of the mean segment length with strain (seed Eq. 12,
+// Scaling of the mean segment length with strain (Wittel et al. Eq. 12,
 // docs/models/transverse_ply.md):
 // ⟨L⟩ ∝ ε^−α while cracks form independently (sparse regime) and ⟨L⟩ ∝ ε^−β,
 // β = α/(α+2) predicted, once they form between existing ones (dense regime).

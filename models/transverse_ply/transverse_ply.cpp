@@ -1,8 +1,8 @@
-// Transverse ply model (docs/models/transverse_ply.md, seed "Transverse Ply
+// Transverse ply model (docs/models/transverse_ply.md, Wittel et al. "Transverse Ply
 // Cracking", Fig. 6): fibres perpendicular to the plane as equal disks on an
 // equilateral triangular lattice of spacing s, radius from the fibre volume
 // fraction,
-// r_f = s √(v_f √3 / (2π)) (seed Eq. 11). Two rails, the stiff sub-laminates,
+// r_f = s √(v_f √3 / (2π)) (Wittel et al. Eq. 11). Two rails, the stiff sub-laminates,
 // continue the lattice by one site below and one above every column of the ply;
 // a loading stretches them and they load the ply through the interface springs
 // between them and the outer fibres.
@@ -43,7 +43,7 @@ class TransversePly final : public fracdem::Generator {
     s.integer("ny").min(2).max(1e5).required().doc("fibres across the ply thickness (n_y s)");
     s.number("spacing").unit("m").positive().required().doc("lattice spacing s (distance of neighbouring fibres)");
     s.number("fibre_fraction").unit("1").positive().max(kPi / (2 * std::sqrt(3.0))).required().doc(
-        "fibre volume fraction v_f (seed Eq. 11), sets the fibre radius");
+        "fibre volume fraction v_f (Wittel et al. Eq. 11), sets the fibre radius");
     s.number("density").unit("kg/m^3").positive().required().doc("mass density of the fibres (mass ρ π r_f² per unit thickness)");
   }
 

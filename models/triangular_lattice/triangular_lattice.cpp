@@ -1,4 +1,4 @@
-// Triangular lattice of equal disks with nearest-neighbour bonds (seed Eq. 11,
+// Triangular lattice of equal disks with nearest-neighbour bonds (Wittel et al. Eq. 11,
 // docs/physics.md "Fibre radius from the volume fraction"): spacing s, rows offset
 // by s/2, row pitch s √3/2.
 // Fibre radius from the fibre volume fraction, r_f = s √(v_f √3 / (2π)).
@@ -29,7 +29,7 @@ class TriangularLattice final : public fracdem::Generator {
     s.integer("ny").min(1).max(1e8).required().doc("number of rows");
     s.number("spacing").unit("m").positive().required().doc("lattice spacing s (distance of neighbours)");
     s.number("fibre_fraction").unit("1").positive().max(kPi / (2 * std::sqrt(3.0))).doc(
-        "fibre volume fraction v_f (seed Eq. 11), sets the radius; or give radius");
+        "fibre volume fraction v_f (Wittel et al. Eq. 11), sets the radius; or give radius");
     s.number("radius").unit("m").positive().doc("particle radius; or give fibre_fraction");
     s.exactly_one_of({"fibre_fraction", "radius"});
     s.number("density").unit("kg/m^3").positive().required().doc("mass density of the particles");

@@ -1,16 +1,16 @@
 #pragma once
-// Spruce in the RT plane (docs/models/wood.md, seed "Anisotropic Degradation of
+// Spruce in the RT plane (docs/models/wood.md, Wittel et al. "Anisotropic Degradation of
 // Wood", Eqs. 13–14): the relative density across a year ring and the cell-wall
 // width that gives a hexagonal cell that density.
 //
-// Density (seed Eq. 13): ρ*(x) = ρ_min (1 + 2 a x^b e^(c x)), x ∈ [0, 1] the
+// Density (Wittel et al. Eq. 13): ρ*(x) = ρ_min (1 + 2 a x^b e^(c x)), x ∈ [0, 1] the
 // normalised radial position in the ring; a = 1.85, b = 0.2, c = −6,
 // ρ_min = 370 kg/m³ by default. d/dx (x^b e^(cx)) = 0 at x = −b/c, so the peak
 // lies at x = 1/30 with ρ* = 937.7 kg/m³ for these constants.
 //
 // Cell (Gibson & Ashby's hexagon): vertical walls of length h, inclined walls l at
 // the angle θ, wall width t. Its solid-area fraction (docs/models/wood.md "The
-// model"; the seed's Eq. 14 prints it unreadably) is
+// model"; Wittel et al.'s Eq. 14 prints it unreadably) is
 //   f(t) = [(h + 2l) t − t² (2 − sin θ)/(2 cos θ)] / [2 l cos θ (h + l sin θ)],
 // a downward parabola in t. f = ρ*/ρ_c (ρ_c the cell-wall density) gives
 //   A t² − B t + C = 0,  A = (2 − sin θ)/(2 cos θ), B = h + 2l, C = f · 2 l cos θ (h + l sin θ),
@@ -30,7 +30,7 @@
 namespace fracdem::wood {
 
 struct RingDensity {
-  double rho_min = 370.0, a = 1.85, b = 0.2, c = -6.0;  // seed Eq. 13
+  double rho_min = 370.0, a = 1.85, b = 0.2, c = -6.0;  // Wittel et al. Eq. 13
   double operator()(double x) const { return rho_min * (1.0 + 2.0 * a * std::pow(x, b) * std::exp(c * x)); }
   // Where the density peaks (x = −b/c for c < 0) and its value there.
   double peak_x() const { return -b / c; }

@@ -1,4 +1,4 @@
-// Spruce wood in the RT plane (docs/models/wood.md; seed "Anisotropic Degradation of
+// Spruce wood in the RT plane (docs/models/wood.md; Wittel et al. "Anisotropic Degradation of
 // Wood", Eqs. 13–14, Figs. 12–14): hexagonal cells whose walls are beams, the mass
 // lumped into the nodes, across as many year rings as the specimen spans.
 //
@@ -117,15 +117,15 @@ class Wood final : public fracdem::Generator {
     s.list("radial_size", [](fracdem::Schema& e) {
        e.number("x").unit("1").min(0).max(1).required().doc("normalised radial position in the ring");
        e.number("size").unit("m").positive().required().doc("radial cell size l_R there");
-     }).required().doc("table of the radial cell size along the ring, interpolated linearly (seed Fig. 12)");
+     }).required().doc("table of the radial cell size along the ring, interpolated linearly (Wittel et al. Fig. 12)");
     s.integer("cells_per_ring").min(1).max(100000).required().doc("cells of one radial file across a year ring");
     s.number("cell_angle").unit("deg").min(0, true).max(63, false).fallback(8.0).doc(
         "angle θ of the radial walls to R in a cell with l_R = l_T (zigzag amplitude s = (l_T/2) tan θ)");
     s.number("ring_offset").unit("1").fallback(0.0).doc("shifts the rings along R by this many ring widths");
-    s.number("rho_min").unit("kg/m^3").positive().fallback(370.0).doc("ρ_min of seed Eq. 13");
-    s.number("a").unit("1").fallback(1.85).doc("a of seed Eq. 13");
-    s.number("b").unit("1").positive().fallback(0.2).doc("b of seed Eq. 13");
-    s.number("c").unit("1").fallback(-6.0).doc("c of seed Eq. 13");
+    s.number("rho_min").unit("kg/m^3").positive().fallback(370.0).doc("ρ_min of Wittel et al. Eq. 13");
+    s.number("a").unit("1").fallback(1.85).doc("a of Wittel et al. Eq. 13");
+    s.number("b").unit("1").positive().fallback(0.2).doc("b of Wittel et al. Eq. 13");
+    s.number("c").unit("1").fallback(-6.0).doc("c of Wittel et al. Eq. 13");
     s.number("wall_density").unit("kg/m^3").positive().fallback(1500.0).doc("cell-wall density ρ_c");
     s.number("notch_depth").unit("m").non_negative().fallback(0.0).doc(
         "depth of a slot cut from the top edge at mid-width (0: none)");
@@ -286,5 +286,5 @@ class Wood final : public fracdem::Generator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::generator, "wood", "1.0.0", Wood,
-               "spruce cells across year rings: hexagons of Timoshenko walls, density of seed Eq. 13, "
+               "spruce cells across year rings: hexagons of Timoshenko walls, density of Wittel et al. Eq. 13, "
                "docs/models/wood.md")

@@ -1,4 +1,4 @@
-// Observables of the wood specimens (docs/models/wood.md, seed Fig. 14): how many walls
+// Observables of the wood specimens (docs/models/wood.md, Wittel et al. Fig. 14): how many walls
 // each failure mechanism broke (peeling, cell-wall fracture in tension and in
 // bending: the break causes of wood_peeling_wall), and the secant modulus σ/ε, so
 // the stress–strain curve, the moduli and the mechanism mix of a run sit in one

@@ -1,5 +1,5 @@
 // Wood cells (issue 7, docs/models/wood.md; models/wood/cell_wall.hpp): the ring
-// density of seed Eq. 13 and the wall width of a hexagonal cell of that density.
+// density of Wittel et al. Eq. 13 and the wall width of a hexagonal cell of that density.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-# Material models of the seed paper's studies, through the scene loader and the runner's driver.
+# Material models of Wittel et al.'s studies, through the scene loader and the runner's driver.
 fracdem_add_test(test_transverse_ply SOURCES test_transverse_ply.cpp)
 fracdem_add_test(test_segment_scaling SOURCES test_segment_scaling.cpp)
 target_include_directories(test_segment_scaling PRIVATE ${PROJECT_SOURCE_DIR}/models)

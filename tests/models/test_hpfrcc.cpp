@@ -240,8 +240,8 @@ TEST(HpfrccGenerator, RegularSquareLatticeHasTheBeamModulus) {
 
 // The notch's slivers (pieces a slot cuts to less than min_piece_area = 0.1 L_c²)
 // are left out: with them, the rotation of a sliver on a wide beam sets the time
-// step, and 3 of the first 12 seeds of the bending scene are unstable at the
-// seed's Δt = 1e-6 s (ω Δt = 2.8, 9.8, 25 for seeds 6, 11, 12). Without them every
+// step, and 3 of the first 12 seeds of the bending scene are unstable at
+// Wittel et al.'s Δt = 1e-6 s (ω Δt = 2.8, 9.8, 25 for seeds 6, 11, 12). Without them every
 // seed stays below ω Δt = 0.6 (measured 0.28–0.58 over seeds 1–30); the bound 1
 // leaves room for the estimate's 40 power iterations.
 TEST(HpfrccGenerator, NotchSliversAreLeftOutSoTheBendingTimeStepHolds) {

@@ -1,4 +1,4 @@
-// Three-point bending of a notched HPFRCC beam (issue 8, seed Fig. 22): the
+// Three-point bending of a notched HPFRCC beam (issue 8, Wittel et al. Fig. 22): the
 // load–deflection curve rises with the fibre content. A scaled-down
 // scenes/hpfrcc_bending.yaml (30 × 8 cells of 1 mm, a 2 mm notch, span 25 mm,
 // the same materials) is pushed to 1 mm of deflection for v_f = 0.05, 0.4 and

@@ -1,4 +1,4 @@
-// Seed Eq. 12 in small (issue 6): the dense-regime exponent β of ⟨L⟩ ∝ ε^−β agrees
+// Wittel et al. Eq. 12 in small (issue 6): the dense-regime exponent β of ⟨L⟩ ∝ ε^−β agrees
 // with α/(α+2) from the sparse-regime α, within the scatter of the realisations.
 // The study (scripts/study_transverse_ply.py, docs/models/transverse_ply.md) does it
 // at the paper's size: n_x = 800, α = 8.7 ± 1.1, β = 0.70 ± 0.27, α/(α+2) = 0.81 ± 0.02.

@@ -42,7 +42,7 @@ TEST(TransversePly, GeneratorBuildsTheFibreLatticeBetweenTwoRails) {
   const auto& P = w.particles;
   const long nx = 12, ny = 5;
   ASSERT_EQ(P.n, static_cast<std::size_t>(nx * ny + 2 * (nx + 2)));  // rails reach one column past each end
-  // r_f = s √(v_f √3 / (2π)) (seed Eq. 11) with s = 1, v_f = 0.6.
+  // r_f = s √(v_f √3 / (2π)) (Wittel et al. Eq. 11) with s = 1, v_f = 0.6.
   EXPECT_NEAR(P.radius[0], std::sqrt(0.6 * std::sqrt(3.0) / (2 * M_PI)), 1e-15);
   std::map<std::string, int> count;
   for (std::size_t p = 0; p < P.n; ++p)

@@ -1,5 +1,5 @@
 // Spruce wood in the RT plane (issue 7, docs/models/wood.md; models/wood): the cells of
-// the ring reproduce the density profile of seed Eq. 13 (each cell's solid fraction
+// the ring reproduce the density profile of Wittel et al. Eq. 13 (each cell's solid fraction
 // measured by clipping its void out of its outline, independently of the
 // solid-fraction formula the generator solves), the generated walls and masses
 // follow the cells, unreachable densities are refused, and the constitutive scene

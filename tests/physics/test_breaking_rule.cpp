@@ -1,4 +1,4 @@
-// Breaking rule of seed Eq. 10 (docs/physics.md "Breaking rule") on a beam:
+// Breaking rule of Wittel et al. Eq. 10 (docs/physics.md "Breaking rule") on a beam:
 //   (ε⁺/ε_max)² + max(|φ_i|, |φ_j|)/θ_max ≥ 1.
 // The boundary points (ε_max, 0) and (0, θ_max) break, points just inside do
 // not, compression alone never breaks, and each break records its cause.

@@ -1,4 +1,4 @@
-// Central spring, seed Eq. 1 / docs/physics.md "Central spring": force law, rigid
+// Central spring, Wittel et al. Eq. 1 / docs/physics.md "Central spring": force law, rigid
 // motions, Newton's third law.
 
 #include <cmath>

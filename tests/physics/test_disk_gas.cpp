@@ -36,7 +36,7 @@
 // expected; an error that does not depend on Δt would not).
 //
 // The checks must be able to fail: the same runs record the energy as it would be
-// with the seed's misprinted prefactor in the stored energy (3/4 in place of 4/3: the
+// with Wittel et al.'s misprinted prefactor in the stored energy (3/4 in place of 4/3: the
 // potential energy times 9/16) and with the walls' energy left out, and the same
 // verdict must reject both.
 
@@ -190,7 +190,7 @@ TEST(DiskGas, VerletKeepsTheEnergyOfADenseHertzGasInASecondOrderBand) {
               coarse.collisions_per_disk, coarse.pe_max / coarse.e0);
   for (const auto* r : {&coarse, &fine})
     std::printf("dt = %.1e (%ld steps): omega_max dt = %.3f, max |dE|/E0 = %.3e (bound %.3e), band rms %.3e, "
-                "walk %.3e; seed prefactor: %.3e, no wall energy: %.3e\n",
+                "walk %.3e; Wittel et al.'s prefactor: %.3e, no wall energy: %.3e\n",
                 kT / r->steps, r->steps, r->omega_max * kT / r->steps, r->right.max_err, r->bound(),
                 r->right.fast_rms, r->right.slow_max, r->prefactor.max_err, r->no_walls.max_err);
   std::printf("ratios coarse/fine: band rms %.3f, max error %.3f, walk %.3f\n",
@@ -205,7 +205,7 @@ TEST(DiskGas, VerletKeepsTheEnergyOfADenseHertzGasInASecondOrderBand) {
   // The same verdict rejects energies that are not the one the forces conserve.
   const std::string p = verdict(coarse.prefactor, fine.prefactor, coarse.bound(), fine.bound());
   const std::string w = verdict(coarse.no_walls, fine.no_walls, coarse.bound(), fine.bound());
-  std::printf("verdict with the seed prefactor:%s\nverdict without the wall energy:%s\n", p.c_str(), w.c_str());
+  std::printf("verdict with Wittel et al.'s prefactor:%s\nverdict without the wall energy:%s\n", p.c_str(), w.c_str());
   EXPECT_NE(p, "");
   EXPECT_NE(w, "");
 }

@@ -1,4 +1,4 @@
-// Three-phase fibre pull-out fiber_pullout (seed Fig. 17, docs/physics.md "Fibre
+// Three-phase fibre pull-out fiber_pullout (Wittel et al. Fig. 17, docs/physics.md "Fibre
 // pull-out").
 //
 // Fibres come from the fixture generator fiber_pairs (tests/input/fixtures): separate

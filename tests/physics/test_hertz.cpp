@@ -1,4 +1,4 @@
-// Hertz contact of disks, seed Eq. 4 / docs/physics.md "Hertz contact of disks":
+// Hertz contact of disks, Wittel et al. Eq. 4 / docs/physics.md "Hertz contact of disks":
 // the force law, a head-on collision (restitution, largest overlap and contact
 // duration against the analytic Hertz values), damping, friction balance, bonds
 // that shield contacts, and the tangential spring (static friction): elastic

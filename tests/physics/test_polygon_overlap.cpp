@@ -1,4 +1,4 @@
-// Polygon contact, seed Eqs. 5–6 / docs/physics.md "Overlapping polygons": the
+// Polygon contact, Wittel et al. Eqs. 5–6 / docs/physics.md "Overlapping polygons": the
 // overlap geometry against hand-computed areas, centroids and contact lines
 // (offset squares, square and triangle, rotated hexagons, the documented
 // degenerate cases), its symmetry under exchange of the two polygons, and the

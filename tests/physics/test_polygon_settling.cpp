@@ -4,7 +4,7 @@
 // the floor) and the floor carrying both weights; a pile of jittered Voronoi
 // polygons in a box of three half-planes comes to rest too. On an incline (tilted
 // gravity) the tangential spring holds a block below the friction angle, where
-// the seed's viscous friction lets it creep at g sin α / γ_t, and above it the
+// Wittel et al.'s viscous friction lets it creep at g sin α / γ_t, and above it the
 // block slides with the Coulomb acceleration g (sin α − μ cos α), with and
 // without the spring.
 
@@ -128,7 +128,7 @@ TEST(PolygonSettling, StaticFrictionHoldsABlockOnAnInclineBelowTheFrictionAngle)
   held.run(1.0);
   EXPECT_LT(std::fabs(held.P().x[0] - x3), 1e-9);
   EXPECT_LT(std::fabs(held.P().vx[0]), 1e-9);
-  // Without the spring (the seed's viscous friction) the block creeps at
+  // Without the spring (Wittel et al.'s viscous friction) the block creeps at
   // v = g sin α / γ_t: the reason the spring exists.
   Incline creeping(alpha, 0.5, 0.0);
   creeping.run(4.0);

@@ -1,4 +1,4 @@
-// Corotational Timoshenko beam, seed Eqs. 2–3 / docs/physics.md "Timoshenko beam":
+// Corotational Timoshenko beam, Wittel et al. Eqs. 2–3 / docs/physics.md "Timoshenko beam":
 // rigid motions, the 6×6 frame stiffness matrix, moment balance and Newton's third
 // law, and the cantilever under a tip load against P L³/(3EI) + P L/(GA) and
 // P L²/(2EI).

@@ -1,5 +1,5 @@
-// Weibull thresholds, seed Eq. 7 / docs/physics.md "Weibull thresholds": sample mean,
-// Kolmogorov–Smirnov, thread-count independence, and the breaking rule (seed Eq. 10)
+// Weibull thresholds, Wittel et al. Eq. 7 / docs/physics.md "Weibull thresholds": sample mean,
+// Kolmogorov–Smirnov, thread-count independence, and the breaking rule (Wittel et al. Eq. 10)
 // applied with them.
 
 #include <omp.h>

@@ -1,4 +1,4 @@
-// Wood fracture law wood_peeling_wall (seed "Anisotropic Degradation of Wood",
+// Wood fracture law wood_peeling_wall (Wittel et al. "Anisotropic Degradation of Wood",
 // Fig. 13; docs/models/wood.md): cell-wall fracture σ_t = N/w ≥ p2 (wall_tension) or
 // σ_b = 6 max(|t_i|, |t_j|)/w² ≥ p2 (wall_bending), and peeling of a node when the
 // opposing tangential pulls differ by Δ ≥ p1 A, A the mean width of its tangential walls.

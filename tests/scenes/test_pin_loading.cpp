@@ -1,6 +1,6 @@
 // The loading pin (models/pin/pin.cpp): a group joined by rigid links to a pin
 // that moves at a prescribed velocity and lets the group turn about it, as the
-// loading pins of the seed's wood specimens. Rigid kinematics, the rotation's
+// loading pins of Wittel et al.'s wood specimens. Rigid kinematics, the rotation's
 // dynamics against exact solutions (the pendulum's elliptic-integral period,
 // the damped decay), its bookkeeping within a step, moment balance of a lattice
 // specimen after quasi-static relaxation, and the errors.

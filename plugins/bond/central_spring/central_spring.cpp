@@ -1,4 +1,4 @@
-// Central spring (seed Eq. 1, docs/physics.md "Central spring"):
+// Central spring (Wittel et al. Eq. 1, docs/physics.md "Central spring"):
 // F_i = k (l - l0) n, k = E A / l0.
 // Uses the current length, so any rigid rotation, however large, gives zero force.
 
@@ -83,7 +83,7 @@ class CentralSpring final : public fracdem::BondLaw {
   }
 
  private:
-  // ½ k (l − l0)² (seed Eq. 1).
+  // ½ k (l − l0)² (Wittel et al. Eq. 1).
   double bond_energy(const fracdem::ParticleState& P, const fracdem::BondTable& t, long b) const {
     const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
     const double d = std::sqrt(dx * dx + dy * dy) - t.rest_length[b];
@@ -97,4 +97,4 @@ class CentralSpring final : public fracdem::BondLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.1.0", CentralSpring,
-               "central (axial) spring, seed Eq. 1, docs/physics.md \"Central spring\"")
+               "central (axial) spring, Wittel et al. Eq. 1, docs/physics.md \"Central spring\"")

@@ -1,4 +1,4 @@
-// Three-phase fibre pull-out (seed Fig. 17, "HPFRCC"; docs/physics.md "Fibre
+// Three-phase fibre pull-out (Wittel et al. Fig. 17, "HPFRCC"; docs/physics.md "Fibre
 // pull-out").
 //
 // A fibre is a central element between the particles i and j nearest its ends
@@ -18,17 +18,17 @@
 // "scaled by cos Θ" (docs/physics.md "Fibre pull-out"; checked by
 // tests/physics/test_fiber_pullout.cpp).
 //
-// Law in fibre coordinates, per fibre (L_c = cell_size turns the seed's ratios
+// Law in fibre coordinates, per fibre (L_c = cell_size turns Wittel et al.'s ratios
 // d1/L_c and d_f/L_c into lengths):
 //   k_f = E_f h_f / l0                         elastic stiffness, E_f A_f / L2D with A_f = h_f
-//   ε1 = debond_strain (seed d1/L_c, "the strain where debonding starts"),
+//   ε1 = debond_strain (Wittel et al.'s d1/L_c, "the strain where debonding starts"),
 //   w1 = ε1 l0,  F1 = k_f w1 = E_f h_f ε1
-//   r = force_ratio (seed F2/F1), F2 = r F1
-//   d_f = hook_slip L_c (seed d_f/L_c, the pull-out length of the hook)
+//   r = force_ratio (Wittel et al.'s F2/F1), F2 = r F1
+//   d_f = hook_slip L_c (Wittel et al.'s d_f/L_c, the pull-out length of the hook)
 //   L_e = l0 / (2 cos Θ)                       embedded length: half the fibre, the crack
 //                                              at its middle (seed: "cracks always form in
 //                                              the middle of a fiber")
-// Choice for k_f: L2D is l0, the distance of the bonded centres (the seed moves the fibre
+// Choice for k_f: L2D is l0, the distance of the bonded centres (Wittel et al. move the fibre
 // ends to the nearest particle centres "before their real initial length is
 // calculated"), not the thrown length L_f cos Θ: the element's stiffness is that of
 // the element as built, and the same l0 gives the strain column.
@@ -49,7 +49,7 @@
 // Unloading and reloading follow F' = k(s) (w − s) with the committed slip
 // (docs/physics.md "Fibre pull-out": the current stiffness, no slip undone); the
 // force is zero at w = s. Choice: below w = s (compression) the fibre pushes back elastically
-// with the same stiffness k(s): the seed says nothing of compression, and a
+// with the same stiffness k(s): Wittel et al. say nothing of compression, and a
 // stiffness that stays the same on both sides keeps the element's energy a smooth
 // function of w.
 // Refused (init, naming the key and the bond): d_f ≥ L_e, and L_e − d_f ≤ w1, where
@@ -140,14 +140,14 @@ class FiberPullout final : public fracdem::BondLaw {
     s.number("width").unit("m").positive().doc(
         "fibre width h_f (cross-section per unit thickness), unless the model gives every fibre its width");
     s.number("cell_size").unit("m").required().positive().doc(
-        "lattice spacing L_c that turns the seed's ratios d1/L_c and d_f/L_c into lengths");
+        "lattice spacing L_c that turns Wittel et al.'s ratios d1/L_c and d_f/L_c into lengths");
     s.distribution("debond_strain").unit("1").required().positive().doc(
-        "strain ε1 where debonding starts (seed d1/L_c): end of phase A at F1 = E_f h_f ε1 (constant or Weibull)");
+        "strain ε1 where debonding starts (Wittel et al.'s d1/L_c): end of phase A at F1 = E_f h_f ε1 (constant or Weibull)");
     s.distribution("force_ratio").unit("1").required().positive().max(1.0).doc(
         "force reduction factor F2/F1 over the hook phase B, in (0, 1]; phase C keeps the stiffness F2/F1 k_f "
         "(constant or Weibull)");
     s.distribution("hook_slip").unit("1").required().positive().doc(
-        "pull-out length of the hook d_f/L_c (seed d_f/L_c): the slip of phase B (constant or Weibull)");
+        "pull-out length of the hook d_f/L_c (Wittel et al.'s d_f/L_c): the slip of phase B (constant or Weibull)");
     s.distribution("rupture_force").unit("N").positive().doc(
         "fibre rupture: the fibre breaks when its force F' along the fibre (at unit thickness, like axial_force) "
         "reaches this (constant or Weibull); omit for no rupture");
@@ -331,5 +331,5 @@ class FiberPullout final : public fracdem::BondLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::bond, "fiber_pullout", "1.0.0", FiberPullout,
-               "three-phase fibre pull-out (debonding, hook, friction), seed Fig. 17, "
+               "three-phase fibre pull-out (debonding, hook, friction), Wittel et al. Fig. 17, "
                "docs/physics.md \"Fibre pull-out\"")

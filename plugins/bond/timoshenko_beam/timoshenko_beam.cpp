@@ -1,10 +1,10 @@
-// Corotational 2D Timoshenko beam (seed Eqs. 2–3, docs/physics.md "Timoshenko
+// Corotational 2D Timoshenko beam (Wittel et al. Eqs. 2–3, docs/physics.md "Timoshenko
 // beam").
 // The chord from i to j is the element axis at every step; the end rotations
 // are measured relative to it: φ_i = (θ_i − θ_i0) − (ψ − ψ0), wrapped to [−π, π].
 // Flexibilities a = l0/(EA), b = l0/(κGA), c = l0³/(EI); Φ = 12 b/c. κ is the
 // shear correction factor: the shear area is κA. The default κ = 1 takes the
-// full section (as the seed does); 5/6 is the usual value for a rectangle.
+// full section (as Wittel et al. do); 5/6 is the usual value for a rectangle.
 // k_b = EI/(l0³(1+Φ)).
 //   axial, on i along n:  (l − l0)/a                (tension pulls i towards j)
 //   moment on i:          M_i = −k_b l0² ((4+Φ) φ_i + (2−Φ) φ_j)
@@ -55,9 +55,9 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
     s.number("E").unit("Pa").positive().required().doc("Young's modulus of the beam material");
     s.number("G").unit("Pa").positive().doc("shear modulus; if absent G = E / b_over_a");
     s.number("b_over_a").unit("1").positive().fallback(2.0).doc(
-        "ratio of shear to axial flexibility b/a = E/G (seed default 2: G = E/2); used without G");
+        "ratio of shear to axial flexibility b/a = E/G (Wittel et al.'s default 2: G = E/2); used without G");
     s.number("shear_factor").unit("1").positive().max(1.0).fallback(1.0).doc(
-        "shear correction factor κ: the shear area is κA (1: the full section, as the seed; 5/6 for a "
+        "shear correction factor κ: the shear area is κA (1: the full section, as Wittel et al.; 5/6 for a "
         "rectangular section)");
     s.number("width").unit("m").positive().doc(
         "beam width h at unit thickness: A = h, I = h³/12; or give A and I; neither when the model gives every "
@@ -147,7 +147,7 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
 
  private:
   // ½ k_a Δl² + ½ (k_d (φ_i² + φ_j²) + 2 k_o φ_i φ_j): the quadratic form of
-  // the element's stiffness in its corotational coordinates (seed Eqs. 2–3).
+  // the element's stiffness in its corotational coordinates (Wittel et al. Eqs. 2–3).
   double bond_energy(const fracdem::ParticleState& P, const fracdem::BondTable& t, long b) const {
     const double dx = P.x[t.j[b]] - P.x[t.i[b]], dy = P.y[t.j[b]] - P.y[t.i[b]];
     const double l = std::sqrt(dx * dx + dy * dy);
@@ -165,4 +165,4 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.2.0", TimoshenkoBeam,
-               "corotational 2D Timoshenko beam, seed Eqs. 2-3, docs/physics.md \"Timoshenko beam\"")
+               "corotational 2D Timoshenko beam, Wittel et al. Eqs. 2-3, docs/physics.md \"Timoshenko beam\"")

@@ -1,7 +1,7 @@
-// Hertz contact of disks (seed Eq. 4, docs/physics.md "Hertz contact of disks").
+// Hertz contact of disks (Wittel et al. Eq. 4, docs/physics.md "Hertz contact of disks").
 // Overlap δ = r_i + r_j − l > 0, 1/R* = 1/r_i + 1/r_j, and the two materials mixed as
 // 1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j; normal force F_n = (4/3) E* √R* δ^(3/2),
-// repulsive (the seed prints 3/4 and the opposite overlap sign, both misprints;
+// repulsive (Wittel et al. print 3/4 and the opposite overlap sign, both misprints;
 // docs/physics.md derives the corrected law). Optional viscous normal damping
 // −γ_n m_eff v_n (the total normal force is kept ≥ 0: contacts do not pull), and
 // Coulomb friction with tangential damping,
@@ -12,7 +12,7 @@
 // an elastic tangential displacement ξ (ContactTable::slip, across rebuilds),
 // ξ ← ξ + v_t Δt, |ξ| ≤ μ F_n / k_t, F_t = clamp(−k_t ξ − γ_t m_eff v_t, ±μ F_n),
 // k_t = kt_ratio · dF_n/dδ = kt_ratio · 2 E* √(R* δ); ξ = 0 when the pair separates.
-// Without it (the seed's law) a loaded packing creeps at v = F_t / (m_eff γ_t).
+// Without it (Wittel et al.'s law) a loaded packing creeps at v = F_t / (m_eff γ_t).
 // The law itself (force, stiffness, damping, friction, slip clamp, energy) is
 // fracdem/contact_law.hpp, shared with polygon_overlap and the walls; this file
 // has the disk geometry (δ, n, the lever arms) and the materials.
@@ -213,5 +213,5 @@ class HertzDisk final : public fracdem::ContactLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::contact, "hertz_disk", "1.2.0", HertzDisk,
-               "Hertz contact of disks with damping, Coulomb friction (optional tangential spring), per-group materials, seed Eq. 4, "
+               "Hertz contact of disks with damping, Coulomb friction (optional tangential spring), per-group materials, Wittel et al. Eq. 4, "
                "docs/physics.md \"Hertz contact of disks\"")

@@ -1,4 +1,4 @@
-// Contact of convex polygons by their overlap area (seed Eqs. 5–6, docs/physics.md
+// Contact of convex polygons by their overlap area (Wittel et al. Eqs. 5–6, docs/physics.md
 // "Overlapping polygons").
 // The overlap region P = P_i ∩ P_j (area A, centroid c) and the contact line
 // through the two boundary intersection points come from fracdem/convex_overlap.hpp
@@ -11,13 +11,13 @@
 //   ξ ← ξ + v_t Δt, |ξ| ≤ μ F_n / k_t,   F_t = clamp(−k_t ξ − γ_t m_eff v_t, ±μ F_n)
 // with k_t = kt_ratio · E w / L_c, the normal stiffness dF_n/dδ = E w / L_c of a
 // contact line of length w (w = √A without one). ξ is the pair's history
-// (ContactTable::slip), reset when the pair separates. The seed's law is the
+// (ContactTable::slip), reset when the pair separates. Wittel et al.'s law is the
 // first form; the spring lets a pile come to rest instead of creeping, which
 // matters here because the contact line of two polygons with straddling corners
 // is tilted by δ/w, a small sideways push that viscous friction alone only slows.
 // v_n, v_t are the components of the relative velocity of j with respect to i at
 // c, rotations included: v_rel = (v_j + ω_j × (c − x_j)) − (v_i + ω_i × (c − x_i)).
-// The seed writes the normal force with the sign of the force on the other body
+// Wittel et al. write the normal force with the sign of the force on the other body
 // and the damping as +γ_n m_eff v_n; docs/physics.md "Overlapping polygons" fixes
 // the convention used here (v_n > 0 separating, the damping opposes it).
 // The force F = F_n n + F_t t acts on j at c and −F on i at c, so each body gets
@@ -284,4 +284,4 @@ class PolygonOverlap final : public fracdem::ContactLaw {
 
 FRACDEM_PLUGIN(fracdem::family::contact, "polygon_overlap", "1.0.0", PolygonOverlap,
                "contact of convex polygons (and of disks among them) by overlap area (CGAL clipping), damping and "
-               "Coulomb friction, seed Eqs. 5–6, docs/physics.md \"Overlapping polygons\"")
+               "Coulomb friction, Wittel et al. Eqs. 5–6, docs/physics.md \"Overlapping polygons\"")

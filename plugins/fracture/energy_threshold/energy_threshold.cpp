@@ -2,11 +2,11 @@
 // once the elastic energy it stores reaches its threshold,
 //   U_b ≥ U_max,
 // with U_b from the bond law itself (BondLaw::bond_energies: ½ k Δl² for a
-// central spring, seed Eq. 1; the stretching, bending and coupling terms of
-// seed Eqs. 2–3 for a Timoshenko beam), so the criterion weighs stretching and
+// central spring, Wittel et al. Eq. 1; the stretching, bending and coupling terms of
+// Wittel et al. Eqs. 2–3 for a Timoshenko beam), so the criterion weighs stretching and
 // bending by the energy each stores, with no cut-off between them. For a
 // central spring it is a strain rule with ε_c = √(2 U_max / k) / l0. Thresholds
-// per element, constant or Weibull (seed Eq. 7), from the counter-based
+// per element, constant or Weibull (Wittel et al. Eq. 7), from the counter-based
 // generator keyed on (seed, element id) on this law's own stream.
 
 #include <stdexcept>

@@ -1,6 +1,6 @@
-// Breaking rule of seed Eq. 10 (docs/physics.md "Breaking rule"):
+// Breaking rule of Wittel et al. Eq. 10 (docs/physics.md "Breaking rule"):
 //   p = (ε⁺/ε_max)² + max(|φ_i|, |φ_j|)/θ_max ≥ 1 breaks the element, ε⁺ = max(ε, 0).
-// Thresholds per element, constant or Weibull (seed Eq. 7, docs/physics.md
+// Thresholds per element, constant or Weibull (Wittel et al. Eq. 7, docs/physics.md
 // "Weibull thresholds"), drawn from the counter-based generator keyed on (seed,
 // element id): independent of thread count and of the order bonds were created
 // in.
@@ -136,5 +136,5 @@ class StrainRotation final : public fracdem::FractureLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::fracture, "strain_rotation", "1.1.0", StrainRotation,
-               "breaking rule (ε⁺/ε_max)² + max|φ|/θ_max ≥ 1, seed Eq. 10, "
+               "breaking rule (ε⁺/ε_max)² + max|φ|/θ_max ≥ 1, Wittel et al. Eq. 10, "
                "docs/physics.md \"Breaking rule\"")

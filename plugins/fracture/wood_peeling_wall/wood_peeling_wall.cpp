@@ -106,10 +106,10 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
   static void describe(fracdem::Schema& s) {
     s.distribution("p1").unit("Pa").positive().doc(
         "peeling strength: a node breaks its peel_family bonds when the opposing tangential pulls of all its bonds differ by p1 × "
-        "mean width of those bonds (seed Fig. 13); per node, constant or Weibull; omit for no peeling (give p1, p2 "
+        "mean width of those bonds (Wittel et al. Fig. 13); per node, constant or Weibull; omit for no peeling (give p1, p2 "
         "or both)");
     s.distribution("p2").unit("Pa").positive().doc(
-        "cell-wall strength: a bond breaks when N/w or 6 max(|t_i|, |t_j|)/w² reaches p2 (seed Fig. 13); per bond, "
+        "cell-wall strength: a bond breaks when N/w or 6 max(|t_i|, |t_j|)/w² reaches p2 (Wittel et al. Fig. 13); per bond, "
         "constant or Weibull; omit for no cell-wall fracture (give p1, p2 or both)");
     s.string("peel_family").fallback(std::string("tangential")).doc(
         "bond family that peels (the wood generator's tangential walls); needs its own bond block with this "
@@ -125,7 +125,7 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
   void init(fracdem::World& w) override {
     w.random_streams.claim_number(kStreamWall, "wood_peeling_wall/p2", "fracture/wood_peeling_wall");
     w.random_streams.claim_number(kStreamPeel, "wood_peeling_wall/p1", "fracture/wood_peeling_wall");
-    // The wood mechanisms of seed Fig. 13 (docs/physics.md "Wood fracture").
+    // The wood mechanisms of Wittel et al. Fig. 13 (docs/physics.md "Wood fracture").
     peeling_ = w.break_causes.declare("peeling", {255, 127, 14}, "fracture/wood_peeling_wall");
     wall_tension_ = w.break_causes.declare("wall_tension", {44, 160, 44}, "fracture/wood_peeling_wall");
     wall_bending_ = w.break_causes.declare("wall_bending", {23, 190, 207}, "fracture/wood_peeling_wall");

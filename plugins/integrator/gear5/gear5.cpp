@@ -1,4 +1,4 @@
-// Gear fifth-order predictor-corrector for second-order equations (seed Eq. 8,
+// Gear fifth-order predictor-corrector for second-order equations (Wittel et al. Eq. 8,
 // docs/physics.md "Gear predictor–corrector, fifth order"), six values per
 // coordinate: r_k = Δt^k/k! d^k x/dt^k. r0 and r1 live in the state as x and v
 // (r1 = v Δt); r2..r5 are kept here.
@@ -337,5 +337,5 @@ class Gear5 final : public fracdem::Integrator {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::integrator, "gear5", "1.2.0", Gear5,
-               "Gear fifth-order predictor-corrector (six values), seed Eq. 8, docs/physics.md \"Gear "
+               "Gear fifth-order predictor-corrector (six values), Wittel et al. Eq. 8, docs/physics.md \"Gear "
                "predictor–corrector, fifth order\"; adaptive step with tolerance")

@@ -1,5 +1,5 @@
 # Disks of a triangular lattice cannot fill more than π/(2√3) = 0.9069 of the
-# plane (seed Eq. 11): the upper bound is inclusive, the lower exclusive.
+# plane (Wittel et al. Eq. 11): the upper bound is inclusive, the lower exclusive.
 # expect: fibre_fraction_too_high.yaml:13:19: error: model.fibre_fraction: value out of range: expected a number in (0, 0.9069], found 0.95
 # errors: 1
 fracdem: 1

@@ -1,4 +1,4 @@
-# central_spring (seed Eq. 1, docs/physics.md "Central spring"): a 4 x 3
+# central_spring (Wittel et al. Eq. 1, docs/physics.md "Central spring"): a 4 x 3
 # triangular patch of fibres and matrix, every node shaken off its site, ten
 # velocity-Verlet steps.
 # Tolerance: replays here are bit-identical; 1e-10 of each column's largest

@@ -1,4 +1,4 @@
-# fiber_pullout (seed Fig. 17, docs/physics.md "Fibre pull-out"): two fibres,
+# fiber_pullout (Wittel et al. Fig. 17, docs/physics.md "Fibre pull-out"): two fibres,
 # one inclined, in an 8 x 4 block of beams; the right half is pulled away so the
 # fibres debond and slip (phases A and B) within the twenty steps, with the slip
 # history committed after each step. Tolerance 1e-10 relative, as in

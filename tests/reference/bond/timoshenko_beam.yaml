@@ -1,4 +1,4 @@
-# timoshenko_beam (seed Eqs. 2-3, docs/physics.md "Timoshenko beam"): a 4 x 3
+# timoshenko_beam (Wittel et al. Eqs. 2-3, docs/physics.md "Timoshenko beam"): a 4 x 3
 # square lattice of beams, nodes shaken in position and rotation, ten
 # velocity-Verlet steps.
 # Tolerance 1e-10 relative, as in bond/central_spring.yaml.

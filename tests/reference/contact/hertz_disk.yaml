@@ -1,4 +1,4 @@
-# hertz_disk (seed Eq. 4, docs/physics.md "Hertz contact of disks"): twelve
+# hertz_disk (Wittel et al. Eq. 4, docs/physics.md "Hertz contact of disks"): twelve
 # disks of mixed radii packed closer than touching, with damping, Coulomb
 # friction and the tangential spring, thrown at each other; twenty
 # velocity-Verlet steps. Tolerance 1e-10 relative, as in

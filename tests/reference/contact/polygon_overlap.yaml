@@ -1,4 +1,4 @@
-# polygon_overlap (seed Eqs. 5-6, docs/physics.md "Overlapping polygons"):
+# polygon_overlap (Wittel et al. Eqs. 5-6, docs/physics.md "Overlapping polygons"):
 # twelve random convex polygons (cells shrunk little, so neighbours overlap once
 # shaken), damping and friction, twenty velocity-Verlet steps. Tolerance 1e-10
 # relative, as in bond/central_spring.yaml; the overlap areas come from CGAL's

@@ -1,4 +1,4 @@
-# strain_rotation (seed Eq. 10, docs/physics.md "Breaking rule"): a 5 x 3 square
+# strain_rotation (Wittel et al. Eq. 10, docs/physics.md "Breaking rule"): a 5 x 3 square
 # lattice of beams with Weibull thresholds on strain and rotation, shaken hard
 # enough that a number of beams break on strain, on rotation or on both within
 # the fifteen steps; the right edge is pulled. Tolerance 1e-10 relative, as in

@@ -1,4 +1,4 @@
-# wood_peeling_wall (seed Fig. 13, docs/models/wood.md): a few spruce cells
+# wood_peeling_wall (Wittel et al. Fig. 13, docs/models/wood.md): a few spruce cells
 # pulled apart along R by two pins; peeling (p1, per node) and cell-wall
 # fracture (p2, tension and bending) with Weibull strengths low enough that
 # walls break within the steps. Tolerance 1e-10 relative, as in

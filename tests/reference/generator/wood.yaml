@@ -1,4 +1,4 @@
-# wood generator: spruce cells across a graded year ring, with a notch: cell sizes from the radial profile, densities from seed Eq. 13.
+# wood generator: spruce cells across a graded year ring, with a notch: cell sizes from the radial profile, densities from Wittel et al. Eq. 13.
 # The replay records the particles (positions, masses, radii, groups,
 # inertias, polygon vertices) and every bond table (ends, ids, rest lengths,
 # widths, inclinations) as built. Tolerance 1e-12 relative: a generator does

@@ -1,4 +1,4 @@
-# gear5 (seed Eq. 8, docs/physics.md "Gear predictor–corrector, fifth order"),
+# gear5 (Wittel et al. Eq. 8, docs/physics.md "Gear predictor–corrector, fifth order"),
 # fixed step: a shaken 4 x 3 beam lattice (rotations integrated too) with
 # viscous damping, thirty steps; the six Nordsieck values start from the state
 # and the first force evaluation.

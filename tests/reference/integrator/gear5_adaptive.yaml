@@ -1,4 +1,4 @@
-# gear5 (seed Eq. 8, docs/physics.md "Adaptive step") with the adaptive step: a
+# gear5 (Wittel et al. Eq. 8, docs/physics.md "Adaptive step") with the adaptive step: a
 # tolerance tight enough that the step shrinks from its first value and grows
 # again within the forty steps, rejected steps redone. The recorded time and dt
 # follow the controller. Tolerance 1e-10 relative, as in

@@ -1,6 +1,6 @@
 # resource limit (fuzzing, not replayed): square_lattice nx: 1e7: a malloc of 4 GB
 # Tension test of a square lattice of Timoshenko beams whose elements break by
-# stretching and by bending (seed Eq. 10 with both terms, docs/physics.md).
+# stretching and by bending (Wittel et al. Eq. 10 with both terms, docs/physics.md).
 # Units are consistent but arbitrary: spacing 1, E 1, node mass 1.
 # In ParaView colour the bonds by `break_cause` (0 intact, 1 strain, 2 rotation,
 # 3 both) and threshold on `broken` to see the cracks (docs/paraview.md).

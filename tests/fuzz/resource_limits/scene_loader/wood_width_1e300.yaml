@@ -1,5 +1,5 @@
 # resource limit (fuzzing, not replayed): wood width: 1e300 m: the column loop 'while (X(k1) < xhi + ...) ++k1' in models/wood/wood.cpp runs for ~1e303 iterations
-# Spruce wood in the RT plane, constitutive test (docs/models/wood.md, seed Fig. 12 and
+# Spruce wood in the RT plane, constitutive test (docs/models/wood.md, Wittel et al. Fig. 12 and
 # "Anisotropic Degradation of Wood"): one year ring of hexagonal cells, the walls
 # Timoshenko beams, the vertical boundaries moved apart with failure suppressed.
 # radial_angle 0 (here) loads along R and measures E_R; run it with

@@ -1,5 +1,5 @@
 # resource limit (fuzzing, not replayed): wood width: 3 m of 1 mm rings, 40 cells each: about 1.1e5 cells along R times 35 files; the count follows from the geometry, not from a count parameter
-# Spruce wood in the RT plane, constitutive test (docs/models/wood.md, seed Fig. 12 and
+# Spruce wood in the RT plane, constitutive test (docs/models/wood.md, Wittel et al. Fig. 12 and
 # "Anisotropic Degradation of Wood"): one year ring of hexagonal cells, the walls
 # Timoshenko beams, the vertical boundaries moved apart with failure suppressed.
 # radial_angle 0 (here) loads along R and measures E_R; run it with
