@@ -74,11 +74,10 @@ target_link_libraries(fracdem_kernel_private INTERFACE fracdem_kernel yaml-cpp)
 # The command line (CLI11, header-only) in a library of its own: tests/cli
 # derives from the very application what every subcommand's help must list.
 find_package(CLI11 2.1 REQUIRED)
-add_library(fracdem_cli STATIC runner/cli.cpp runner/ensemble_sweep.cpp)
+add_library(fracdem_cli STATIC runner/cli.cpp runner/ensemble_sweep.cpp runner/ensemble_realization.cpp)
 target_include_directories(fracdem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runner)
-target_link_libraries(fracdem_cli PUBLIC fracdem_kernel CLI11::CLI11)
+target_link_libraries(fracdem_cli PUBLIC fracdem_kernel CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 add_executable(fracdem runner/main.cpp runner/ensemble.cpp runner/ensemble_aggregate.cpp runner/ensemble_mpi.cpp
-                       runner/ensemble_realization.cpp
                        runner/child_process.cpp)
 # The runner is a program on the public API (fracdem/session.hpp, catalog.hpp):
 # no private header, no yaml-cpp.

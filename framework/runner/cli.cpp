@@ -140,6 +140,8 @@ std::string refuse_extras(const CLI::App& app, const std::string& sub, const std
     return who + " does not take " + name + " (an option of " + list + "); 'fracdem help" +
            (sub.empty() ? "" : " " + sub) + "' lists its options";
   }
+  if (sub.empty())
+    return "unknown command '" + extras.front() + "'; the commands are run, check, plugins, ensemble, help";
   return "unexpected argument '" + extras.front() + "' for " + who;
 }
 
@@ -235,10 +237,17 @@ ParseOutcome parse_command_line(int argc, const char* const* argv, CommandLine& 
   } catch (const CLI::CallForHelp&) {
     for (const CLI::App* s : app->get_subcommands()) sub = s->get_name();
     r.exit_status = kExitOk;
-    r.out = help_text(sub == "help" ? "" : sub);
+    r.out = help_text(sub);
     return r;
   } catch (const CLI::ParseError& e) {
     for (const CLI::App* s : app->get_subcommands()) sub = s->get_name();
+    // An option of another subcommand is the first thing to say (check --restart X without SCENE).
+    const auto extras = sub.empty() ? app->remaining() : app->get_subcommand(sub)->remaining();
+    for (const auto& x : extras)
+      if (x.size() > 1 && x[0] == '-') {
+        usage_error(refuse_extras(*app, sub, extras));
+        return r;
+      }
     // CLI11's own words ("--out: 1 required DIR missing") in fracdem's, with the command they belong to.
     std::string what = e.what();
     std::smatch m;
@@ -277,7 +286,7 @@ ParseOutcome parse_command_line(int argc, const char* const* argv, CommandLine& 
       return r;
     }
     r.exit_status = kExitOk;
-    r.out = help_text(c.help_topic == "help" ? "" : c.help_topic);
+    r.out = help_text(c.help_topic);
     return r;
   }
   if (const std::string err = check_values(*app, c, raw); !err.empty()) {

@@ -148,6 +148,11 @@ RunResult Simulation::run(const RunOptions& opts) {
   RunLog own_log;
   RunLog* log = write ? (opts.log ? opts.log : &own_log) : nullptr;
   run_log_ = log;
+  // own_log ends with this call, also when the folder cannot be opened: run.json must not point at it later.
+  struct Forget {
+    const RunLog*& log;
+    ~Forget() { log = nullptr; }
+  } forget{run_log_};
   started_ = log ? log->started() : utc_now();
   ended_.clear();
   profiled_ = opts.profile;
@@ -190,7 +195,6 @@ RunResult Simulation::run(const RunOptions& opts) {
   ended_ = utc_now();
   if (write) finish_folder(result);
   if (opts.profile) print_profile(pipeline_.stages(), forces_.parts(), world_.step, result.wall_seconds, log);
-  run_log_ = nullptr;  // own_log ends here; the runner's goes on to the final line
   return result;
 }
 

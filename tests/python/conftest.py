@@ -46,7 +46,7 @@ def _files(folder, ignore):
     return out
 
 
-def same_files(a, b, ignore=("run.json",)):
+def same_files(a, b, ignore=("run.json", "run.log")):
     """The files (in subfolders too) two run folders have in common and differ in, and those only one has."""
     names_a, names_b = _files(a, ignore), _files(b, ignore)
     common = sorted(names_a & names_b)

@@ -95,12 +95,13 @@ inline std::vector<fs::path> checkpoints_of(const fs::path& run) {
   return out;
 }
 
-// Every output file of a run folder (not run.json, which holds wall times, nor
-// the checkpoints), by name.
+// Every output file of a run folder (not run.json and run.log, which hold wall
+// times and the command line, nor the checkpoints), by name.
 inline std::vector<std::string> output_files(const fs::path& run) {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(run))
-    if (e.is_regular_file() && e.path().filename() != "run.json") out.push_back(e.path().filename().string());
+    if (e.is_regular_file() && e.path().filename() != "run.json" && e.path().filename() != "run.log")
+      out.push_back(e.path().filename().string());
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -7,7 +7,9 @@
 // the reason, leave run.json saying "failed" with that reason, leave every
 // file valid (whole CSV rows, readable frames, no temporary file), and a
 // restart from its last checkpoint once the fault is gone must end with the
-// bytes of the undisturbed run. "N+" keeps the disk full from the N-th write
+// bytes of the undisturbed run. A failed write of run.log is the exception:
+// the run goes on with a warning naming run.log and the reason (run.json
+// records it), and its outputs are those of the undisturbed run. "N+" keeps the disk full from the N-th write
 // on; a real full tmpfs closes the loop where the machine allows mounting one.
 
 #include <sys/mount.h>
@@ -105,17 +107,27 @@ class WriteFaults : public ::testing::Test {
   void sweep(const std::string& name, const char* text) {
     const long long writes = reference(name, text);
     ASSERT_GE(writes, 20) << "the run writes too little for the sweep to mean much";
-    int completed = 0;
+    int completed = 0, log_faults = 0;
     for (long long n = 1; n <= writes; ++n) {
       const fs::path out = root_ / (name + "_fault" + std::to_string(n));
       const std::string what = name + ", write " + std::to_string(n) + " of " + std::to_string(writes) + " failed";
       std::string log;
       const int status = fracdem_run({scene_.string(), "--out", out.string(), "--quiet"}, &log,
                                      {"FRACDEM_FAULT_WRITE=" + std::to_string(n)});
-      if (status == 0) {
-        // Only the last write, run.json, may fail unseen: written again at once, nothing lost.
+      const bool log_write = log.find("run.log: No space left on device; the run goes on") != std::string::npos;
+      if (log_write) {
+        // run.log's own writes: the opening lines, a warning, the final line (the last write of all).
+        ++log_faults;
+        EXPECT_EQ(status, 0) << what << ": a failed run.log write stopped the run\n" << log;
+        expect_same_outputs(ref_, out, what);
+        const std::string run = read_bytes(out / "run.json");
+        EXPECT_NE(run.find("\"status\": \"completed\""), std::string::npos) << what << "\n" << run;
+        if (n < writes) EXPECT_NE(run.find("run.log: No space left on device"), std::string::npos) << what << "\n" << run;
+      } else if (status == 0) {
+        // Only the final run.json (the write before run.log's final line) may fail
+        // unseen: written again at once, nothing lost.
         ++completed;
-        EXPECT_EQ(n, writes) << what << ": the run reported success\n" << log;
+        EXPECT_EQ(n, writes - 1) << what << ": the run reported success\n" << log;
         expect_same_outputs(ref_, out, what);
       } else {
         expect_failed_cleanly(out, status, log, what);
@@ -125,6 +137,7 @@ class WriteFaults : public ::testing::Test {
       fs::remove_all(out);
     }
     EXPECT_LE(completed, 1);
+    EXPECT_GE(log_faults, 2) << "the sweep never hit run.log's first and last writes";
   }
 
   fs::path root_, scene_, ref_;
@@ -139,7 +152,8 @@ TEST_F(WriteFaults, EveryWriteOfAQuasiStaticRunWithAnAnalysisFileFailsCleanly) {
 TEST_F(WriteFaults, ADiskThatStaysFullStillRecordsTheFailure) {
   const long long writes = reference("lattice", kLattice);
   ASSERT_GE(writes, 20);
-  for (long long n : {2LL, writes / 4, writes / 2, 3 * writes / 4, writes - 1}) {
+  // writes - 2: the last write before the final run.json (writes - 1) and run.log's final line (writes).
+  for (long long n : {2LL, writes / 4, writes / 2, 3 * writes / 4, writes - 2}) {
     const fs::path out = root_ / ("full" + std::to_string(n));
     const std::string what = "full from write " + std::to_string(n) + " of " + std::to_string(writes);
     std::string log;

@@ -142,7 +142,8 @@ std::string bytes_of(const fs::path& p) {
   return s.str();
 }
 
-// Regular files under `root`, relative, without run.json and checkpoints/.
+// Regular files under `root`, relative, without run.json, run.log (wall times,
+// paths, the command line) and checkpoints/.
 std::set<std::string> files_under(const fs::path& root) {
   std::set<std::string> out;
   std::error_code ec;
@@ -153,7 +154,7 @@ std::set<std::string> files_under(const fs::path& root) {
       it.disable_recursion_pending();
       continue;
     }
-    if (it->is_regular_file() && rel != "run.json") out.insert(rel.string());
+    if (it->is_regular_file() && rel != "run.json" && rel != "run.log") out.insert(rel.string());
   }
   return out;
 }
