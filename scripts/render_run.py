@@ -9,7 +9,8 @@ It reads RUN_FOLDER/scene.pvd (the VTK output's index) and draws frame K (defaul
     run wrote a polygons part;
   - the intact bonds as lines coloured by their strain, a diverging map centred at 0
     (blue compression, red tension), symmetric range S (default: the 99th percentile of |strain|);
-  - the broken bonds in black: the crack pattern.
+  - the broken bonds in black: the crack pattern (frames that draw broken bonds), or a black
+    dot at each break of the breaks part (frames that do not).
 A long specimen (the transverse ply, 700 x 9) is cut into --rows strips stacked top to bottom,
 each one its own viewport with the same scale, so the whole length stays readable.
 The same view in ParaView: docs/paraview.md and docs/paraview/fracdem_view.py.
@@ -127,10 +128,11 @@ def actors(parts, strain_range):
     broken_count = 0
     if "bonds" in parts:
         bonds = read(parts["bonds"])
-        broken = vtk_to_numpy(bonds.GetCellData().GetArray("broken"))
         strain = vtk_to_numpy(bonds.GetCellData().GetArray("strain"))
+        flags = bonds.GetCellData().GetArray("broken")  # only in frames that draw broken bonds
+        broken = vtk_to_numpy(flags) if flags is not None else (strain * 0).astype(int)
         broken_count = int((broken > 0).sum())
-        intact = threshold(bonds, "broken", 0, 0)
+        intact = threshold(bonds, "broken", 0, 0) if flags is not None else bonds
         s = strain_range
         if s is None:
             live = abs(strain[broken == 0])
@@ -156,8 +158,28 @@ def actors(parts, strain_range):
             a.GetProperty().SetColor(0.0, 0.0, 0.0)
             a.GetProperty().SetLineWidth(3.0)
             out.append(a)
-    bounds = particles.GetBounds()
     r = vtk_to_numpy(particles.GetPointData().GetArray("radius"))
+    if "breaks" in parts:  # a black dot where each bond broke (frames without broken bonds in them)
+        breaks = read(parts["breaks"])
+        if breaks.GetNumberOfPoints() and not broken_count:
+            broken_count = breaks.GetNumberOfPoints()
+            dot = vtkRegularPolygonSource()
+            dot.SetNumberOfSides(12)
+            dot.SetRadius(0.35 * (float(sorted(r)[len(r) // 2]) if len(r) else 1.0))
+            dot.SetCenter(0, 0, 0.01)  # above the bonds
+            glyph = vtkGlyph3D()
+            glyph.SetInputData(breaks)
+            glyph.SetSourceConnection(dot.GetOutputPort())
+            glyph.SetScaleModeToDataScalingOff()
+            glyph.OrientOff()
+            m = vtkPolyDataMapper()
+            m.SetInputConnection(glyph.GetOutputPort())
+            m.ScalarVisibilityOff()
+            a = vtkActor()
+            a.SetMapper(m)
+            a.GetProperty().SetColor(0.0, 0.0, 0.0)
+            out.append(a)
+    bounds = particles.GetBounds()
     pad = float(r.max()) if len(r) else 0.0
     return out, lut, broken_count, (bounds[0] - pad, bounds[1] + pad, bounds[2] - pad, bounds[3] + pad)
 
