@@ -122,7 +122,9 @@ class WriteFaults : public ::testing::Test {
         expect_same_outputs(ref_, out, what);
         const std::string run = read_bytes(out / "run.json");
         EXPECT_NE(run.find("\"status\": \"completed\""), std::string::npos) << what << "\n" << run;
-        if (n < writes) EXPECT_NE(run.find("run.log: No space left on device"), std::string::npos) << what << "\n" << run;
+        if (n < writes) {
+          EXPECT_NE(run.find("run.log: No space left on device"), std::string::npos) << what << "\n" << run;
+        }
       } else if (status == 0) {
         // Only the final run.json (the write before run.log's final line) may fail
         // unseen: written again at once, nothing lost.
