@@ -1,4 +1,4 @@
-// Stage I of seed Table 1: the world from a validated scene. The generator
+// Stage I of Wittel et al. Table 1: the world from a validated scene. The generator
 // makes the particles and candidate bonds; the kernel checks them, keeps the
 // rotational columns only when a plugin needs them, hands every generated bond
 // family to exactly one bond law, and runs every plugin's set-up in the family

@@ -1,5 +1,5 @@
 #pragma once
-// Stage I of seed Table 1: the world and the plugins' set-up from a scene.
+// Stage I of Wittel et al. Table 1: the world and the plugins' set-up from a scene.
 
 #include <cstddef>
 #include <memory>

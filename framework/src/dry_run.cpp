@@ -40,7 +40,7 @@ std::string Simulation::describe_pipeline() const {
   if (plugins_.contact)
     os << "  contacts: " << scene_.contacts()[0].type << ", " << world_.contacts.size()
        << " candidate pairs at the first build\n";
-  os << "pipeline (seed Table 1), one call per plugin per step:\n";
+  os << "pipeline (Wittel et al. Table 1), one call per plugin per step:\n";
   for (auto& s : pipeline_.stages())
     if (s.run) os << "  " << s.name << ": " << s.detail << "\n";  // VI and VII below, with what they do
   os << "  VI updates: stop conditions";

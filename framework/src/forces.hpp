@@ -1,5 +1,5 @@
 #pragma once
-// Stage III of seed Table 1: the forces and moments of the current state, from
+// Stage III of Wittel et al. Table 1: the forces and moments of the current state, from
 // every bond law (with its gather), the contact law, the walls, gravity, the
 // loadings that apply forces and the damping, in that order; and what is
 // measured of them (the out-of-balance force, the stored energy).

@@ -4,7 +4,7 @@
 //   plugin_set      every plugin of the scene, in the family table's order
 //   assembly        stage I: the world and the plugins' set-up
 //   forces          stage III and what is measured of it (residual, energy)
-//   pipeline        the stages of a step (seed Table 1), step rejection
+//   pipeline        the stages of a step (Wittel et al. Table 1), step rejection
 //   measurement     the observables registry, strain, stress, connectivity
 //   health          the time-step check and the state guards
 //   stop_conditions the scene's stop block, shared by both drivers

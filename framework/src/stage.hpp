@@ -1,5 +1,5 @@
 #pragma once
-// One stage of the step pipeline (seed Table 1), for the list the pipeline
+// One stage of the step pipeline (Wittel et al. Table 1), for the list the pipeline
 // runs, --dry-run prints and --profile times.
 
 #include <functional>

@@ -1,4 +1,4 @@
-// Generator `hpfrcc`: high-performance fibre-reinforced cement composite (seed
+// Generator `hpfrcc`: high-performance fibre-reinforced cement composite (Wittel et al.
 // "Fracture in HPFRCC"; docs/models/hpfrcc.md). The matrix is the random
 // lattice of Moukarzel and Herrmann (models/random_lattice: Voronoi polygons of
 // a jittered lattice, bonded along the lattice's connectivity with the common

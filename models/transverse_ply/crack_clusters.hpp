@@ -1,5 +1,5 @@
 #pragma once
-// Segmentation cracks of a transverse ply (docs/models/transverse_ply.md, seed
+// Segmentation cracks of a transverse ply (docs/models/transverse_ply.md, Wittel et al.
 // "Transverse Ply Cracking"): clusters of broken bulk bonds, found with union–find,
 // and which of them span the ply thickness.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The cells of a radial file across one year ring (docs/models/wood.md; seed
+// The cells of a radial file across one year ring (docs/models/wood.md; Wittel et al.
 // "Anisotropic Degradation of Wood", Eq. 13 and Fig. 12).
 //
 // Softwood cells stand in radial files; neighbouring files are shifted by half a

@@ -1,4 +1,4 @@
-// Per-group materials of hertz_disk (docs/physics.md "Hertz contact of disks", seed
+// Per-group materials of hertz_disk (docs/physics.md "Hertz contact of disks", Wittel et al.
 // Eq. 4): two disks of different materials push with (4/3) E* √R* δ^(3/2),
 // 1/E* = (1 − ν_i²)/E_i + (1 − ν_j²)/E_j; swapping the materials of the two disks
 // changes nothing; later entries win where groups overlap; a sliding pair is capped at

@@ -1,6 +1,6 @@
 #pragma once
 // Why a bond broke: an open set. The kernel knows the generic causes of the
-// strain/rotation rule (seed Eq. 10); every other cause is declared by the
+// strain/rotation rule (Wittel et al. Eq. 10); every other cause is declared by the
 // plugin that breaks bonds for it, in its init(), with a name and a colour:
 //
 //   void init(fracdem::World& w) override {

@@ -3,8 +3,8 @@
 // normal laws (Hertz for disks, the overlap area for polygons), the normal
 // damping, Coulomb friction with tangential damping and the Cundall–Strack
 // tangential spring with its slip clamp, the equivalent radii and masses and the
-// stored energies. docs/physics.md, "Hertz contact of disks" (seed Eq. 4) and
-// "Overlapping polygons" (seed Eqs. 5–6).
+// stored energies. docs/physics.md, "Hertz contact of disks" (Wittel et al. Eq. 4) and
+// "Overlapping polygons" (Wittel et al. Eqs. 5–6).
 //
 // hertz_disk, polygon_overlap and the walls half_plane and segment call these
 // functions; a contact law of a new material can too. The geometry (the
@@ -56,7 +56,7 @@ inline double overlap_length(double req_i, double req_j) { return 2.0 * req_i * 
 // L_c against a rigid wall, the limit r_j → ∞: L_c = 2 r_eq.
 inline double overlap_length_rigid(double req) { return 2.0 * req; }
 
-// ---- Hertz normal law (seed Eq. 4, docs/physics.md "Hertz contact of disks") ---------------
+// ---- Hertz normal law (Wittel et al. Eq. 4, docs/physics.md "Hertz contact of disks") ---------------
 
 // c = (1 − ν²)/E, the compliance of one half-space; a pair of materials has
 // 1/E* = c_i + c_j.
@@ -101,7 +101,7 @@ inline double hertz_energy(double estar, double rstar, double d) {
   return 8.0 / 15.0 * estar * std::sqrt(rstar) * d * d * std::sqrt(d);
 }
 
-// ---- Overlap-area normal law (seed Eqs. 5–6, docs/physics.md "Overlapping polygons") ------
+// ---- Overlap-area normal law (Wittel et al. Eqs. 5–6, docs/physics.md "Overlapping polygons") ------
 
 // F_n = E A / L_c for the overlap area A.
 inline double overlap_force(double E, double area, double lc) { return E * area / lc; }
@@ -147,7 +147,7 @@ inline double advance_slip(double xi, double vt, double dt, double k, double cap
   return x;
 }
 
-// Coulomb friction with tangential damping, no spring (the seed's law):
+// Coulomb friction with tangential damping, no spring (Wittel et al.'s law):
 // F_t = clamp(−m_eff γ_t v_t, ±μ F_n).
 inline double viscous_friction(double meff, double gamma_t, double vt, double cap) {
   return std::clamp(-meff * gamma_t * vt, -cap, cap);

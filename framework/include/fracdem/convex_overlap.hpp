@@ -1,6 +1,6 @@
 #pragma once
 // Overlap of two convex polygons, or of a convex polygon and a half-plane: the
-// geometry of the polygon contact of seed Eqs. 5–6, docs/physics.md
+// geometry of the polygon contact of Wittel et al. Eqs. 5–6, docs/physics.md
 // "Overlapping polygons".
 //
 // The overlap region is found by clipping one polygon with every edge line of

@@ -48,7 +48,7 @@ struct FamilyInfo {
   Multiplicity count;
   const char* title;      // the family in words ("bond law"), for the reference pages
   const char* base;       // the C++ base class a plugin of the family derives from
-  const char* stage;      // the stage of seed Table 1 it runs in, for the docs and --dry-run
+  const char* stage;      // the stage of Wittel et al. Table 1 it runs in, for the docs and --dry-run
   // The scene's block when it has to be there and is not: the hint of the error.
   const char* missing_hint;
   bool checkpointed;      // its instances save their state into checkpoints

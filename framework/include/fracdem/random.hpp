@@ -25,7 +25,7 @@ inline double uniform01(std::uint64_t seed, std::uint64_t id, std::uint64_t stre
   return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
 }
 
-// Weibull P(x) = 1 - exp(-(x/scale)^shape) by inverse transform (seed Eq. 7).
+// Weibull P(x) = 1 - exp(-(x/scale)^shape) by inverse transform (Wittel et al. Eq. 7).
 inline double weibull_sample(double u, double scale, double shape) {
   return scale * std::pow(-std::log1p(-u), 1.0 / shape);
 }

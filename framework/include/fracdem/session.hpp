@@ -125,7 +125,7 @@ class Session {
   // check and the initial forces. Once; a restored session is prepared.
   void prepare();
   bool prepared() const;
-  // n passes through the step pipeline (seed Table 1). Needs prepare().
+  // n passes through the step pipeline (Wittel et al. Table 1). Needs prepare().
   void step(std::int64_t n = 1);
   // Steps until `stop` returns true (checked after every step) or max_steps
   // more steps ran; returns the steps taken. Needs prepare().

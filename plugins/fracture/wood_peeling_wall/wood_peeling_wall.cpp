@@ -1,4 +1,4 @@
-// Fracture of spruce wood in the RT plane: peeling and cell-wall fracture (seed
+// Fracture of spruce wood in the RT plane: peeling and cell-wall fracture (Wittel et al.
 // "Anisotropic Degradation of Wood", Fig. 13 and the text around it;
 // docs/models/wood.md).
 // The two mechanisms are independent; give p1, p2 or both.
@@ -371,5 +371,5 @@ class WoodPeelingWall final : public fracdem::FractureLaw {
 }  // namespace
 
 FRACDEM_PLUGIN(fracdem::family::fracture, "wood_peeling_wall", "1.0.0", WoodPeelingWall,
-               "wood fracture: peeling of tangential walls at a node (p1) and cell-wall tension/bending (p2), seed "
+               "wood fracture: peeling of tangential walls at a node (p1) and cell-wall tension/bending (p2), Wittel et al. "
                "Fig. 13, docs/models/wood.md")

@@ -1,5 +1,5 @@
 # resource limit (fuzzing, not replayed): wood height: 0.5 m: height / tangential_size = 1.7e4 files of cells; the count follows from the geometry
-# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, seed
+# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, Wittel et al.
 # "Anisotropic Degradation of Wood", Figs. 13-14). RT: load along R, the crack runs along T across the radial files: cell-wall fracture,
 # stepped crack surfaces (Wittel et al. Fig. 14).
 # One year ring square (1.05 mm), a slot from the top edge to just below mid-height. Pins a
