@@ -1,10 +1,10 @@
-# Notched HPFRCC beam in three-point bending (seed "Failure under bending",
+# Notched HPFRCC beam in three-point bending (Wittel et al. "Failure under bending",
 # Figs. 21-22; docs/models/hpfrcc.md). A beam of 80 x 20
 # Voronoi polygons (L_c = 1 mm, a = 0.8) with a 1 mm wide, 4 mm deep notch under
 # mid-span, fibres at v_f = 0.2, rests on two rigid supports 70 mm apart; a rigid
 # loading pin pushes mid-span down at 20 mm/s. The load-deflection curve of the
 # pin is wall2_fy against wall2_uy in observables.csv (scripts/study_hpfrcc.py).
-# Material as scenes/hpfrcc_tension.yaml (the seed's parameter table).
+# Material as scenes/hpfrcc_tension.yaml (Wittel et al.'s parameter table).
 # Dynamic run: the pin moves at a constant velocity with a light viscous damping
 # (gamma = 200 1/s takes about 1 % of the peak load; docs/models/hpfrcc.md checks
 # the rate by halving it). Units: SI, per unit thickness.

@@ -1,10 +1,10 @@
 # High-performance fibre-reinforced cement composite under uniaxial tension
-# (seed "Fracture in HPFRCC", Figs. 19-20; docs/models/hpfrcc.md).
+# (Wittel et al. "Fracture in HPFRCC", Figs. 19-20; docs/models/hpfrcc.md).
 # A bar of 60 x 20 Voronoi polygons (the random lattice of Moukarzel and
 # Herrmann, L_c = 1 mm, disorder a = 0.8) bonded by Timoshenko beams along the
 # square lattice, with steel-hook fibres (L_f = 8 L_c) thrown at v_f = 0.2 and
-# pulled out by the three-phase law of seed Fig. 17. Broken neighbours touch by
-# the overlap-area contact (seed Eqs. 5-6). The seed's parameter table: E_p =
+# pulled out by the three-phase law of Wittel et al. Fig. 17. Broken neighbours touch by
+# the overlap-area contact (Wittel et al. Eqs. 5-6). Wittel et al.'s parameter table: E_p =
 # 10 MPa, E_b = 40 MPa, E_f = 210 MPa, gamma_N = 1e5, gamma_T = 0, nu = 0,
 # rho = 5 g/cm^3, dt = 1e-6 s, eps_max = 0.03, theta_max = 3 deg, a = 0.8,
 # L_c = 1, L_f = 8. The pull-out parameters (d1/L_c, F2/F1, d_f/L_c) and the fibre
@@ -54,7 +54,7 @@ damping: {type: viscous, gamma: 2000}   # relaxes each load step (about 0.2 of t
 
 integrator:
   type: velocity_verlet
-  dt: 1.0e-6                  # the seed's dt
+  dt: 1.0e-6                  # Wittel et al.'s dt
 
 quasi_static:                 # to 8 %: a crack opening of 4 mm pulls the crossing fibres out
   strain_step: 5.0e-4         # 25 load steps to the peak near 1.3 %

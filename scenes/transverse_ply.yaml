@@ -1,5 +1,5 @@
-# Transverse ply cracking (docs/models/transverse_ply.md, seed Figs. 6-10) at the
-# paper's size: n_x = 800 fibre columns, n_y = 10 fibres thick, m = 4, a_i = 3 (seed
+# Transverse ply cracking (docs/models/transverse_ply.md, Wittel et al. Figs. 6-10) at the
+# paper's size: n_x = 800 fibre columns, n_y = 10 fibres thick, m = 4, a_i = 3 (Wittel et al.
 # Fig. 9c-f).
 # Units are consistent but arbitrary: spacing 1, spring stiffness 1, fibre mass 1.
 fracdem: 1
@@ -10,7 +10,7 @@ model:
   nx: 800                  # fibre columns (ply length 800 × 0.866)
   ny: 10                   # fibres across the thickness
   spacing: 1.0
-  fibre_fraction: 0.6      # r_f = 0.4067 (seed Eq. 11)
+  fibre_fraction: 0.6      # r_f = 0.4067 (Wittel et al. Eq. 11)
   density: 1.9245          # fibre mass density π r_f² ρ = 1
 
 bonds:

@@ -1,4 +1,4 @@
-# Transverse ply cracking (docs/models/transverse_ply.md, seed Figs. 6-10), small:
+# Transverse ply cracking (docs/models/transverse_ply.md, Wittel et al. Figs. 6-10), small:
 # 100 fibre columns, 10 fibres thick; the paper's size (n_x = 800) is scenes/transverse_ply.yaml.
 # Units are consistent but arbitrary: spacing 1, spring stiffness 1, fibre mass 1.
 fracdem: 1
@@ -9,7 +9,7 @@ model:
   nx: 100                  # fibre columns (ply length 100 × 0.866)
   ny: 10                   # fibres across the thickness
   spacing: 1.0
-  fibre_fraction: 0.6      # r_f = 0.4067 (seed Eq. 11)
+  fibre_fraction: 0.6      # r_f = 0.4067 (Wittel et al. Eq. 11)
   density: 1.9245          # fibre mass density π r_f² ρ = 1
 
 bonds:

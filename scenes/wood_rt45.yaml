@@ -1,6 +1,6 @@
-# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, seed
+# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, Wittel et al.
 # "Anisotropic Degradation of Wood", Figs. 13-14). RT45: the ring turned by 45°: the crack alternates between peeling along the files and
-# cell-wall fracture across them, an intermittent path (seed Fig. 14).
+# cell-wall fracture across them, an intermittent path (Wittel et al. Fig. 14).
 # One year ring square (1.05 mm), a slot from the top edge to just below mid-height. Pins a
 # quarter of the width beyond each vertical boundary, joined to it by rigid links, are
 # moved apart; the ends turn about them as the crack opens (links hinged at the nodes). Cell and wall values as in

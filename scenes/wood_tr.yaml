@@ -1,6 +1,6 @@
-# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, seed
+# Spruce wood in the RT plane, fracture of a notched specimen (docs/models/wood.md, Wittel et al.
 # "Anisotropic Degradation of Wood", Figs. 13-14). TR: load along T, the crack runs along R between the radial files: peeling, smooth
-# crack surfaces (seed Fig. 14).
+# crack surfaces (Wittel et al. Fig. 14).
 # One year ring square (1.05 mm), a slot from the top edge to just below mid-height. Pins a
 # quarter of the width beyond each vertical boundary, joined to it by rigid links, are
 # moved apart; the ends turn about them as the crack opens (links hinged at the nodes). Cell and wall values as in

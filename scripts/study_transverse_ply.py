@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Parameter study of the transverse ply model: segment scaling, sweeps of a_i, m and n_y (seed Figs. 7-10).
+"""Parameter study of the transverse ply model: segment scaling, sweeps of a_i, m and n_y (Wittel et al. Figs. 7-10).
 
 docs/models/transverse_ply.md, "The study", says what it runs and draws. Run it from the repository:
 /usr/bin/python3 scripts/study_transverse_ply.py [--quick]: the runs in OUT/runs/<key>/, the figures, summary.json
@@ -374,7 +374,7 @@ def fig_strips(panels, nstrips, title, path):
 
 
 def fig9(run, d, c, path_snap, path_stress):
-    """fig9_snapshots.png: the broken bonds of one run at four strains (seed Fig. 9 c-f): micro cracks before the
+    """fig9_snapshots.png: the broken bonds of one run at four strains (Wittel et al. Fig. 9 c-f): micro cracks before the
     first segmentation crack, the first one, the quasi-periodic pattern (<L> < c t), saturation; fig9_stress.png:
     the bond strain in the quasi-periodic state."""
     (fr, row), n, lm, bb = frames_of(d), d["segmentation_cracks"], d["mean_segment_length"], d["broken_bulk"]
@@ -399,7 +399,7 @@ def fig9(run, d, c, path_snap, path_stress):
 
 def fig_stress(run, d, i, bonds, xc, path):
     """fig9_stress.png: the left third of the ply, intact inclined bulk bonds coloured by their strain, and the
-    profile of their mean strain per half-column along the whole ply (seed Fig. 9 d)."""
+    profile of their mean strain per half-column along the whole ply (Wittel et al. Fig. 9 d)."""
     pts, conn, arr = bonds
     a, b = pts[conn[:, 0]], pts[conn[:, 1]]
     intact = ~arr["broken"].astype(bool) & (arr["type"] == 0) & (np.abs(a[:, 0] - b[:, 0]) > 0.3)

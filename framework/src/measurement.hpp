@@ -1,5 +1,5 @@
 #pragma once
-// What a run measures (VII observe of seed Table 1): a registry of observable
+// What a run measures (VII observe of Wittel et al. Table 1): a registry of observable
 // columns that the kernel's parts add to (clock, strain, stress, energies, the
 // quasi-static driver's load step, the residual, the walls' forces), followed
 // by the analyses' columns. The strain and stress come from a loading that

@@ -1,5 +1,5 @@
 #pragma once
-// The step pipeline of seed Table 1, derived from what the scene's plugins
+// The step pipeline of Wittel et al. Table 1, derived from what the scene's plugins
 // declare: II predictor, II.4 boundary conditions (loadings that prescribe
 // motion), II.5 neighbours (a contact law), III forces, IV corrector, V bond
 // history (laws with history), V bond energies (a plugin needs them), V

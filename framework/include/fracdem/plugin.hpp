@@ -41,7 +41,7 @@ class Plugin {
   virtual void restore(const CheckpointReader& in) { (void)in; }
 };
 
-// Bond (seed Eqs. 1–3): a cohesive element between two particles.
+// Bond (Wittel et al. Eqs. 1–3): a cohesive element between two particles.
 class BondLaw : public Plugin {
  public:
   // Called once after the table's topology and rest lengths are set.
@@ -70,7 +70,7 @@ class BondLaw : public Plugin {
   virtual std::size_t commit(World& world, std::uint32_t table) { (void)world; (void)table; return 0; }
 };
 
-// Contact (seed Eqs. 4–6): a law between touching particles that no intact bond
+// Contact (Wittel et al. Eqs. 4–6): a law between touching particles that no intact bond
 // joins. The kernel's broad phase fills the table's candidate pairs; the law
 // computes all of them in one call.
 class ContactLaw : public Plugin {
@@ -102,7 +102,7 @@ class Wall : public Plugin {
   virtual double energy(const World& world, double t) const = 0;
 };
 
-// FractureLaw (seed Eq. 10): decides which bonds break after a step.
+// FractureLaw (Wittel et al. Eq. 10): decides which bonds break after a step.
 class FractureLaw : public Plugin {
  public:
   virtual void init(World& world) { (void)world; }
@@ -110,7 +110,7 @@ class FractureLaw : public Plugin {
   virtual std::size_t check(World& world) = 0;
 };
 
-// Integrator (seed Eqs. 8–9, Table 1 stages II and IV).
+// Integrator (Wittel et al. Eqs. 8–9, Table 1 stages II and IV).
 class Integrator : public Plugin {
  public:
   virtual double initial_dt() const = 0;
@@ -145,7 +145,7 @@ class Integrator : public Plugin {
 // errors (an unknown name lists the model's groups; an empty selection is an error).
 std::vector<std::uint32_t> select_members(const World& w, const GroupSelector& g, const std::string& where);
 
-// Builds particles and candidate bonds (stage I of seed Table 1).
+// Builds particles and candidate bonds (stage I of Wittel et al. Table 1).
 struct GeneratedBond {
   std::uint32_t i, j;
   std::uint16_t family;  // index into GeneratedModel::families
