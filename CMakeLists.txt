@@ -31,6 +31,21 @@ find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(framework)
+# Versioned sonames: libfracdem.so.N and libfracdem_testing.so.N, N the kernel's binary
+# interface version kAbiVersion (framework/include/fracdem/version.hpp), the number that
+# changes exactly when a class or struct a plugin or program sees changes layout; the file
+# is libfracdem.so.<project version>. Plugins are MODULE libraries, dlopen'd by path and
+# never linked: no soname; the kernel checks their ABI version when it loads them.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS framework/include/fracdem/version.hpp)
+file(STRINGS framework/include/fracdem/version.hpp FRACDEM_ABI_LINE REGEX "kAbiVersion = [0-9]+")
+string(REGEX REPLACE ".*kAbiVersion = ([0-9]+).*" "\\1" FRACDEM_ABI_VERSION "${FRACDEM_ABI_LINE}")
+set_target_properties(fracdem_kernel PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${FRACDEM_ABI_VERSION})
+if(TARGET fracdem_testing)
+  set_target_properties(fracdem_testing PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${FRACDEM_ABI_VERSION})
+endif()
+# The example scenes and the ParaView views, for users of an installed fracdem.
+install(DIRECTORY scenes/ DESTINATION share/fracdem/scenes FILES_MATCHING PATTERN "*.yaml")
+install(FILES docs/paraview/fracdem.pvsm docs/paraview/fracdem_view.py DESTINATION share/fracdem/paraview)
 include(cmake/FracdemPlugin.cmake)
 add_subdirectory(plugins)
 add_subdirectory(models)

@@ -29,6 +29,48 @@ fi
 test -f "$work/prefix/lib/cmake/fracdem/fracdemTestingTargets.cmake" || { log "the test kit is not in the package"; exit 1; }
 log "the installed headers compile alone; the package has the test kit"
 
+# Versioned sonames: libfracdem.so -> libfracdem.so.N -> libfracdem.so.VERSION, N the
+# kernel's kAbiVersion; the runner and the plugins need libfracdem.so.N; plugins have none.
+abi=$(sed -n 's/.*kAbiVersion = \([0-9]*\);.*/\1/p' "$src/framework/include/fracdem/version.hpp")
+version=$(sed -n 's/^project(fracdem VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")
+soname() { readelf -d "$1" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p'; }
+for lib in fracdem fracdem_testing; do
+  l="$work/prefix/lib/lib$lib.so"
+  test "$(readlink "$l")" = "lib$lib.so.$abi" || { ls -l "$l"*; log "lib$lib.so is not a link to lib$lib.so.$abi"; exit 1; }
+  test "$(readlink "$l.$abi")" = "lib$lib.so.$version" || { ls -l "$l"*; log "lib$lib.so.$abi is not a link to lib$lib.so.$version"; exit 1; }
+  test -f "$l.$version" && test ! -L "$l.$version" || { log "lib$lib.so.$version is not a file"; exit 1; }
+  test "$(soname "$l.$version")" = "lib$lib.so.$abi" || { readelf -d "$l.$version"; log "lib$lib: soname is not lib$lib.so.$abi"; exit 1; }
+done
+readelf -d "$work/prefix/bin/fracdem" | grep -q "(NEEDED).*\[libfracdem.so.$abi\]" ||
+  { readelf -d "$work/prefix/bin/fracdem"; log "the runner does not need libfracdem.so.$abi"; exit 1; }
+n=0
+for p in "$work/prefix/lib/fracdem/plugins/"*.so; do
+  test -z "$(soname "$p")" || { log "plugin $(basename "$p") has a soname"; exit 1; }
+  # (the analysis plugins link no kernel: the runner's copy resolves their symbols)
+  if readelf -d "$p" | grep "(NEEDED).*\[libfracdem\.so" | grep -qv "\[libfracdem.so.$abi\]"; then
+    readelf -d "$p"; log "plugin $(basename "$p") needs a kernel other than libfracdem.so.$abi"; exit 1
+  fi
+  readelf -d "$p" | grep -q "(NEEDED).*\[libfracdem.so.$abi\]" && n=$((n + 1))
+done
+test "$n" -gt 0 || { log "no installed plugin needs libfracdem.so.$abi"; exit 1; }
+log "sonames: libfracdem.so.$abi and libfracdem_testing.so.$abi (files .$version); the runner and $n plugins need libfracdem.so.$abi, no plugin has a soname"
+
+# The example scenes and the ParaView views under share/fracdem; the installed runner checks
+# every installed scene (from outside the source tree, with the installed plugins).
+share="$work/prefix/share/fracdem"
+for s in "$src/scenes/"*.yaml; do
+  cmp -s "$s" "$share/scenes/$(basename "$s")" || { log "share/fracdem/scenes/$(basename "$s") is not installed"; exit 1; }
+done
+test "$(ls "$share/scenes" | wc -l)" -eq "$(ls "$src/scenes/"*.yaml | wc -l)" || { ls "$share/scenes"; log "share/fracdem/scenes has other files"; exit 1; }
+for f in fracdem.pvsm fracdem_view.py; do
+  cmp -s "$src/docs/paraview/$f" "$share/paraview/$f" || { log "share/fracdem/paraview/$f is not installed"; exit 1; }
+done
+for s in "$share/scenes/"*.yaml; do
+  (cd "$work" && env -u FRACDEM_PLUGIN_PATH OMP_NUM_THREADS=1 "$work/prefix/bin/fracdem" check "$s" > "$work/check.log" 2>&1) ||
+    { cat "$work/check.log"; log "fracdem check $(basename "$s") failed on the installed scene"; exit 1; }
+done
+log "share/fracdem: $(ls "$share/scenes" | wc -l) scenes (each passes the installed fracdem check), the ParaView state file and script"
+
 # All examples in one build, warnings as errors: seven plugins (and the softening
 # spring without its save/restore), their test programs, the session driver.
 ex="$work/examples"
