@@ -9,7 +9,7 @@ fracdem_add_plugin(csv output SOURCES output/csv/csv_output.cpp)
 
 # Only this plugin links VTK: a scene without VTK output never loads it.
 find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
-fracdem_add_plugin(vtk output SOURCES output/vtk/vtk_output.cpp
+fracdem_add_plugin(vtk output SOURCES output/vtk/vtk_output.cpp output/vtk/vtk_frames.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 fracdem_add_plugin(timoshenko_beam bond SOURCES bond/timoshenko_beam/timoshenko_beam.cpp)
 fracdem_add_plugin(hertz_disk contact SOURCES contact/hertz_disk/hertz_disk.cpp)

@@ -58,6 +58,6 @@ analyses:
 
 output:
   - {type: csv, every: 200}
-  - {type: vtk, every: 5000}
+  - {type: vtk, every: 5000, broken_bonds: true}   # the study scripts draw the cracks from the broken bonds
 
 stop: {max_time: 0.3}         # 6 mm of pin travel: past the peak (1.1 mm at v_f = 0.001, 2.7 mm at 0.81) into the fibre-bridged tail

@@ -50,6 +50,6 @@ analyses:
 
 output:
   - {type: csv, every: 1}
-  - {type: vtk, every: 50}
+  - {type: vtk, every: 50, broken_bonds: true}   # the study scripts draw the cracks from the broken bonds
 
 stop: {}

@@ -49,6 +49,6 @@ analyses:
 
 output:
   - {type: csv, every: 1}
-  - {type: vtk, every: 20}
+  - {type: vtk, every: 20, broken_bonds: true}   # the study scripts draw the cracks from the broken bonds
 
 stop: {}

@@ -58,6 +58,6 @@ analyses:
 
 output:
   - {type: csv, every: 1}
-  - {type: vtk, every: 10}
+  - {type: vtk, every: 10, broken_bonds: true}   # the study scripts draw the cracks from the broken bonds
 
 stop: {broken_in_two: true}

@@ -310,7 +310,7 @@ def snapshot(d, step, files, row):
     """One frame of a run: (row, (current positions, bond end points, cell arrays with the fibres' reference x
     from the particles frame), current x of the segmentation cracks there)."""
     f = Frame(*files["bonds"], "bonds")
-    pts, conn, arr = f.points[:, :2], f.lines, {n: f.cell_data[n] for n in ("type", "strain", "broken")}
+    pts, conn, arr = f.points[:, :2], f.lines, {n: f.cell_data[n] for n in ("bond_law", "strain", "broken")}
     q = Frame(*files["particles"], "particles") if "particles" in files else None
     xc, i = np.zeros(0), row[step]
     if q is not None and len(q.points) == len(pts):  # the bonds file holds the particles' points in their order
@@ -325,7 +325,7 @@ def draw_ply(ax, bonds, xlim, ylim, xc, color_strain=None):
     segmentation cracks at the current x xc marked by triangles above the ply."""
     pts, conn, arr = bonds
     a, b = pts[conn[:, 0]], pts[conn[:, 1]]
-    xm, broken, iface = 0.5 * (a[:, 0] + b[:, 0]), arr["broken"].astype(bool), arr["type"] == 1
+    xm, broken, iface = 0.5 * (a[:, 0] + b[:, 0]), arr["broken"].astype(bool), arr["bond_law"] == 1
     inwin, segs = (xm >= xlim[0] - 1) & (xm <= xlim[1] + 1), np.stack([a, b], axis=1)
     if color_strain is not None:
         # the inclined bulk bonds: they carry the load along x (the bonds along y are contracted)
@@ -402,7 +402,7 @@ def fig_stress(run, d, i, bonds, xc, path):
     profile of their mean strain per half-column along the whole ply (Wittel et al. Fig. 9 d)."""
     pts, conn, arr = bonds
     a, b = pts[conn[:, 0]], pts[conn[:, 1]]
-    intact = ~arr["broken"].astype(bool) & (arr["type"] == 0) & (np.abs(a[:, 0] - b[:, 0]) > 0.3)
+    intact = ~arr["broken"].astype(bool) & (arr["bond_law"] == 0) & (np.abs(a[:, 0] - b[:, 0]) > 0.3)
     hi = float(f"{np.percentile(arr['strain'][intact], 99.5):.2g}")
     norm = BoundaryNorm(np.linspace(0.0, hi, 9), 256)  # 8 levels: small PNG
     xl, yl, ratio = strips_of(pts, 2, part=1 / 3)

@@ -154,9 +154,11 @@ void save_breaks(CheckpointWriter& w, const std::vector<BreakEvent>& breaks) {
   std::vector<std::uint64_t> belement;
   std::vector<std::uint32_t> btable, bbond;
   std::vector<std::uint8_t> bcause;
+  std::vector<double> bstrain, bforce, bmacro;
   for (const auto& e : breaks) {
     bstep.push_back(e.step), btime.push_back(e.time), belement.push_back(e.element), btable.push_back(e.table);
     bbond.push_back(e.bond), bx.push_back(e.x), by.push_back(e.y), bcause.push_back(static_cast<std::uint8_t>(e.cause));
+    bstrain.push_back(e.bond_strain), bforce.push_back(e.bond_force), bmacro.push_back(e.strain);
   }
   w.put("breaks/step", bstep);
   w.put("breaks/time", btime);
@@ -166,6 +168,9 @@ void save_breaks(CheckpointWriter& w, const std::vector<BreakEvent>& breaks) {
   w.put("breaks/x", bx);
   w.put("breaks/y", by);
   w.put("breaks/cause", bcause);
+  w.put("breaks/bond_strain", bstrain);
+  w.put("breaks/bond_force", bforce);
+  w.put("breaks/strain", bmacro);
 }
 
 // What differs between the checkpoint's scene and plugins and this run's: one
@@ -257,6 +262,13 @@ void restore_breaks(CheckpointReader& r, World& world, const std::string& file) 
   r.get("breaks/x", bx, nb);
   r.get("breaks/y", by, nb);
   r.get("breaks/cause", bcause, nb);
+  // Not in checkpoints of ABI 9 (whose restart the ABI check refuses, but --dry-run and tools read them).
+  std::vector<double> bstrain(bstep.size(), 0.0), bforce(bstep.size(), 0.0), bmacro(bstep.size(), 0.0);
+  if (r.has("breaks/bond_strain")) {
+    r.get("breaks/bond_strain", bstrain, nb);
+    r.get("breaks/bond_force", bforce, nb);
+    r.get("breaks/strain", bmacro, nb);
+  }
   const std::size_t capacity = world.breaks.capacity();
   world.breaks.clear();
   world.breaks.reserve(std::max<std::size_t>(capacity, bstep.size()));
@@ -264,7 +276,7 @@ void restore_breaks(CheckpointReader& r, World& world, const std::string& file) 
     if (btable[k] >= world.bonds.size() || bbond[k] >= world.bonds[btable[k]].size())
       throw CheckpointError(file + ": break " + std::to_string(k) + " names a bond this scene does not have");
     world.breaks.push_back(BreakEvent{bstep[k], btime[k], belement[k], btable[k], bbond[k], bx[k], by[k],
-                                      static_cast<BreakCause>(bcause[k])});
+                                      static_cast<BreakCause>(bcause[k]), bstrain[k], bforce[k], bmacro[k]});
   }
 }
 
@@ -298,6 +310,8 @@ std::vector<CheckpointSection> Simulation::checkpoint() const {
   w.put("meta/step", world_.step);
   w.put("meta/time", world_.time);
   w.put("meta/dt", world_.dt);
+  w.put("meta/time_origin", world_.time_origin);
+  w.put("meta/step_origin", world_.step_origin);
   save_particles(w, world_.particles);
   save_bonds(w, world_.bonds);
   save_contacts(w, world_.contacts);
@@ -387,6 +401,13 @@ void Simulation::restore(const std::vector<CheckpointSection>& sections, const s
   world_.step = step;
   world_.time = time;
   world_.dt = dt;
+  // Checkpoints of format 2 before the clock had an origin: the clock continues from where it stands.
+  world_.time_origin = r.has("meta/time_origin") ? r.scalar<double>("meta/time_origin") : time;
+  world_.step_origin = r.has("meta/step_origin") ? r.scalar<std::int64_t>("meta/step_origin") : step;
+  if (world_.step_origin < 0 || world_.step_origin > step || !std::isfinite(world_.time_origin))
+    throw CheckpointError(file + ": its clock origin is impossible (step " + std::to_string(world_.step_origin) +
+                          ", time " + std::to_string(world_.time_origin) + ", at step " + std::to_string(step) +
+                          "); the file was edited or damaged");
   restore_run_state(r, file);
 
   // Bond energies are a function of the restored positions: recomputed, not stored.

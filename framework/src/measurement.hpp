@@ -42,6 +42,7 @@ class Measurement {
   int high_group() const { return hi_; }
   int axis() const { return axis_; }
   double gauge_length() const { return gauge_length_; }
+  const LoadClock& clock() const { return clock_; }
   const std::vector<std::vector<std::string>>& analysis_columns() const { return analysis_columns_; }
   // The columns of an analysis appended to PluginSet::analyses after construction.
   void add_analysis_columns(std::vector<std::string> columns) { analysis_columns_.push_back(std::move(columns)); }

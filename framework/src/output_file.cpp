@@ -151,6 +151,31 @@ void AppendFile::append(std::string_view rows) {
   size_ += static_cast<long long>(rows.size());
 }
 
+void AppendFile::insert_before_tail(std::string_view tail, std::string_view rows) {
+  if (fd_ < 0) throw OutputError("cannot write " + path_ + ": the file is not open");
+  const long long at = size_ - static_cast<long long>(tail.size());
+  if (at < 0) throw OutputError("cannot write " + path_ + ": it is shorter than its closing lines");
+  std::string data;
+  data.reserve(rows.size() + tail.size());
+  data.append(rows).append(tail);
+  int err = ::lseek(fd_, at, SEEK_SET) < 0 ? errno : write_all(fd_, data);
+  if (err != 0) {
+    // The old length and tail again: the bytes were the file's before, so no new space is needed.
+    if (::ftruncate(fd_, at) == 0 && ::lseek(fd_, at, SEEK_SET) >= 0) {
+      std::size_t done = 0;
+      while (done < tail.size()) {
+        const ssize_t w = ::write(fd_, tail.data() + done, tail.size() - done);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) break;
+        done += static_cast<std::size_t>(w);
+      }
+    }
+    ::lseek(fd_, size_, SEEK_SET);
+    fail("write", path_, err);
+  }
+  size_ = at + static_cast<long long>(data.size());
+}
+
 void AppendFile::sync() const {
   if (fd_ >= 0) ::fsync(fd_);
 }

@@ -1,6 +1,7 @@
 #include "pipeline.hpp"
 
 #include <chrono>
+#include <cmath>
 
 namespace fracdem {
 
@@ -82,7 +83,32 @@ void Pipeline::evaluate_bond_energies() {
 std::size_t Pipeline::check_fracture() {
   std::size_t n = 0;
   for (auto* f : plugins_.fracture) n += f->check(world_);
+  stamp_breaks();
   return n;
+}
+
+// The specimen's strain at the step of each new break (BreakEvent::strain):
+// the breaks still NaN are the trailing ones, recorded since the last stamp.
+// Measured once per step with breaks, not once per break.
+void Pipeline::stamp_breaks() {
+  auto& br = world_.breaks;
+  if (br.empty() || !std::isnan(br.back().strain)) return;
+  const double e = break_strain_ ? break_strain_() : 0.0;
+  for (std::size_t k = br.size(); k-- > 0 && std::isnan(br[k].strain);) br[k].strain = e;
+}
+
+// time = origin + (step − origin step) · Δt (World::time_origin): exact
+// multiples of a fixed Δt instead of a running sum.
+void Pipeline::advance_clock() {
+  ++world_.step;
+  world_.time = world_.time_origin + static_cast<double>(world_.step - world_.step_origin) * world_.dt;
+}
+
+void Pipeline::set_dt(double dt) {
+  if (dt == world_.dt) return;
+  world_.time_origin = world_.time;
+  world_.step_origin = world_.step;
+  world_.dt = dt;
 }
 
 void Pipeline::step(bool timed) {
@@ -98,21 +124,19 @@ void Pipeline::step(bool timed) {
     if (!stages_[s].run) continue;  // VI and VII: the drivers'
     const auto ts = timed ? Clock::now() : Clock::time_point{};
     stages_[s].run();
-    if (s == 0) {
-      world_.time += world_.dt;
-      ++world_.step;
-    }
+    if (s == 0) advance_clock();
     if (timed) stages_[s].seconds += std::chrono::duration<double>(Clock::now() - ts).count();
     if (may_reject && s == corrector_ && !integ.accept(world_)) {
       restore_step_start();
-      world_.dt = integ.next_dt(world_);
+      set_dt(integ.next_dt(world_));
       ++rejected_;
       s = static_cast<std::size_t>(-1);  // the whole step again, from the predictor
     }
   }
   forces_.set_stepping(false);
   forces_.set_timed(false);
-  world_.dt = integ.next_dt(world_);
+  stamp_breaks();  // breaks of the bond history stage, too
+  set_dt(integ.next_dt(world_));
 }
 
 // State at the start of a step, for an integrator that may reject it: what the
@@ -125,6 +149,8 @@ void Pipeline::save_step_start() {
   if (P.has_rotations) S.theta = P.theta, S.omega = P.omega;
   S.time = world_.time;
   S.step = world_.step;
+  S.time_origin = world_.time_origin;
+  S.step_origin = world_.step_origin;
   const auto& C = world_.contacts;
   if (broad_phase_) S.ci = C.i, S.cj = C.j, S.slip = C.slip;
 }
@@ -136,6 +162,8 @@ void Pipeline::restore_step_start() {
   if (P.has_rotations) P.theta = S.theta, P.omega = S.omega;
   world_.time = S.time;
   world_.step = S.step;
+  world_.time_origin = S.time_origin;
+  world_.step_origin = S.step_origin;
   // world_.dt stays the rejected trial's: next_dt() shrinks from it, so every
   // retry is strictly shorter and the redo ends (at dt_min at the latest).
   if (broad_phase_) {

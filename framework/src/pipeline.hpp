@@ -40,6 +40,8 @@ class Pipeline {
   std::size_t commit_bond_history();  // stage "V bond history" alone; the bonds it ended
   void evaluate_bond_energies();      // stage "V bond energies" alone
   void apply_boundary_conditions();   // stage II.4 alone (prepare)
+  // The specimen's strain, stamped on each break at the end of its step (BreakEvent::strain).
+  void set_break_strain(std::function<double()> f) { break_strain_ = std::move(f); }
 
   const std::vector<Stage>& stages() const { return stages_; }
   // The stages the drivers run between steps, for their --profile time.
@@ -51,6 +53,9 @@ class Pipeline {
  private:
   void save_step_start();
   void restore_step_start();
+  void advance_clock();
+  void set_dt(double dt);  // moves the clock's origin when Δt changes
+  void stamp_breaks();
 
   World& world_;
   PluginSet& plugins_;
@@ -58,6 +63,7 @@ class Pipeline {
   BroadPhase* broad_phase_;
   const LoadClock& clock_;
   std::function<void()> after_boundary_;
+  std::function<double()> break_strain_;
   std::vector<Stage> stages_;
   std::size_t corrector_ = 0, updates_ = 0, observe_ = 0;
   bool force_neighbors_ = false;
@@ -66,8 +72,8 @@ class Pipeline {
   struct StepStart {
     std::vector<double> x, y, vx, vy, theta, omega, slip;
     std::vector<std::uint32_t> ci, cj;
-    double time = 0;
-    std::int64_t step = 0;
+    double time = 0, time_origin = 0;
+    std::int64_t step = 0, step_origin = 0;
   } start_;
 };
 

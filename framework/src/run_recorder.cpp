@@ -18,7 +18,7 @@ namespace {
 // frames; remove exactly the names fracdem writes, nothing else.
 bool is_output_name(const std::string& name) {
   static const std::regex ours(
-      R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds|polygons)_[0-9]+\.vtp)(\.tmp)?)");
+      R"((scene\.pvd|observables\.csv|breaks\.csv|run\.json|scene\.resolved\.yaml|(particles|bonds|polygons|breaks|walls)_[0-9]+\.vtp)(\.tmp)?)");
   return std::regex_match(name, ours);
 }
 
@@ -65,7 +65,9 @@ RunRecorder::RunRecorder(const Scene& scene, World& world, PluginSet& plugins, c
 
 void RunRecorder::open_folder(const std::string& out_dir, bool restarted, const std::string& run_json) {
   FolderLock lock = FolderLock::acquire(out_dir, "run", kRunJsonReserve);
-  auto context = std::make_unique<OutputContext>(OutputContext{world_, last_, out_dir, plugins_.bond_names});
+  std::vector<const Wall*> walls(plugins_.walls.begin(), plugins_.walls.end());
+  auto context = std::make_unique<OutputContext>(OutputContext{world_, last_, out_dir, plugins_.bond_names,
+                                                               std::move(walls), [this] { return measure_.clock().now(); }});
   out_dir_ = out_dir;
   context_ = std::move(context);
   checkpoint_dir_ = out_dir + "/checkpoints";

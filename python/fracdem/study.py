@@ -469,7 +469,10 @@ def crack_state(run, root="."):
     Returns {"pts" (n, 2), "conn", "types", "families", "cause" (0 intact), "markers", "info" (for the summary)}.
     """
     frame = run.frame(-1, "bonds")
-    step, cause, types = frame_step(frame.file), frame.cell_data["break_cause"].astype(int), frame.cell_data["type"]
+    if "break_cause" not in frame.cell_data:
+        raise ValueError(f"{frame.file} has no broken bonds: the run's VTK output needs broken_bonds: true "
+                         "(the study scenes set it)")
+    step, cause, types = frame_step(frame.file), frame.cell_data["break_cause"].astype(int), frame.cell_data["bond_law"]
     families = [b.get("family") for b in run.info["scene"]["bonds"]]
     first = {t: int(np.argmax(types == t)) for t in np.unique(types)}
     count = {t: int(np.sum(types == t)) for t in np.unique(types)}

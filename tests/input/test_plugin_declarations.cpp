@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkAbstractArray.h>
-#include <vtkCellData.h>
+#include <vtkPointData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -46,12 +46,12 @@ TEST(PluginDeclarations, AnOutOfTreeLawsOwnCauseReachesBreaksCsvAndVtk) {
   EXPECT_EQ(breaks.find(",other\n"), std::string::npos) << breaks;
 
   vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((dir / "out" / "bonds_000200.vtp").c_str());
+  reader->SetFileName((dir / "out" / "breaks_000000000200.vtp").c_str());
   reader->Update();
   vtkPolyData* frame = reader->GetOutput();
   auto* names = vtkStringArray::SafeDownCast(frame->GetFieldData()->GetAbstractArray("break_cause_names"));
   ASSERT_NE(names, nullptr);
-  vtkDataArray* codes = frame->GetCellData()->GetArray("break_cause");
+  vtkDataArray* codes = frame->GetPointData()->GetArray("break_cause");  // the breaks part: one point per break
   ASSERT_NE(codes, nullptr);
   int fuses = 0;
   for (vtkIdType c = 0; c < codes->GetNumberOfTuples(); ++c) {

@@ -14,7 +14,7 @@ def test_a_runs_folder_reads_back_as_the_session_saw_it(tmp_path):
     def keep(s):
         if s.step_count == 1000:  # a VTK frame step of this scene
             last.update(x=s.particles["x"].copy(), y=s.particles["y"].copy(), stress=s.observable("stress"),
-                        strain=s.bonds[0]["strain"].copy(), breaks=len(s.breaks))
+                        strain=s.bonds[0]["strain"].copy(), broken=s.bonds[0]["broken"].copy(), breaks=len(s.breaks))
 
     s.run(out=tmp_path / "run", every=100, callback=keep)
     run = fracdem.read_run(tmp_path / "run")
@@ -23,15 +23,17 @@ def test_a_runs_folder_reads_back_as_the_session_saw_it(tmp_path):
     assert list(obs)[:3] == ["time", "step", "dt"]
     k = int(np.flatnonzero(obs["step"] == 1000)[0])
     assert obs["stress"][k] == pytest.approx(last["stress"], rel=1e-10)  # CSV keeps 12 significant digits
-    assert run.parts() == ["particles", "bonds"]
+    assert run.parts() == ["particles", "bonds", "breaks"]
     times = run.times("particles")
     assert list(times) == [0.0, 250.0, 375.0]  # t = step · dt, dt = 0.25
     particles = run.frame(1, "particles")
     np.testing.assert_allclose(particles.points[:, 0], last["x"], rtol=0, atol=1e-12)
     np.testing.assert_allclose(particles.points[:, 1], last["y"], rtol=0, atol=1e-12)
     bonds = run.frame(1, "bonds")
-    assert bonds.lines.shape == (len(last["strain"]), 2)
-    np.testing.assert_allclose(bonds.cell_data["strain"], last["strain"], rtol=1e-6, atol=1e-12)
+    intact = last["broken"] == 0  # the frames draw intact bonds only
+    assert bonds.lines.shape == (np.count_nonzero(intact), 2)
+    np.testing.assert_allclose(bonds.cell_data["strain"], last["strain"][intact], rtol=1e-6, atol=1e-12)
+    assert len(run.frame(1, "breaks").points) == last["breaks"]
     breaks = run.breaks
     assert np.count_nonzero(breaks["step"] <= 1000) == last["breaks"]
     assert set(breaks["cause"]) <= {"strain", "rotation", "both"}

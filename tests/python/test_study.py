@@ -109,10 +109,10 @@ def write_frame(path, points, lines, cells):
 def crack_run(folder, breaks):
     """A run of two bond tables (families a: 2 bonds, b: 1 bond) with one frame at step 10; breaks: breaks.csv rows."""
     folder.mkdir()
-    write_frame(folder / "bonds_000010.vtp", [[0, 0, 0], [1, 0, 0], [2, 0, 0]], [(0, 1), (1, 2), (0, 2)],
-                {"type": [0, 0, 1], "break_cause": [0, 1, 0]})
+    write_frame(folder / "bonds_000000000010.vtp", [[0, 0, 0], [1, 0, 0], [2, 0, 0]], [(0, 1), (1, 2), (0, 2)],
+                {"bond_law": [0, 0, 1], "break_cause": [0, 1, 0]})
     (folder / "scene.pvd").write_text('<?xml version="1.0"?>\n<VTKFile type="Collection"><Collection>\n'
-                                      '<DataSet timestep="0.5" part="1" name="bonds" file="bonds_000010.vtp"/>\n'
+                                      '<DataSet timestep="0.5" part="1" name="bonds" file="bonds_000000000010.vtp"/>\n'
                                       '</Collection></VTKFile>\n')
     (folder / "run.json").write_text(json.dumps({"status": "completed", "steps": 20,
                                                  "scene": {"bonds": [{"family": "a"}, {"family": "b"}]}}))
@@ -126,7 +126,7 @@ def test_crack_state_adds_the_breaks_after_the_last_frame(tmp_path, monkeypatch)
     c = study.crack_state(run, tmp_path)
     assert c["cause"].tolist() == [0, 1, study.CAUSES["peeling"]] and c["markers"] == []
     assert c["families"] == ["a", "b"] and c["conn"].tolist() == [[0, 1], [1, 2], [0, 2]]
-    assert c["info"] == {"frame": "ok/bonds_000010.vtp", "frame_step": 10, "run_steps": 20, "breaks_in_frame": 1,
+    assert c["info"] == {"frame": "ok/bonds_000000000010.vtp", "frame_step": 10, "run_steps": 20, "breaks_in_frame": 1,
                          "breaks_after_frame": 1, "added_from_breaks_csv": 1, "drawn_as_points": 0,
                          "mapping_checked": True, "breaks_csv_rows": 2}
     # breaks.csv not matching the frame: the later breaks come back as points

@@ -3,6 +3,7 @@
 // CSV rows whole and of the header's width, every frame scene.pvd lists
 // present and readable by VTK, and no temporary file left behind.
 
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
@@ -45,7 +46,11 @@ inline void expect_readable_outputs(const fs::path& out, const std::string& what
     vtkNew<vtkXMLPolyDataReader> r;
     r->SetFileName((out / f).string().c_str());
     r->Update();
-    EXPECT_GT(r->GetOutput()->GetNumberOfPoints(), 0) << what << ": " << f << " does not read back";
+    // A breaks part is empty until something breaks; every part carries its clock.
+    if (f.rfind("breaks_", 0) != 0) {
+      EXPECT_GT(r->GetOutput()->GetNumberOfPoints(), 0) << what << ": " << f << " does not read back";
+    }
+    EXPECT_NE(r->GetOutput()->GetFieldData()->GetArray("TimeValue"), nullptr) << what << ": " << f << " does not read back";
   }
 }
 

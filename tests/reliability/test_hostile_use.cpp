@@ -177,12 +177,12 @@ TEST_F(HostileUse, ARefusedRestartChangesNothing) {
   const fs::path out = root_ / "refused";
   std::string log;
   ASSERT_EQ(fracdem_run({scene_.string(), "--out", out.string(), "--quiet", "--set", "stop.max_steps=5000"}, &log), 0);
-  fs::remove(out / "particles_002000.vtp");
+  fs::remove(out / "particles_000000002000.vtp");
   std::map<std::string, std::string> before;
   for (const auto& e : fs::recursive_directory_iterator(out))
     if (e.is_regular_file()) before[e.path().string()] = read_bytes(e.path());
   EXPECT_EQ(fracdem_run({"--restart", (out / "checkpoints").string(), "--quiet"}, &log), 3) << log;
-  EXPECT_NE(log.find("its frame particles_002000.vtp is missing"), std::string::npos) << log;
+  EXPECT_NE(log.find("its frame particles_000000002000.vtp is missing"), std::string::npos) << log;
   EXPECT_NE(log.find("nothing was run"), std::string::npos) << log;
   std::map<std::string, std::string> after;
   for (const auto& e : fs::recursive_directory_iterator(out))
@@ -195,15 +195,15 @@ TEST_F(HostileUse, ARefusedRestartChangesNothing) {
 
 TEST_F(HostileUse, AFrameThatCannotBeWrittenFailsTheRun) {
   const fs::path out = root_ / "blocked";
-  fs::create_directories(out / "bonds_002000.vtp");  // a folder where a frame goes
+  fs::create_directories(out / "bonds_000000002000.vtp");  // a folder where a frame goes
   std::string log;
   EXPECT_EQ(fracdem_run({scene_.string(), "--out", out.string(), "--quiet", "--set", "stop.max_steps=5000"}, &log), 3);
-  EXPECT_NE(log.find("cannot replace " + (out / "bonds_002000.vtp").string() + ": Is a directory"),
+  EXPECT_NE(log.find("cannot replace " + (out / "bonds_000000002000.vtp").string() + ": Is a directory"),
             std::string::npos) << log;
   const std::string run = read_bytes(out / "run.json");
   EXPECT_NE(run.find("\"status\": \"failed\""), std::string::npos) << run;
-  EXPECT_EQ(read_bytes(out / "scene.pvd").find("bonds_002000.vtp"), std::string::npos);
-  fs::remove(out / "bonds_002000.vtp");
+  EXPECT_EQ(read_bytes(out / "scene.pvd").find("bonds_000000002000.vtp"), std::string::npos);
+  fs::remove(out / "bonds_000000002000.vtp");
   expect_readable_outputs(out, "a frame blocked by a folder");
 }
 

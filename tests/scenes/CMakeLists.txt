@@ -14,3 +14,7 @@ fracdem_add_test(test_vtk_polygons SOURCES test_vtk_polygons.cpp
 fracdem_add_test(test_quasi_static SOURCES test_quasi_static.cpp)
 fracdem_add_test(test_pin_loading SOURCES test_pin_loading.cpp)
 fracdem_add_test(test_family_table SOURCES test_family_table.cpp)
+
+# Every shipped scene's VTK frames read back as ParaView expects them (yaml-cpp reads the scenes).
+fracdem_add_test(test_shipped_vtk SOURCES test_shipped_vtk.cpp
+  LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel yaml-cpp)

@@ -77,30 +77,40 @@ TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));
   ASSERT_EQ(r.status, 0) << r.log;
 
-  // scene.pvd lists particles and bonds frames; every file it names exists.
+  // scene.pvd lists particles, bonds and breaks frames, of one name width; every file it names exists.
   const std::string pvd = slurp(r.dir / "scene.pvd");
-  std::regex ds("file=\"([a-z]+_[0-9]{6}\\.vtp)\"");
+  std::regex ds("file=\"([a-z]+_[0-9]{12}\\.vtp)\"");
   std::vector<std::string> files;
   for (std::sregex_iterator it(pvd.begin(), pvd.end(), ds), end; it != end; ++it) files.push_back((*it)[1]);
-  ASSERT_GE(files.size(), 4u) << pvd;
+  ASSERT_GE(files.size(), 6u) << pvd;
   for (auto& f : files) EXPECT_TRUE(fs::exists(r.dir / f)) << f;
-  const std::string last_particles = files[files.size() - 2], last_bonds = files.back();
+  const std::string last_particles = files[files.size() - 3], last_bonds = files[files.size() - 2],
+                    last_breaks = files.back();
   ASSERT_EQ(last_bonds.rfind("bonds_", 0), 0u);
+  ASSERT_EQ(last_breaks.rfind("breaks_", 0), 0u);
 
   auto particles = read_vtp(r.dir / last_particles);
   EXPECT_EQ(particles->GetNumberOfPoints(), kNx * kNy);
-  for (const char* a : {"id", "radius", "displacement", "velocity", "force", "rotation"})
+  for (const char* a : {"id", "radius", "displacement", "velocity", "force", "coordination", "group"})
     EXPECT_NE(particles->GetPointData()->GetArray(a), nullptr) << a;
   EXPECT_EQ(particles->GetPointData()->GetArray("displacement")->GetNumberOfComponents(), 3);
+  EXPECT_NE(particles->GetFieldData()->GetArray("TimeValue"), nullptr);
 
+  // Only intact bonds are drawn: the lines and the breaks add up to the bonds.
   auto bonds = read_vtp(r.dir / last_bonds);
-  EXPECT_EQ(bonds->GetNumberOfLines(), kBonds);
-  for (const char* a : {"type", "strain", "force", "broken"})
+  for (const char* a : {"id", "bond_law", "strain", "axial_force"})
     EXPECT_NE(bonds->GetCellData()->GetArray(a), nullptr) << a;
-  vtkDataArray* broken = bonds->GetCellData()->GetArray("broken");
-  int nbroken = 0;
-  for (vtkIdType c = 0; c < broken->GetNumberOfTuples(); ++c) nbroken += broken->GetTuple1(c) != 0;
+  for (const char* a : {"type", "force", "broken", "shear_force"})
+    EXPECT_EQ(bonds->GetCellData()->GetArray(a), nullptr) << a << " (a spring lattice has no such column)";
+  auto breaks = read_vtp(r.dir / last_breaks);
+  const int nbroken = static_cast<int>(breaks->GetNumberOfPoints());
   EXPECT_GT(nbroken, 0);
+  EXPECT_EQ(bonds->GetNumberOfLines() + nbroken, kBonds);
+  // Each particle's coordination is its number of intact bonds.
+  vtkDataArray* z = particles->GetPointData()->GetArray("coordination");
+  long zsum = 0;
+  for (vtkIdType p = 0; p < z->GetNumberOfTuples(); ++p) zsum += static_cast<long>(z->GetTuple1(p));
+  EXPECT_EQ(zsum, 2 * bonds->GetNumberOfLines());
 
   // observables.csv: header with the promised columns; last row agrees with the VTK count.
   std::ifstream csv(r.dir / "observables.csv");
@@ -134,7 +144,7 @@ TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
   const std::string json = slurp(r.dir / "run.json");
   EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"stop_reason\": \"broken in two\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"name\": \"central_spring\", \"version\": \"1.1.0\""), std::string::npos);
+  EXPECT_TRUE(std::regex_search(json, std::regex(R"("name": "central_spring",\s*"version": "1\.1\.0")"))) << json;
   EXPECT_TRUE(fs::exists(r.dir / "scene.resolved.yaml"));
   fs::remove_all(r.dir);
 }
@@ -198,7 +208,7 @@ TEST(EndToEnd, InterruptFinishesTheStepWritesOutputAndExitsWith130) {
   const long step = std::stol(last.substr(last.find(',') + 1));
   EXPECT_GT(step, 0);
   char name[64];
-  std::snprintf(name, sizeof name, "particles_%06ld.vtp", step);
+  std::snprintf(name, sizeof name, "particles_%012ld.vtp", step);
   EXPECT_NE(pvd.find(name), std::string::npos) << pvd;
   EXPECT_TRUE(fs::exists(dir / name));
   fs::remove_all(dir);
@@ -228,13 +238,17 @@ TEST(EndToEnd, BeamLatticeWritesRotationsMomentsAndBreakCauses) {
   for (auto& e : fs::directory_iterator(dir / "out"))
     if (e.path().filename().string().rfind("bonds_", 0) == 0 && e.path().string() > last) last = e.path().string();
   auto bonds = read_vtp(last);
-  for (const char* a : {"shear_force", "moment_i", "moment_j", "rotation_i", "rotation_j", "break_cause"})
+  for (const char* a : {"shear_force", "moment_i", "moment_j", "rotation_i", "rotation_j"})
     EXPECT_NE(bonds->GetCellData()->GetArray(a), nullptr) << a;
-  vtkDataArray* cause = bonds->GetCellData()->GetArray("break_cause");
+  std::string lastb = last;
+  lastb.replace(lastb.rfind("bonds_"), 6, "breaks_");
+  auto breaks = read_vtp(lastb);
+  vtkDataArray* cause = breaks->GetPointData()->GetArray("break_cause");
+  ASSERT_NE(cause, nullptr);
   int broken = 0;
   for (vtkIdType c = 0; c < cause->GetNumberOfTuples(); ++c) {
     const int v = static_cast<int>(cause->GetTuple1(c));
-    EXPECT_TRUE(v >= 0 && v <= 3) << v;
+    EXPECT_TRUE(v >= 1 && v <= 3) << v;
     broken += v != 0;
   }
   EXPECT_GT(broken, 0);

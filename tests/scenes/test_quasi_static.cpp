@@ -225,10 +225,10 @@ TEST(QuasiStatic, LastLoadStepIsWrittenByEveryOutput) {
   ASSERT_EQ(t.size(), 6u);  // load steps 0..5, once each
   EXPECT_EQ(t["load_step"].back(), 5.0);
   char name[64];
-  std::snprintf(name, sizeof name, "bonds_%06lld.vtp", static_cast<long long>(t["step"].back()));
+  std::snprintf(name, sizeof name, "bonds_%012lld.vtp", static_cast<long long>(t["step"].back()));
   EXPECT_TRUE(fs::exists(dir / name)) << name;
-  std::snprintf(name, sizeof name, "bonds_%06lld.vtp", static_cast<long long>(t["step"][4]));
+  std::snprintf(name, sizeof name, "bonds_%012lld.vtp", static_cast<long long>(t["step"][4]));
   EXPECT_TRUE(fs::exists(dir / name)) << name;  // load step 4, due
-  std::snprintf(name, sizeof name, "bonds_%06lld.vtp", static_cast<long long>(t["step"][3]));
+  std::snprintf(name, sizeof name, "bonds_%012lld.vtp", static_cast<long long>(t["step"][3]));
   EXPECT_FALSE(fs::exists(dir / name)) << name;  // load step 3, not due
 }

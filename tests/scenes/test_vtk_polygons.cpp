@@ -62,7 +62,7 @@ fracdem::RunResult run(fracdem::test::Built& b, const fs::path& dir) {
 // (part, name, file) of every DataSet in scene.pvd.
 std::vector<std::tuple<int, std::string, std::string>> datasets(const fs::path& dir) {
   const std::string pvd = fracdem::test::read_file(dir / "scene.pvd");
-  std::regex ds("part=\"([0-9]+)\" name=\"([a-z]+)\" file=\"([a-z]+_[0-9]{6}\\.vtp)\"");
+  std::regex ds("part=\"([0-9]+)\" name=\"([a-z]+)\" file=\"([a-z]+_[0-9]{12}\\.vtp)\"");
   std::vector<std::tuple<int, std::string, std::string>> v;
   for (std::sregex_iterator it(pvd.begin(), pvd.end(), ds), end; it != end; ++it)
     v.emplace_back(std::stoi((*it)[1]), (*it)[2], (*it)[3]);
@@ -121,16 +121,16 @@ TEST(VtkPolygons, PolygonCellsAtTheirPositionAndAngle) {
     EXPECT_EQ(std::get<1>(ds[k]), names[k % 3]);
     EXPECT_TRUE(fs::exists(dir / std::get<2>(ds[k]))) << std::get<2>(ds[k]);
   }
-  EXPECT_EQ(std::get<2>(ds[2]), "polygons_000000.vtp");
-  EXPECT_EQ(std::get<2>(ds[8]), "polygons_000010.vtp");
+  EXPECT_EQ(std::get<2>(ds[2]), "polygons_000000000000.vtp");
+  EXPECT_EQ(std::get<2>(ds[8]), "polygons_000000000010.vtp");
 
   // The last frame against the final state, the first against the generated one.
-  auto last = read_vtp(dir / "polygons_000010.vtp");
+  auto last = read_vtp(dir / "polygons_000000000010.vtp");
   EXPECT_EQ(last->GetNumberOfPolys(), 20);
   EXPECT_EQ(last->GetNumberOfCells(), 20);
   EXPECT_EQ(static_cast<std::size_t>(last->GetNumberOfPoints()), P.vertex_x.size());
   expect_polygons_match(last, P);
-  auto first = read_vtp(dir / "polygons_000000.vtp");
+  auto first = read_vtp(dir / "polygons_000000000000.vtp");
   ASSERT_EQ(first->GetNumberOfCells(), 20);
   expect_polygons_match(first, start);
 
@@ -147,7 +147,7 @@ TEST(VtkPolygons, PolygonCellsAtTheirPositionAndAngle) {
   EXPECT_NEAR(xyz[1], ey, 1e-12);
 
   // The particles file: one vertex cell per particle, with the vertex counts.
-  auto particles = read_vtp(dir / "particles_000010.vtp");
+  auto particles = read_vtp(dir / "particles_000000000010.vtp");
   EXPECT_EQ(particles->GetNumberOfPoints(), 20);
   EXPECT_EQ(particles->GetNumberOfVerts(), 20);
   vtkDataArray* nv = particles->GetPointData()->GetArray("vertices");
@@ -173,7 +173,7 @@ TEST(VtkPolygons, DisksOfAMixedSceneStayInTheParticlesFile) {
   ASSERT_EQ(ds.size(), 6u);  // no bonds: particles part 0, polygons part 1
   EXPECT_EQ(std::get<0>(ds[1]), 1);
   EXPECT_EQ(std::get<1>(ds[1]), "polygons");
-  auto g = read_vtp(dir / "polygons_000010.vtp");
+  auto g = read_vtp(dir / "polygons_000000000010.vtp");
   ASSERT_EQ(g->GetNumberOfCells(), 18);
   expect_polygons_match(g, P);
   vtkDataArray* id = g->GetCellData()->GetArray("id");
@@ -181,7 +181,7 @@ TEST(VtkPolygons, DisksOfAMixedSceneStayInTheParticlesFile) {
     EXPECT_NE(id->GetTuple1(c), 3.0);
     EXPECT_NE(id->GetTuple1(c), 11.0);
   }
-  auto particles = read_vtp(dir / "particles_000010.vtp");
+  auto particles = read_vtp(dir / "particles_000000000010.vtp");
   EXPECT_EQ(particles->GetNumberOfVerts(), 20);
   vtkDataArray* nv = particles->GetPointData()->GetArray("vertices");
   ASSERT_NE(nv, nullptr);
@@ -195,7 +195,7 @@ TEST(VtkPolygons, NoPolygonFileWithoutPolygonsOrWhenSwitchedOff) {
   auto off = fracdem::test::build(polygon_scene("polygons: false"));
   const fs::path d1 = fresh_dir("vtk_poly_off");
   ASSERT_EQ(run(off, d1).status, fracdem::RunStatus::Completed);
-  EXPECT_FALSE(fs::exists(d1 / "polygons_000000.vtp"));
+  EXPECT_FALSE(fs::exists(d1 / "polygons_000000000000.vtp"));
   EXPECT_EQ(datasets(d1).size(), 6u);
 
   auto disks = fracdem::test::build(
@@ -203,11 +203,11 @@ TEST(VtkPolygons, NoPolygonFileWithoutPolygonsOrWhenSwitchedOff) {
       "integrator: {type: velocity_verlet, dt: 0.01}\noutput: [{type: vtk, every: 5}]\nstop: {max_steps: 5}\n");
   const fs::path d2 = fresh_dir("vtk_disks");
   ASSERT_EQ(run(disks, d2).status, fracdem::RunStatus::Completed);
-  EXPECT_FALSE(fs::exists(d2 / "polygons_000000.vtp"));
+  EXPECT_FALSE(fs::exists(d2 / "polygons_000000000000.vtp"));
   const auto ds = datasets(d2);
   ASSERT_EQ(ds.size(), 4u);
   for (auto& d : ds) EXPECT_NE(std::get<1>(d), "polygons");
-  auto particles = read_vtp(d2 / "particles_000005.vtp");
+  auto particles = read_vtp(d2 / "particles_000000000005.vtp");
   EXPECT_EQ(particles->GetPointData()->GetArray("vertices"), nullptr) << "disk scenes keep their arrays as before";
   fs::remove_all(d1);
   fs::remove_all(d2);

@@ -7,7 +7,7 @@
 //
 // Fault injection, for the tests of these guarantees: FRACDEM_FAULT_WRITE=N
 // makes the N-th write of the process (counting from 1 over every
-// write_file_atomic and AppendFile::append) fail half-way with ENOSPC;
+// write_file_atomic, AppendFile::append and insert_before_tail) fail half-way with ENOSPC;
 // "N+" makes that write and every later one fail, as a disk that stays full,
 // until release_space_reserve() frees the reserve; "count" prints the number
 // of writes on stderr at exit.
@@ -42,6 +42,11 @@ class AppendFile {
   // keep = 0: a new, empty file; keep > 0: continue after its first keep bytes.
   void open(const std::string& path, long long keep);
   void append(std::string_view rows);
+  // Replaces the file's last tail.size() bytes (which must be `tail`, e.g. the
+  // closing tags of an XML index) by `rows` followed by `tail`, so the file
+  // stays a whole document after every call. On failure the old tail is
+  // written back (into space the file already had) and this throws.
+  void insert_before_tail(std::string_view tail, std::string_view rows);
   void sync() const;  // on disk before a checkpoint names this length
   void close() noexcept;
   bool is_open() const { return fd_ >= 0; }

@@ -4,6 +4,7 @@
 // per step (never per bond or per contact).
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -86,6 +87,11 @@ class ContactLaw : public Plugin {
 // A rigid wall (half-plane, segment) that particles touch. It moves as it is told
 // (by its own prescribed velocity) and reports the force it carries: the sum of
 // what its contacts push on it, for load–displacement curves.
+// An axis-aligned box of the plane.
+struct Box2 {
+  Vec2 lo, hi;
+};
+
 class Wall : public Plugin {
  public:
   virtual void init(World& world) { (void)world; }
@@ -100,6 +106,14 @@ class Wall : public Plugin {
   virtual Vec2 displacement(double t) const { (void)t; return Vec2{0, 0}; }
   // Elastic energy stored in the wall's contacts (observation steps only).
   virtual double energy(const World& world, double t) const = 0;
+  // The wall's surface as drawn by the outputs (VTK): a polyline at time t.
+  // An unbounded wall (a half-plane) is drawn across `view`, the region the
+  // drawing must cover (the particles' bounding box with a margin). Empty:
+  // the wall is not drawn.
+  virtual std::vector<Vec2> outline(double t, const Box2& view) const {
+    (void)t, (void)view;
+    return {};
+  }
 };
 
 // FractureLaw (Wittel et al. Eq. 10): decides which bonds break after a step.
@@ -272,7 +286,11 @@ struct OutputContext {
   const World& world;
   const Observables& observables;
   std::string out_dir;
-  std::vector<std::string> bond_law_names;  // per table, for the "type" field
+  std::vector<std::string> bond_law_names;  // per bond table: its law's plugin name
+  std::vector<const Wall*> walls;           // the scene's walls, in scene order
+  // The time the walls and loadings see now: the clock in a dynamic run, the
+  // load time of the current load step in a quasi-static one.
+  std::function<double()> wall_time;
 };
 
 class Output : public Plugin {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct BreakEvent {
   std::uint32_t bond;     // index inside that table
   double x, y;            // bond midpoint at the break
   BreakCause cause;
+  double bond_strain;     // the element's strain (BondTable::strain) when it broke
+  double bond_force;      // and its axial force (BondTable::axial_force)
+  // The specimen's strain (observable `strain`) at the step of the break,
+  // stamped by the kernel at the end of that step: NaN until then.
+  double strain = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct World {
@@ -33,6 +39,12 @@ struct World {
   double time = 0;
   double dt = 0;
   std::int64_t step = 0;
+  // The clock's origin: time = time_origin + (step − step_origin) · dt, one
+  // product instead of a running sum, so a run at a fixed Δt has time =
+  // step × Δt to the rounding of one product (a sum of 10⁶ steps drifts by
+  // ~10⁻¹⁰ relative). Moved to the current step whenever Δt changes.
+  double time_origin = 0;
+  std::int64_t step_origin = 0;
   std::uint64_t seed = 0;
 
   // Every break, in the order found. Reserved to the total bond count when the
@@ -61,7 +73,7 @@ struct World {
     tab.broken[b] = static_cast<std::uint8_t>(cause);
     const auto& p = particles;
     breaks.push_back(BreakEvent{step, time, tab.id[b], t, b, 0.5 * (p.x[tab.i[b]] + p.x[tab.j[b]]),
-                                0.5 * (p.y[tab.i[b]] + p.y[tab.j[b]]), cause});
+                                0.5 * (p.y[tab.i[b]] + p.y[tab.j[b]]), cause, tab.strain[b], tab.axial_force[b]});
   }
 };
 

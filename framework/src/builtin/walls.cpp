@@ -233,6 +233,18 @@ class HalfPlane final : public RigidWall {
     describe_material(s);
   }
 
+  // The line across the view: centred on the foot of the view's centre, as
+  // long as the view's diagonal, so it spans the view wherever the line cuts it.
+  std::vector<Vec2> outline(double t, const Box2& view) const override {
+    const double px = p0_.x + v_.x * t, py = p0_.y + v_.y * t;
+    const double cx = 0.5 * (view.lo.x + view.hi.x), cy = 0.5 * (view.lo.y + view.hi.y);
+    const double dx = -n_.y, dy = n_.x;  // along the line
+    const double s = (cx - px) * dx + (cy - py) * dy;
+    const double fx = px + s * dx, fy = py + s * dy;
+    const double half = 0.5 * std::hypot(view.hi.x - view.lo.x, view.hi.y - view.lo.y);
+    return {Vec2{fx - half * dx, fy - half * dy}, Vec2{fx + half * dx, fy + half * dy}};
+  }
+
  protected:
   bool closest(double x, double y, double t, double& nx, double& ny, double& dist) const override {
     nx = n_.x, ny = n_.y;
@@ -267,6 +279,10 @@ class Segment final : public RigidWall {
     s.number("thickness").unit("m").non_negative().fallback(0.0).doc(
         "width h: a capsule of radius h/2 for disks, a rectangle for polygons (needs h > 0)");
     describe_material(s);
+  }
+
+  std::vector<Vec2> outline(double t, const Box2&) const override {
+    return {Vec2{a_.x + v_.x * t, a_.y + v_.y * t}, Vec2{b_.x + v_.x * t, b_.y + v_.y * t}};
   }
 
  protected:
