@@ -175,9 +175,11 @@ class Session(_fracdem._Session):
 
     @property
     def breaks(self):
-        """Every break so far, a numpy record array (step, time, element, table, bond, x, y, cause).
+        """Every break so far, a numpy record array (step, time, element, table, bond, x, y, cause,
+        bond_strain, bond_force, strain).
 
-        cause indexes break_cause_names. Valid until the next step (the list grows).
+        cause indexes break_cause_names; bond_strain and bond_force are the element's strain and axial force
+        when it broke, strain the specimen's at that step. Valid until the next step (the list grows).
         """
         return self._breaks()
 

@@ -50,6 +50,9 @@ py::dtype break_dtype() {
   field("x", "<f8", offsetof(BreakEvent, x));
   field("y", "<f8", offsetof(BreakEvent, y));
   field("cause", "u1", offsetof(BreakEvent, cause));
+  field("bond_strain", "<f8", offsetof(BreakEvent, bond_strain));
+  field("bond_force", "<f8", offsetof(BreakEvent, bond_force));
+  field("strain", "<f8", offsetof(BreakEvent, strain));
   py::dict spec;
   spec["names"] = names, spec["formats"] = formats, spec["offsets"] = offsets;
   spec["itemsize"] = sizeof(BreakEvent);

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -152,7 +153,7 @@ TEST(Ensemble, MpirunWithTwoRanksWritesTheStatisticsOfTheLocalRun) {
       "OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun -np 2 ";
   const std::string out = ensemble(kSmall + " --realizations 4 --no-plots --out " + d.string(), st, launcher);
   ASSERT_EQ(st, 0) << out;
-  EXPECT_NE(read_file(d / "ensemble.json").find("\"ranks\": 2"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(read_file(d / "ensemble.json")).at("ranks"), 2);
   int by_rank1 = 0;
   for (int k = 0; k < 4; ++k) by_rank1 += count(read_file(d / "logs" / ("realization_000" + std::to_string(k) + ".log")), "(rank 1)");
   EXPECT_GE(by_rank1, 1) << "rank 1 ran no realisation:\n" << out;
@@ -202,8 +203,9 @@ TEST(Ensemble, AFailedRealisationIsReportedTheOthersFinishAndARerunResumes) {
   EXPECT_EQ(rows[2][3], "3");
   EXPECT_NE(rows[2][7].find("the motion ran away"), std::string::npos) << rows[2][7];
   EXPECT_NE(out.find("failed: 2"), std::string::npos) << out;
-  EXPECT_NE(read_file(d / "ensemble.json").find("\"aggregate\": {\"key\": \"load_step\", \"realizations\": 3}"),
-            std::string::npos);
+  const auto aggregate = nlohmann::json::parse(read_file(d / "ensemble.json")).at("aggregate");
+  EXPECT_EQ(aggregate.at("key"), "load_step");
+  EXPECT_EQ(aggregate.at("realizations"), 3);
 
   // The same command: the three finished realisations are not run again.
   out = ensemble(bad, st);
@@ -312,7 +314,7 @@ TEST(Ensemble, AChangedSceneRerunsWhatItChangesAndALargerNAddsRealisations) {
   for (const auto& r : rows) EXPECT_EQ(r[2], "completed") << r[0];
   EXPECT_EQ(count(read_file(d / "logs" / "realization_0000.log"), "== fracdem ensemble"), 1);
   EXPECT_EQ(count(read_file(d / "logs" / "realization_0001.log"), "== fracdem ensemble"), 3);
-  EXPECT_NE(read_file(d / "ensemble.json").find("\"realizations\": 3}"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(read_file(d / "ensemble.json")).at("aggregate").at("realizations"), 3);
   if (!HasFailure()) fs::remove_all(d);
 }
 

@@ -56,8 +56,14 @@ def test_breaks_are_a_record_array_of_the_kernels_list(lattice_scene):
     s.step(1500)
     b = s.breaks
     assert len(b) == s.observable("broken_bonds") > 0
-    assert b.dtype.names == ("step", "time", "element", "table", "bond", "x", "y", "cause")
+    assert b.dtype.names == ("step", "time", "element", "table", "bond", "x", "y", "cause", "bond_strain",
+                             "bond_force", "strain")
     assert np.all(np.diff(b["step"]) >= 0)
+    # At the break: a stretched spring (k = 1, l0 = 1: force = strain), and the specimen's strain, which
+    # grows with the step at the scene's constant pulling speed.
+    assert np.all(b["bond_strain"] > 0)
+    np.testing.assert_allclose(b["bond_force"], b["bond_strain"], rtol=1e-12)
+    assert np.all(np.isfinite(b["strain"])) and np.all(np.diff(b["strain"]) >= 0) and b["strain"][-1] > 0
     assert s.break_cause_names[b["cause"][0]] == "strain"
     broken = s.bonds[0]["broken"]
     assert np.count_nonzero(broken) == len(b) and np.all(broken[b["bond"]] > 0)

@@ -4,6 +4,7 @@
 // of the list that drifts (a family missing from run.json, as analyses once
 // were) fails here.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -20,14 +21,11 @@ namespace {
 
 const std::string kScene = test::source_dir() + "/tests/scenes/every_family.yaml";
 
-// The JSON array of run.json's "plugins", line by line ({"family": ...}).
+// The families of run.json's "plugins".
 std::set<std::string> run_json_families(const std::string& json) {
   std::set<std::string> out;
-  const std::string key = "{\"family\": \"";
-  for (std::size_t at = json.find(key); at != std::string::npos; at = json.find(key, at + 1)) {
-    const std::size_t from = at + key.size();
-    out.insert(json.substr(from, json.find('"', from) - from));
-  }
+  const nlohmann::json doc = nlohmann::json::parse(json);  // kept: at() refers into it
+  for (const auto& p : doc.at("plugins")) out.insert(p.at("family").get<std::string>());
   return out;
 }
 
