@@ -25,6 +25,8 @@ add_library(fracdem_kernel SHARED
   src/plugin_catalog.cpp
   src/plugin_set.cpp
   src/quasi_static.cpp
+  src/linear_statics.cpp
+  src/one_break_driver.cpp
   src/reference_pages.cpp
   src/resources.cpp
   src/run_log.cpp
@@ -63,8 +65,10 @@ target_include_directories(fracdem_kernel
 find_package(CGAL REQUIRED)
 # run.json is written (and the ensemble reads it) with nlohmann-json, header-only and private.
 find_package(nlohmann_json 3.10 REQUIRED)
+# Eigen (header-only, private): the sparse LDLT of the one_break driver's linear statics.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 target_link_libraries(fracdem_kernel PUBLIC OpenMP::OpenMP_CXX PRIVATE yaml-cpp CGAL::CGAL nlohmann_json::nlohmann_json
-                      ${CMAKE_DL_LIBS})
+                      Eigen3::Eigen ${CMAKE_DL_LIBS})
 
 # Private kernel headers, for the runner, the tests and the benchmarks only.
 add_library(fracdem_kernel_private INTERFACE)

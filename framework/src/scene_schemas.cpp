@@ -48,6 +48,11 @@ void describe_measure(Schema& s) {
 }
 
 void describe_quasi_static(Schema& s) {
+  s.string("method").fallback(std::string("steps")).choices({"steps", "one_break"}).doc(
+      "steps: strain steps of strain_step, each relaxed; one_break: the exact event-driven reference for bonds linear "
+      "up to breaking and no contacts: the load raised to where the most critical element breaks, re-solved and the "
+      "avalanche broken at the same load, one row per event (strain_step and the relaxation keys are then unused; "
+      "docs/physics.md \"One break at a time\")");
   s.number("strain_step").unit("1").positive().required().doc(
       "strain increment of each load step: the loadings advance by the load time that raises the measured strain by this");
   s.number("max_strain").unit("1").positive().required().doc("stop once the strain of the next load step would pass this");

@@ -10,6 +10,7 @@
 
 #include "driver_context.hpp"
 #include "fracdem/run_log.hpp"
+#include "one_break_driver.hpp"
 #include "run_report.hpp"
 
 namespace fracdem {
@@ -35,6 +36,10 @@ Simulation::Simulation(const Scene& scene, PluginCatalog& catalog)
   // The until conditions name observables: checked before any step (the
   // analyses evaluate once here, as they always have).
   if (qs_) qs_->setup(measure_.observe().names);
+  if (qs_ && scene.quasi_static->string("method") == "one_break") {
+    one_break_ = std::make_unique<OneBreakDriver>(scene, world_, plugins_, measure_, forces_, clock_, *qs_);
+    one_break_->setup();
+  }
   check_progress_names();
 }
 
@@ -172,7 +177,8 @@ RunResult Simulation::run(const RunOptions& opts) {
     health_.check_state();
     // The first state is recorded once: a restarted run has it already.
     if (!restarted_) recorder_.record(true, always_observe);
-    if (qs_) qs_->run(c);
+    if (one_break_) one_break_->run(c);
+    else if (qs_) qs_->run(c);
     else run_dynamic(c);
     // The guards once more on the final state: a run that ends between two
     // checks must not report success with a blown-up state.

@@ -41,6 +41,8 @@ using RunOptions = RunSettings;
 
 class ProgressLine;
 class RunLog;
+class OneBreakDriver;
+struct LinearPositions;
 
 class Simulation {
  public:
@@ -109,6 +111,7 @@ class Simulation {
   std::string describe_pipeline() const;  // what `--dry-run` prints (dry_run.cpp)
   const std::vector<Stage>& stages() const { return pipeline_.stages(); }
   const std::vector<std::string>& bond_law_names() const { return plugins_.bond_names; }
+  const PluginSet& plugins() const { return plugins_; }  // the plugin objects (tests of their optional virtuals)
   std::string run_json(const RunResult* result, double wall, const std::string& status) const;
 
   // The run recorder, for a Session stepped by hand (run_recorder.hpp).
@@ -123,6 +126,7 @@ class Simulation {
   void finish_folder(RunResult& r);
 
  private:
+  friend LinearPositions linear_equilibrium(Simulation& sim, double strain);  // linear_statics.hpp
   void register_observables();
   void check_progress_names();                     // run_progress.cpp: measure.progress
   void setup_progress(ProgressLine& p) const;      // its limits and observables
@@ -141,6 +145,7 @@ class Simulation {
   HealthChecks health_;
   Measurement measure_;
   std::unique_ptr<QuasiStaticDriver> qs_;  // scenes with a quasi_static block
+  std::unique_ptr<OneBreakDriver> one_break_;  // quasi_static method one_break (one_break_driver.hpp)
   Pipeline pipeline_;
   StopConditions stops_;
   RunRecorder recorder_;

@@ -23,3 +23,4 @@ fracdem_add_test(test_contact_law SOURCES test_contact_law.cpp)
 fracdem_add_test(test_mixed_contacts SOURCES test_mixed_contacts.cpp)
 target_include_directories(test_mixed_contacts PRIVATE ${PROJECT_SOURCE_DIR}/plugins/contact/polygon_overlap)  # circle_overlap.hpp
 fracdem_add_test(test_energy_threshold SOURCES test_energy_threshold.cpp)
+fracdem_add_test(test_one_break SOURCES test_one_break.cpp)

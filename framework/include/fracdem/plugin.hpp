@@ -69,6 +69,19 @@ class BondLaw : public Plugin {
   // in World::bonds) and returns how many it ended.
   virtual bool has_history() const { return false; }
   virtual std::size_t commit(World& world, std::uint32_t table) { (void)world; (void)table; return 0; }
+  // Linear statics (quasi_static method one_break, docs/physics.md "One break at
+  // a time"): the element's stiffness in the reference configuration (x0, y0,
+  // θ0), the Hessian of its energy there. linear_stiffness_dofs() is the number
+  // of dofs per end the matrix spans: 2 for (x, y), 3 for (x, y, θ); 0 (the
+  // default): the law cannot be treated exactly (nonlinear, history,
+  // prestress), and one_break refuses it. linear_stiffness() writes bond b's
+  // matrix, row-major, (2·dofs)², over (x_i, y_i, [θ_i,] x_j, y_j, [θ_j]);
+  // the kernel skips broken bonds. For a small displacement u it must agree
+  // with compute(): K u = the forces (and moments) compute() gives, to O(u²).
+  virtual int linear_stiffness_dofs() const { return 0; }
+  virtual void linear_stiffness(const ParticleState& p, const BondTable& table, std::size_t b, double* K) const {
+    (void)p, (void)table, (void)b, (void)K;
+  }
 };
 
 // Contact (Wittel et al. Eqs. 4–6): a law between touching particles that no intact bond
@@ -122,6 +135,22 @@ class FractureLaw : public Plugin {
   virtual void init(World& world) { (void)world; }
   // Breaks what must break (World::break_bond) and returns how many broke.
   virtual std::size_t check(World& world) = 0;
+  // The load factor at which an element breaks (quasi_static method one_break,
+  // docs/physics.md "One break at a time"). The kernel gives an intact element's
+  // linear response per unit load factor: its strain eps1 (BondTable::strain)
+  // and end rotations phi_i1, phi_j1 relative to the chord (0 without
+  // rotations); at load factor λ ≥ 0 they are λ·eps1, λ·phi_i1, λ·phi_j1.
+  // critical_load() returns false when this law does not check bond b of table
+  // t; otherwise true with `lambda` the smallest λ ≥ 0 at which check() would
+  // break it (infinity: never) and `cause` the cause check() would give there.
+  // A law that implements it says so with gives_critical_loads(); one_break
+  // refuses a scene with a law that does not.
+  virtual bool gives_critical_loads() const { return false; }
+  virtual bool critical_load(const World& world, std::uint32_t t, std::uint32_t b, double eps1, double phi_i1,
+                             double phi_j1, double& lambda, BreakCause& cause) const {
+    (void)world, (void)t, (void)b, (void)eps1, (void)phi_i1, (void)phi_j1, (void)lambda, (void)cause;
+    return false;
+  }
 };
 
 // Integrator (Wittel et al. Eqs. 8–9, Table 1 stages II and IV).

@@ -4,6 +4,6 @@
 // struct a plugin sees (state, tables, plugin base classes, descriptor).
 
 namespace fracdem {
-inline constexpr int kAbiVersion = 10;
+inline constexpr int kAbiVersion = 11;
 inline constexpr const char* kVersion = "0.1.0";
 }  // namespace fracdem

@@ -77,6 +77,22 @@ class CentralSpring final : public fracdem::BondLaw {
       if (!t.broken[b]) e += bond_energy(P, t, b);
     });
   }
+  // k n⊗n over (x_i, y_i, x_j, y_j), n the unit vector i→j in the reference
+  // configuration: the Hessian of ½ k (l − l0)² at l = l0 (the term
+  // k (l − l0)/l (I − n⊗n) of the tangent vanishes there; one_break checks l = l0).
+  int linear_stiffness_dofs() const override { return 2; }
+  void linear_stiffness(const fracdem::ParticleState& P, const fracdem::BondTable& t, std::size_t b,
+                        double* K) const override {
+    const double dx = P.x0[t.j[b]] - P.x0[t.i[b]], dy = P.y0[t.j[b]] - P.y0[t.i[b]];
+    const double l = std::sqrt(dx * dx + dy * dy), n[2] = {dx / l, dy / l};
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c) {
+        const double v = k_of_[b] * n[r] * n[c];
+        K[r * 4 + c] = K[(r + 2) * 4 + c + 2] = v;
+        K[r * 4 + c + 2] = K[(r + 2) * 4 + c] = -v;
+      }
+  }
+
   bool gives_bond_energies() const override { return true; }
   void bond_energies(const fracdem::ParticleState& P, const fracdem::BondTable& t, double* out) const override {
     fracdem::parallel_for(static_cast<long>(t.size()), [&](long b) { out[b] = t.broken[b] ? 0.0 : bond_energy(P, t, b); });
@@ -96,5 +112,5 @@ class CentralSpring final : public fracdem::BondLaw {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.1.0", CentralSpring,
+FRACDEM_PLUGIN(fracdem::family::bond, "central_spring", "1.2.0", CentralSpring,
                "central (axial) spring, Wittel et al. Eq. 1, docs/physics.md \"Central spring\"")

@@ -140,6 +140,26 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
       if (!t.broken[b]) e += bond_energy(P, t, b);
     });
   }
+  // The small-displacement limit of the energy above, over (x_i, y_i, θ_i,
+  // x_j, y_j, θ_j) in the reference configuration (n, t = (−n_y, n_x) of the
+  // reference chord): Δl = n·(u_j − u_i), chord rotation ψ = t·(u_j − u_i)/l0,
+  // φ_i = θ_i − ψ, φ_j = θ_j − ψ, so with the rows a = ∂Δl/∂q, g_i = ∂φ_i/∂q,
+  // g_j = ∂φ_j/∂q: K = k_a a⊗a + k_d (g_i⊗g_i + g_j⊗g_j) + k_o (g_i⊗g_j + g_j⊗g_i),
+  // the classical Timoshenko beam matrix with its shear correction Φ.
+  int linear_stiffness_dofs() const override { return 3; }
+  void linear_stiffness(const fracdem::ParticleState& P, const fracdem::BondTable& t, std::size_t b,
+                        double* K) const override {
+    const double dx = P.x0[t.j[b]] - P.x0[t.i[b]], dy = P.y0[t.j[b]] - P.y0[t.i[b]];
+    const double l = std::sqrt(dx * dx + dy * dy), nx = dx / l, ny = dy / l;
+    const double il0 = 1.0 / t.rest_length[b], tx = -ny * il0, ty = nx * il0;
+    const double a[6] = {-nx, -ny, 0, nx, ny, 0};
+    const double gi[6] = {tx, ty, 1, -tx, -ty, 0}, gj[6] = {tx, ty, 0, -tx, -ty, 1};
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        K[r * 6 + c] = ka_[b] * a[r] * a[c] + kd_[b] * (gi[r] * gi[c] + gj[r] * gj[c]) +
+                       ko_[b] * (gi[r] * gj[c] + gj[r] * gi[c]);
+  }
+
   bool gives_bond_energies() const override { return true; }
   void bond_energies(const fracdem::ParticleState& P, const fracdem::BondTable& t, double* out) const override {
     fracdem::parallel_for(static_cast<long>(t.size()), [&](long b) { out[b] = t.broken[b] ? 0.0 : bond_energy(P, t, b); });
@@ -164,5 +184,5 @@ class TimoshenkoBeam final : public fracdem::BondLaw {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.2.0", TimoshenkoBeam,
+FRACDEM_PLUGIN(fracdem::family::bond, "timoshenko_beam", "1.3.0", TimoshenkoBeam,
                "corotational 2D Timoshenko beam, Wittel et al. Eqs. 2-3, docs/physics.md \"Timoshenko beam\"")

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -69,6 +70,31 @@ class StrainRotation final : public fracdem::FractureLaw {
       throw std::runtime_error(where_ + ".family: no bond block takes family '" + family_ +
                                "'; the bond tables' families are: " + fams);
     }
+  }
+
+  // At load factor λ the rule reads a λ² + c λ ≥ 1 with a = (ε1⁺/ε_max)² and
+  // c = max(|φ_i1|, |φ_j1|)/θ_max (c = 0 where check() uses the strain term
+  // alone: no theta_max, or no rotations). Its positive root, written
+  // λ* = 2 / (c + √(c² + 4a)) so that neither a → 0 nor c → 0 cancels, is 1/√a
+  // with strain alone and 1/c with rotation alone. The cause is the one check()
+  // gives at the threshold: strain or rotation when only that term is nonzero,
+  // both when the two add up to 1.
+  bool gives_critical_loads() const override { return true; }
+  bool critical_load(const fracdem::World& w, std::uint32_t t, std::uint32_t b, double eps1, double phi_i1,
+                     double phi_j1, double& lambda, fracdem::BreakCause& cause) const override {
+    if (t >= tables_.size() || !tables_[t].active) return false;
+    const auto& th = tables_[t];
+    const bool rot = has_theta_ && !w.bonds[t].phi_i.empty();
+    const double e = std::max(eps1, 0.0) * th.inv_eps[b];
+    const double a = e * e, c = rot ? std::max(std::fabs(phi_i1), std::fabs(phi_j1)) * th.inv_theta[b] : 0.0;
+    if (a == 0.0 && c == 0.0) {
+      lambda = std::numeric_limits<double>::infinity();
+      cause = fracdem::BreakCause::Strain;
+      return true;
+    }
+    lambda = 2.0 / (c + std::sqrt(c * c + 4.0 * a));
+    cause = c == 0.0 ? fracdem::BreakCause::Strain : a == 0.0 ? fracdem::BreakCause::Rotation : fracdem::BreakCause::Both;
+    return true;
   }
 
   // Thresholds actually drawn, for tests and output.
@@ -135,6 +161,6 @@ class StrainRotation final : public fracdem::FractureLaw {
 
 }  // namespace
 
-FRACDEM_PLUGIN(fracdem::family::fracture, "strain_rotation", "1.1.0", StrainRotation,
+FRACDEM_PLUGIN(fracdem::family::fracture, "strain_rotation", "1.2.0", StrainRotation,
                "breaking rule (ε⁺/ε_max)² + max|φ|/θ_max ≥ 1, Wittel et al. Eq. 10, "
                "docs/physics.md \"Breaking rule\"")
