@@ -48,8 +48,9 @@ void describe_measure(Schema& s) {
 }
 
 void describe_quasi_static(Schema& s) {
-  s.string("method").fallback(std::string("steps")).choices({"steps", "one_break"}).doc(
-      "steps: strain steps of strain_step, each relaxed; one_break: the exact event-driven reference for bonds linear "
+  // No fallback: a scene without the key resolves as it always has (byte-identical scene.resolved.yaml).
+  s.string("method").choices({"steps", "one_break"}).doc(
+      "steps (when absent): strain steps of strain_step, each relaxed; one_break: the exact event-driven reference for bonds linear "
       "up to breaking and no contacts: the load raised to where the most critical element breaks, re-solved and the "
       "avalanche broken at the same load, one row per event (strain_step and the relaxation keys are then unused; "
       "docs/physics.md \"One break at a time\")");

@@ -31,6 +31,9 @@ inline const SceneCase kSceneCases[] = {
     {"hpfrcc_bending", "hpfrcc_bending.yaml", {"stop.max_time=0.003"}, 300, 1030},
     {"hpfrcc_tension_qs", "hpfrcc_tension.yaml", {"model.nx=30", "model.ny=10", "loading[1].group.x_above=26.0e-3", "stop.max_steps=16000"}, 1, 9500},
     {"transverse_ply_qs", "transverse_ply_small.yaml", {"model.nx=30", "model.ny=4", "stop.max_steps=6000"}, 5, 2500},
+    // The exact one_break driver (no contacts): checkpoints count events.
+    {"transverse_ply_one_break", "transverse_ply_small.yaml", {"model.nx=30", "model.ny=4", "contacts=[]",
+                                  "quasi_static.method=one_break", "stop.max_steps=40"}, 5, 23},
     {"wood_rt_qs", "wood_rt.yaml", {"model.width=0.35e-3", "model.height=0.35e-3", "model.notch_depth=0.1e-3",
                                     "stop.max_steps=20000"}, 1, 12500},
 };
