@@ -27,6 +27,7 @@ add_library(fracdem_kernel SHARED
   src/quasi_static.cpp
   src/linear_statics.cpp
   src/one_break_driver.cpp
+  src/fire.cpp
   src/reference_pages.cpp
   src/resources.cpp
   src/run_log.cpp

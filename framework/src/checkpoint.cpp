@@ -360,6 +360,15 @@ void Simulation::save_run_state(CheckpointWriter& w) const {
   w.put("run/mode_rotation", mode.rotation);
   w.put("run/mode_x", mode.x);
   w.put("run/mode_y", mode.y);
+  // FIRE's memory within the load step: only in runs that relax by FIRE, so
+  // the checkpoints of every other run keep their layout byte for byte.
+  if (qs_ && qs_->fire()) {
+    w.put("run/fire_dt", qs.fire.dt);
+    w.put("run/fire_alpha", qs.fire.alpha);
+    w.put("run/fire_positive", qs.fire.positive);
+    w.put("run/fire_steps", qs.fire.steps);
+    w.put("run/fire_peak_force", qs.fire.peak_force);
+  }
 }
 
 void Simulation::restore(const std::vector<CheckpointSection>& sections, const std::string& file, bool allow_changes) {
@@ -448,6 +457,15 @@ void Simulation::restore_run_state(CheckpointReader& r, const std::string& file)
   mode.omega_max = r.scalar<double>("run/mode_omega_max");
   mode.particle = r.scalar<std::uint64_t>("run/mode_particle");
   mode.rotation = r.scalar<bool>("run/mode_rotation");
+  if (qs_ && qs_->fire()) {
+    if (!r.has("run/fire_dt"))
+      throw CheckpointError(file + ": the scene relaxes by FIRE, the checkpoint was written by a run that did not");
+    qs.fire.dt = r.scalar<double>("run/fire_dt");
+    qs.fire.alpha = r.scalar<double>("run/fire_alpha");
+    qs.fire.positive = r.scalar<std::int64_t>("run/fire_positive");
+    qs.fire.steps = r.scalar<std::int64_t>("run/fire_steps");
+    qs.fire.peak_force = r.scalar<double>("run/fire_peak_force");
+  }
   mode.x = r.scalar<double>("run/mode_x");
   mode.y = r.scalar<double>("run/mode_y");
 }

@@ -45,7 +45,7 @@ std::string Simulation::describe_pipeline() const {
     if (s.run) os << "  " << s.name << ": " << s.detail << "\n";  // VI and VII below, with what they do
   os << "  VI updates: stop conditions";
   if (scene_.stop.boolean("broken_in_two")) os << ", connectivity (broken_in_two)";
-  if (forces_.tracks_residual()) os << ", static equilibrium (residual_force " << scene_.stop.number("residual_force") << ")";
+  if (scene_.stop.has("residual_force")) os << ", static equilibrium (residual_force " << scene_.stop.number("residual_force") << ")";
   os << "\n";
   if (qs_) {
     const Params& q = *scene_.quasi_static;

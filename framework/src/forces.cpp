@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "fire.hpp"
 #include "fracdem/gather.hpp"
 #include "fracdem/parallel.hpp"
 
@@ -17,7 +18,11 @@ std::string plugin_label(const Block& b) {
 ForceEvaluator::ForceEvaluator(const Scene& scene, World& world, PluginSet& plugins, const LoadClock& clock)
     : scene_(scene), world_(world), plugins_(plugins), clock_(clock) {
   if (scene_.gravity) gravity_ = true, g_ = scene_.gravity->vec2("g");
-  track_residual_ = scene_.stop.has("residual_force");
+  // FIRE relaxation judges a load step by the out-of-balance force (quasi_static.cpp).
+  // FIRE's velocity mixing is its damping: the scene's damping would only slow it down.
+  const bool fire = scene_.quasi_static && relaxes_by_fire(*scene_.quasi_static);
+  track_residual_ = scene_.stop.has("residual_force") || fire;
+  damped_ = plugins_.damping != nullptr && !fire;
   // --profile splits stage III by contributor: which law dominates a scene.
   for (std::size_t l = 0; l < plugins_.bond_laws.size(); ++l)
     parts_.push_back({"bonds " + plugins_.bond_names[l],
@@ -89,7 +94,7 @@ void ForceEvaluator::compute() {
     if (l->adds_forces()) l->add_forces(world_, t);
   // The out-of-balance load of the free components, before damping adds its share.
   if (track_residual_) residual_ = free_force_max();
-  if (plugins_.damping) plugins_.damping->add_forces(world_);
+  if (damped_) plugins_.damping->add_forces(world_);
   lap(parts_.size() - 1);
 }
 

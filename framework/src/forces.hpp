@@ -47,6 +47,7 @@ class ForceEvaluator {
   bool gravity_ = false;
   Vec2 g_{0, 0};
   bool track_residual_ = false;
+  bool damped_ = false;  // the scene's damping acts (not under FIRE relaxation)
   double residual_ = 0;
   bool stepping_ = false;
   bool timed_ = false;

@@ -40,6 +40,8 @@ class Pipeline {
   std::size_t commit_bond_history();  // stage "V bond history" alone; the bonds it ended
   void evaluate_bond_energies();      // stage "V bond energies" alone
   void apply_boundary_conditions();   // stage II.4 alone (prepare)
+  // The Δt of the next step (FIRE relaxation); the clock's origin moves with it.
+  void set_dt(double dt);
   // The specimen's strain, stamped on each break at the end of its step (BreakEvent::strain).
   void set_break_strain(std::function<double()> f) { break_strain_ = std::move(f); }
 
@@ -54,7 +56,6 @@ class Pipeline {
   void save_step_start();
   void restore_step_start();
   void advance_clock();
-  void set_dt(double dt);  // moves the clock's origin when Δt changes
   void stamp_breaks();
 
   World& world_;

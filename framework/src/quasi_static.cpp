@@ -14,7 +14,11 @@ namespace fracdem {
 
 QuasiStaticDriver::QuasiStaticDriver(const Scene& scene, World& world, PluginSet& plugins, const Measurement& measure,
                                      const ForceEvaluator& forces, LoadClock& clock)
-    : scene_(scene), world_(world), plugins_(plugins), measure_(measure), forces_(forces), clock_(clock) {}
+    : scene_(scene), world_(world), plugins_(plugins), measure_(measure), forces_(forces), clock_(clock) {
+  const Params& q = *scene_.quasi_static;
+  fire_ = relaxes_by_fire(q);
+  if (fire_) fire_params_ = FireParams::from(q), fire_tolerance_ = q.has("force_tolerance") ? q.number("force_tolerance") : 1e-6;
+}
 
 namespace {
 [[noreturn]] void fail_at(const Scene& s, const std::string& key, const std::string& msg) {
@@ -36,6 +40,20 @@ void QuasiStaticDriver::setup(const std::vector<std::string>& names) {
                               ") ramps to a final value; the load steps advance every loading at a constant rate: "
                               "use velocity, stretch or force without ramp_time");
   }
+  if (fire_) {
+    // FIRE changes Δt between steps and mixes the velocities: an integrator
+    // with no memory of earlier steps (velocity Verlet) takes that as it comes.
+    const std::string& integ = scene_.integrator().type;
+    if (integ != "velocity_verlet")
+      fail_at(scene_, ".relaxation",
+              "fire moves with the velocity_verlet integrator (its step keeps nothing from the steps before, so FIRE "
+              "may change the time step and the velocities between steps); this scene integrates with '" + integ + "'");
+    if (fire_params_.dt_min > 1.0 || fire_params_.dt_max < 1.0)
+      fail_at(scene_, ".fire_dt_min", "fire_dt_min <= 1 <= fire_dt_max is expected (factors of the integrator's dt); "
+                                      "found " + std::to_string(fire_params_.dt_min) + " and " +
+                                      std::to_string(fire_params_.dt_max));
+  }
+  dt0_ = plugins_.integrator->initial_dt();
   if (measure_.strain_loading() < 0 && measure_.low_group() < 0)
     fail_at(scene_, "", "no strain to step: the scene needs a stretch loading or two loading groups along measure.axis");
   load_time_per_step_ = q.number("strain_step") / strain_per_load_time();
@@ -138,12 +156,20 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
     state.relax_steps = 0;
     state.relaxed = false;
     state.in_relax = true;
+    if (fire_) fire_start(state.fire, fire_params_, dt0_);
+  }
+  if (fire_) {
+    // Half velocity Verlet's stability limit 2/ω_max: FIRE drives the stiff
+    // modes too, and at ω Δt near 2 they would ring instead of settling.
+    fire_params_.dt_cap = mode_ && mode_->omega_max > 0 ? 1.0 / mode_->omega_max : 0.0;
   }
   std::size_t& breaks = state.relax_breaks;
   std::int64_t& since_break = state.relax_since_break;
   for (;;) {
     if (!c.may_step()) return false;  // an interrupt mid-relaxation: the restart resumes it
+    if (fire_) c.pipeline.set_dt(state.fire.dt);
     c.pipeline.step(c.opts.profile);
+    if (fire_) fire_after_step(world_, state.fire, fire_params_, dt0_);
     const auto tu = std::chrono::steady_clock::now();
     ++state.relax_steps;
     c.stops.after_step();
@@ -151,17 +177,44 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
     else ++since_break;
     bool done = false;
     if (state.relax_steps >= quiet && since_break >= quiet && state.relax_steps % every == 0) {
-      const double ke = measure_.kinetic_energy(), ep = forces_.potential_energy();
-      done = state.relaxed = ke <= ratio * ep || ke == 0.0;
+      if (fire_) {
+        done = state.relaxed = relaxed_now();
+      } else {
+        const double ke = measure_.kinetic_energy(), ep = forces_.potential_energy();
+        done = state.relaxed = ke <= ratio * ep || ke == 0.0;
+      }
     }
     done = done || state.relax_steps >= max_relax;  // then recorded as not relaxed
     c.pipeline.updates().seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
     if (done) {
       state.in_relax = false;
+      if (fire_) c.pipeline.set_dt(dt0_);  // the scene's Δt again, for the record and the next load step
       return true;
     }
     c.progress.update(world_, [this] { return measure_.strain(); });
   }
+}
+
+// FIRE: relaxed when the largest out-of-balance force or moment on a free
+// component (damping excluded) is at most force_tolerance times the force
+// scale. A floppy mode left by a break (a hinge) carries no force, so it does
+// not hold the load step up as the energy ratio would.
+bool QuasiStaticDriver::relaxed_now() {
+  return forces_.residual() <= fire_tolerance_ * force_scale();
+}
+
+// The largest axial force of an intact bond now, or earlier in the run if that
+// was larger: the load the structure carries, or carried before it broke in
+// two (its halves carry nothing then, and a tolerance relative to nothing
+// would ask for forces below round-off). 1 (an absolute tolerance) when no
+// bond has carried any.
+double QuasiStaticDriver::force_scale() {
+  double s = 0;
+  for (const auto& t : world_.bonds)
+    for (std::size_t b = 0; b < t.size(); ++b)
+      if (!t.broken[b]) s = std::max(s, std::fabs(t.axial_force[b]));
+  state.fire.peak_force = std::max(state.fire.peak_force, s);
+  return state.fire.peak_force > 0 ? state.fire.peak_force : 1.0;
 }
 
 std::string QuasiStaticDriver::until_reached(const Observables& o) {

@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "driver_context.hpp"
+#include "fire.hpp"
 #include "forces.hpp"
 #include "load_clock.hpp"
 #include "measurement.hpp"
+#include "stability.hpp"
 
 namespace fracdem {
 
@@ -43,12 +45,20 @@ class QuasiStaticDriver {
     bool in_relax = false;  // a relaxation under way (a checkpoint mid-relaxation resumes it)
     std::size_t relax_breaks = 0;
     std::int64_t relax_since_break = 0;
+    FireState fire;  // relaxation: fire
   } state;
+
+  bool fire() const { return fire_; }
+  // The scene's highest natural frequency (health.cpp), measured before the
+  // first step: FIRE's time step stays below 1/ω_max.
+  void set_mode(const ModeEstimate* mode) { mode_ = mode; }
 
  private:
   double strain_per_load_time();
   void affine_increment(double from_strain, double to_strain);
   bool relax(DriverContext& c);
+  bool relaxed_now();
+  double force_scale();
   std::string until_reached(const Observables& o);
 
   const Scene& scene_;
@@ -58,6 +68,10 @@ class QuasiStaticDriver {
   const ForceEvaluator& forces_;
   LoadClock& clock_;
   double load_time_per_step_ = 0;  // load time that raises the strain by strain_step
+  bool fire_ = false;              // relaxation: fire (else damped dynamics)
+  FireParams fire_params_;
+  double fire_tolerance_ = 0, dt0_ = 0;
+  const ModeEstimate* mode_ = nullptr;
 };
 
 }  // namespace fracdem

@@ -64,6 +64,27 @@ void describe_quasi_static(Schema& s) {
   s.integer("max_relax_steps").min(1).fallback(std::int64_t{200000}).doc(
       "steps after which a load step is recorded even if not relaxed (its 'relaxed' column is 0, with a warning)");
   s.integer("check_every").min(1).fallback(std::int64_t{10}).doc("steps between two checks of the relaxation criterion");
+  // The relaxation keys have no fallback: a scene that does not name them
+  // resolves (scene.resolved.yaml, checkpoints) as before they existed.
+  s.string("relaxation").choices({"damped", "fire"}).doc(
+      "how a load step relaxes: damped (when absent: dynamics with the scene's damping until the kinetic_energy_ratio "
+      "holds) or fire (FIRE 2.0 minimisation with velocity_verlet, the scene's damping unused, until the force residual "
+      "falls below force_tolerance; docs/physics.md \"Relaxation by FIRE\")");
+  s.number("force_tolerance").unit("1").positive().doc(
+      "fire (when absent: 1e-6): a load step is relaxed when the largest out-of-balance force or moment on a free "
+      "component (damping excluded) is at most this times the force scale: the largest axial force of an intact bond, "
+      "now or at any earlier check of the run (and quiet_steps passed)");
+  s.number("fire_dt_max").unit("1").positive().doc(
+      "fire (when absent: 10): largest time step, times the integrator's dt (and never past 1/omega_max)");
+  s.number("fire_dt_min").unit("1").positive().doc("fire (when absent: 0.02): smallest time step, times the integrator's dt");
+  s.integer("fire_n_delay").min(0).doc(
+      "fire (when absent: 20): downhill steps before the time step may grow (and, from the start, before it may shrink)");
+  s.number("fire_f_inc").unit("1").min(1.0).doc("fire (when absent: 1.1): growth factor of the time step");
+  s.number("fire_f_dec").unit("1").positive().max(1.0).doc(
+      "fire (when absent: 0.5): shrink factor of the time step after an uphill step");
+  s.number("fire_alpha_start").unit("1").positive().max(1.0).doc("fire (when absent: 0.25): initial mixing coefficient alpha");
+  s.number("fire_f_alpha").unit("1").positive().max(1.0).doc(
+      "fire (when absent: 0.99): factor of alpha after each growth of the time step");
   s.boolean("affine").fallback(false).doc(
       "also move every free particle by the homogeneous strain increment along the axis at the start of a load step, "
       "so relaxation starts near equilibrium (for uniform stretching; not for bending)");

@@ -35,7 +35,7 @@ Simulation::Simulation(const Scene& scene, PluginCatalog& catalog)
   pipeline_.set_break_strain([this] { return measure_.strain(); });
   // The until conditions name observables: checked before any step (the
   // analyses evaluate once here, as they always have).
-  if (qs_) qs_->setup(measure_.observe().names);
+  if (qs_) qs_->setup(measure_.observe().names), qs_->set_mode(&health_.mode());
   if (qs_ && scene.quasi_static->has("method") && scene.quasi_static->string("method") == "one_break") {
     one_break_ = std::make_unique<OneBreakDriver>(scene, world_, plugins_, measure_, forces_, clock_, *qs_);
     one_break_->setup();

@@ -16,7 +16,8 @@ StopConditions::StopConditions(const Scene& scene, const World& world, const Mea
   if (s.has("max_time")) max_time_ = s.number("max_time");
   in_two_ = s.boolean("broken_in_two");
   check_every_ = s.integer("check_every");
-  if (forces_.tracks_residual()) residual_tol_ = s.number("residual_force");
+  // The residual is also tracked for FIRE relaxation; only stop.residual_force stops on it.
+  if (s.has("residual_force")) residual_tol_ = s.number("residual_force");
   for (auto* l : plugins.loadings) steady_from_ = std::max(steady_from_, l->steady_from());
 }
 
@@ -25,7 +26,7 @@ LimitProgress StopConditions::progress(std::int64_t load_step, const Observables
   auto add = [&p](double f) { p.done.push_back(std::clamp(std::isfinite(f) ? f : 0.0, 0.0, 1.0)); };
   if (max_steps_ > 0) add(static_cast<double>(world_.step) / static_cast<double>(max_steps_));
   if (max_time_ > 0) add(world_.time / max_time_);
-  p.may_stop_sooner = in_two_ || forces_.tracks_residual();
+  p.may_stop_sooner = in_two_ || residual_tol_ > 0;
   if (load_step >= 0 && scene_.quasi_static) {
     const Params& q = *scene_.quasi_static;
     // The applied strain counts load steps, exactly; the measured one lags behind it while cracks open.
@@ -88,7 +89,7 @@ bool StopConditions::broken_in_two_after_step() {
 }
 
 std::string StopConditions::equilibrium() const {
-  if (!forces_.tracks_residual() || !(forces_.residual() <= residual_tol_) || world_.time < steady_from_) return "";
+  if (!(residual_tol_ > 0) || !(forces_.residual() <= residual_tol_) || world_.time < steady_from_) return "";
   char buf[160];
   std::snprintf(buf, sizeof buf, "static equilibrium (residual force %.3g <= %.3g)", forces_.residual(), residual_tol_);
   return buf;

@@ -18,3 +18,4 @@ fracdem_add_test(test_family_table SOURCES test_family_table.cpp)
 # Every shipped scene's VTK frames read back as ParaView expects them (yaml-cpp reads the scenes).
 fracdem_add_test(test_shipped_vtk SOURCES test_shipped_vtk.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel yaml-cpp)
+fracdem_add_test(test_fire SOURCES test_fire.cpp)

@@ -41,7 +41,7 @@ TEST(Docs, DescribeListsEveryParameterWithUnitAndDefault) {
   int status;
   const std::string out = run_command(fracdem_binary() + " plugins --describe central_spring", status);
   ASSERT_EQ(status, 0) << out;
-  EXPECT_NE(out.find("bond/central_spring 1.1.0"), std::string::npos) << out;
+  EXPECT_NE(out.find("bond/central_spring 1.2.0"), std::string::npos) << out;
   EXPECT_NE(out.find("  k: a number > 0 (N/m); optional"), std::string::npos) << out;
   EXPECT_NE(out.find("  E: a number > 0 (Pa); optional"), std::string::npos) << out;
   EXPECT_NE(out.find("(give exactly one of: k, E)"), std::string::npos) << out;

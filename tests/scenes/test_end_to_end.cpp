@@ -144,7 +144,7 @@ TEST(EndToEnd, SmallLatticeBreaksInTwoAndOutputsReadBack) {
   const std::string json = slurp(r.dir / "run.json");
   EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"stop_reason\": \"broken in two\""), std::string::npos) << json;
-  EXPECT_TRUE(std::regex_search(json, std::regex(R"("name": "central_spring",\s*"version": "1\.1\.0")"))) << json;
+  EXPECT_TRUE(std::regex_search(json, std::regex(R"("name": "central_spring",\s*"version": "1\.2\.0")"))) << json;
   EXPECT_TRUE(fs::exists(r.dir / "scene.resolved.yaml"));
   fs::remove_all(r.dir);
 }
