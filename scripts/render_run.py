@@ -93,6 +93,30 @@ def strain_lookup(s):
     return lut
 
 
+def disk_actor(points, sides, radius, color, scale_by_radius=False, z=0.0):
+    """A disk of `radius` at every point (times its active scalar, the radius, with scale_by_radius)."""
+    disk = vtkRegularPolygonSource()
+    disk.SetNumberOfSides(sides)
+    disk.SetRadius(radius)
+    disk.SetCenter(0, 0, z)
+    glyph = vtkGlyph3D()
+    glyph.SetInputData(points)
+    glyph.SetSourceConnection(disk.GetOutputPort())
+    if scale_by_radius:
+        glyph.SetScaleModeToScaleByScalar()
+        glyph.SetScaleFactor(1.0)
+    else:
+        glyph.SetScaleModeToDataScalingOff()
+    glyph.OrientOff()
+    m = vtkPolyDataMapper()
+    m.SetInputConnection(glyph.GetOutputPort())
+    m.ScalarVisibilityOff()
+    a = vtkActor()
+    a.SetMapper(m)
+    a.GetProperty().SetColor(*color)
+    return a
+
+
 def actors(parts, strain_range):
     """The actors of one frame and the strain lookup table."""
     out = []
@@ -106,23 +130,8 @@ def actors(parts, strain_range):
         a.GetProperty().SetColor(0.82, 0.82, 0.82)
         out.append(a)
     else:
-        disk = vtkRegularPolygonSource()
-        disk.SetNumberOfSides(24)
-        disk.SetRadius(1.0)
         particles.GetPointData().SetActiveScalars("radius")
-        glyph = vtkGlyph3D()
-        glyph.SetInputData(particles)
-        glyph.SetSourceConnection(disk.GetOutputPort())
-        glyph.SetScaleModeToScaleByScalar()
-        glyph.SetScaleFactor(1.0)
-        glyph.OrientOff()
-        m = vtkPolyDataMapper()
-        m.SetInputConnection(glyph.GetOutputPort())
-        m.ScalarVisibilityOff()
-        a = vtkActor()
-        a.SetMapper(m)
-        a.GetProperty().SetColor(0.85, 0.85, 0.85)
-        out.append(a)
+        out.append(disk_actor(particles, 24, 1.0, (0.85, 0.85, 0.85), scale_by_radius=True))
 
     lut = None
     broken_count = 0
@@ -163,22 +172,8 @@ def actors(parts, strain_range):
         breaks = read(parts["breaks"])
         if breaks.GetNumberOfPoints() and not broken_count:
             broken_count = breaks.GetNumberOfPoints()
-            dot = vtkRegularPolygonSource()
-            dot.SetNumberOfSides(12)
-            dot.SetRadius(0.35 * (float(sorted(r)[len(r) // 2]) if len(r) else 1.0))
-            dot.SetCenter(0, 0, 0.01)  # above the bonds
-            glyph = vtkGlyph3D()
-            glyph.SetInputData(breaks)
-            glyph.SetSourceConnection(dot.GetOutputPort())
-            glyph.SetScaleModeToDataScalingOff()
-            glyph.OrientOff()
-            m = vtkPolyDataMapper()
-            m.SetInputConnection(glyph.GetOutputPort())
-            m.ScalarVisibilityOff()
-            a = vtkActor()
-            a.SetMapper(m)
-            a.GetProperty().SetColor(0.0, 0.0, 0.0)
-            out.append(a)
+            dot = 0.35 * (float(sorted(r)[len(r) // 2]) if len(r) else 1.0)
+            out.append(disk_actor(breaks, 12, dot, (0.0, 0.0, 0.0), z=0.01))  # above the bonds
     bounds = particles.GetBounds()
     pad = float(r.max()) if len(r) else 0.0
     return out, lut, broken_count, (bounds[0] - pad, bounds[1] + pad, bounds[2] - pad, bounds[3] + pad)

@@ -6,18 +6,18 @@
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "fracdem/output_file.hpp"
+#include "fracdem/run_log.hpp"  // utc_now()
 
 namespace fracdem {
 
 namespace {
 
-// "process 1234 (fracdem run, since 2026-12-17 20:41:07 UTC)" from the holder's lock file.
+// "process 1234 (fracdem run, since 2026-12-17T20:41:07Z)" from the holder's lock file.
 std::string holder_of(const std::string& file) {
   std::ifstream in(file);
   std::string pid, what, since;
@@ -26,15 +26,6 @@ std::string holder_of(const std::string& file) {
   std::getline(in, since);
   if (pid.empty()) return "another process (it has not written its id yet)";
   return "process " + pid + " (fracdem " + what + ", since " + since + ")";
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
-  return buf;
 }
 
 }  // namespace

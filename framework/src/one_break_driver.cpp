@@ -141,37 +141,6 @@ void OneBreakDriver::break_element(const Critical& e) {
   world_.breaks.back().strain = measure_.strain();
 }
 
-// As the quasi-static driver's until conditions (quasi_static.cpp), counted in events.
-std::string OneBreakDriver::until_reached(const Observables& o) {
-  auto& st = qs_.state;
-  const auto& until = scene_.quasi_static->list("until");
-  if (st.until_history.size() != until.size()) st.until_history.assign(until.size(), {});
-  for (std::size_t k = 0; k < until.size(); ++k) {
-    const Params& u = until[k];
-    const std::string name = u.string("observable");
-    const double v = o.get(name);
-    char buf[200];
-    if (u.has("at_least")) {
-      if (v >= u.number("at_least")) {
-        std::snprintf(buf, sizeof buf, "%s reached %.6g (until: at_least %.6g)", name.c_str(), v, u.number("at_least"));
-        return buf;
-      }
-      continue;
-    }
-    auto& h = st.until_history[k];
-    const std::size_t n = static_cast<std::size_t>(u.integer("unchanged_for"));
-    h.push_back(v);
-    if (h.size() > n + 1) h.erase(h.begin());
-    bool same = h.size() == n + 1 && v != 0.0;
-    for (double x : h) same = same && x == v;
-    if (same) {
-      std::snprintf(buf, sizeof buf, "%s saturated at %.6g (unchanged for %zu events)", name.c_str(), v, n);
-      return buf;
-    }
-  }
-  return "";
-}
-
 void OneBreakDriver::run(DriverContext& c) {
   const double max_strain = scene_.quasi_static->number("max_strain");
   auto& st = qs_.state;
@@ -213,7 +182,7 @@ void OneBreakDriver::run(DriverContext& c) {
       c.result.stop_reason = "broken in two";
       return;
     }
-    if (const std::string why = until_reached(o); !why.empty()) {
+    if (const std::string why = qs_.until_reached(o, "events"); !why.empty()) {
       c.result.stop_reason = why;
       return;
     }

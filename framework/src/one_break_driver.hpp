@@ -50,7 +50,6 @@ class OneBreakDriver {
   Critical most_critical(const LinearStatics::Solution& s) const;
   void go_to(const LinearStatics::Solution& s, double lambda);
   void break_element(const Critical& e);
-  std::string until_reached(const Observables& o);
 
   const Scene& scene_;
   World& world_;

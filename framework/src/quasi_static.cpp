@@ -217,7 +217,7 @@ double QuasiStaticDriver::force_scale() {
   return state.fire.peak_force > 0 ? state.fire.peak_force : 1.0;
 }
 
-std::string QuasiStaticDriver::until_reached(const Observables& o) {
+std::string QuasiStaticDriver::until_reached(const Observables& o, const char* rows) {
   const auto& until = scene_.quasi_static->list("until");
   if (state.until_history.size() != until.size()) state.until_history.assign(until.size(), {});
   for (std::size_t k = 0; k < until.size(); ++k) {
@@ -234,7 +234,7 @@ std::string QuasiStaticDriver::until_reached(const Observables& o) {
       }
       continue;
     }
-    // unchanged_for N load steps, once nonzero: the last N + 1 values agree.
+    // unchanged_for N rows, once nonzero: the last N + 1 values agree.
     auto& h = state.until_history[k];
     const std::size_t n = static_cast<std::size_t>(u.integer("unchanged_for"));
     h.push_back(v);
@@ -242,7 +242,7 @@ std::string QuasiStaticDriver::until_reached(const Observables& o) {
     bool same = h.size() == n + 1 && v != 0.0;
     for (double x : h) same = same && x == v;
     if (same) {
-      std::snprintf(buf, sizeof buf, "%s saturated at %.6g (unchanged for %zu load steps)", name.c_str(), v, n);
+      std::snprintf(buf, sizeof buf, "%s saturated at %.6g (unchanged for %zu %s)", name.c_str(), v, n, rows);
       return buf;
     }
   }

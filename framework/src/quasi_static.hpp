@@ -35,6 +35,9 @@ class QuasiStaticDriver {
   void run(DriverContext& c);
 
   double load_time_per_step() const { return load_time_per_step_; }
+  // The reason an `until` condition stops the run after this row, or "".
+  // `rows` names what a row is in the message ("load steps", "events").
+  std::string until_reached(const Observables& o, const char* rows = "load steps");
 
   // The driver's memory between steps (checkpointed; the load time is the clock's).
   struct State {
@@ -59,7 +62,6 @@ class QuasiStaticDriver {
   bool relax(DriverContext& c);
   bool relaxed_now();
   double force_scale();
-  std::string until_reached(const Observables& o);
 
   const Scene& scene_;
   World& world_;

@@ -17,27 +17,19 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
-#include <sstream>
 
 #include "harness.hpp"
 
 namespace fs = std::filesystem;
 using fracdem::test::fracdem_binary;
+using fracdem::test::read_file;
 using fracdem::test::run_command;
 using fracdem::test::source_dir;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Listed {
   double time;
@@ -45,7 +37,7 @@ struct Listed {
 };
 
 std::vector<Listed> pvd_entries(const fs::path& pvd) {
-  const std::string text = slurp(pvd);
+  const std::string text = read_file(pvd);
   std::vector<Listed> out;
   const std::regex ds(R"re(timestep="([^"]+)" group="" part="[0-9]+" name="([a-z]+)" file="([^"]+)")re");
   for (std::sregex_iterator it(text.begin(), text.end(), ds), end; it != end; ++it)
