@@ -44,6 +44,7 @@ Pipeline::Pipeline(const Scene& scene, World& world, PluginSet& plugins, ForceEv
   if (!plugins_.fracture.empty()) {
     std::string d;
     for (auto& b : scene.fracture()) d += (d.empty() ? "" : ", ") + plugin_label(b);
+    fracture_ = stages_.size();
     stages_.push_back({"V fracture criterion", d, [this] { check_fracture(); }});
   }
   // Run by the drivers between steps (stop conditions, outputs); listed and timed here.
@@ -122,6 +123,7 @@ void Pipeline::step(bool timed) {
   forces_.set_timed(timed);
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     if (!stages_[s].run) continue;  // VI and VII: the drivers'
+    if (s == fracture_ && fracture_suspended_) continue;
     const auto ts = timed ? Clock::now() : Clock::time_point{};
     stages_[s].run();
     if (s == 0) advance_clock();

@@ -42,6 +42,9 @@ class Pipeline {
   void apply_boundary_conditions();   // stage II.4 alone (prepare)
   // The Δt of the next step (FIRE relaxation); the clock's origin moves with it.
   void set_dt(double dt);
+  // Minimising relaxation (FIRE) checks fracture only at equilibrium: while
+  // suspended, step() skips stage V fracture criterion (check_fracture() still runs it).
+  void suspend_fracture(bool suspended) { fracture_suspended_ = suspended; }
   // The specimen's strain, stamped on each break at the end of its step (BreakEvent::strain).
   void set_break_strain(std::function<double()> f) { break_strain_ = std::move(f); }
 
@@ -67,7 +70,8 @@ class Pipeline {
   std::function<double()> break_strain_;
   std::vector<Stage> stages_;
   std::size_t corrector_ = 0, updates_ = 0, observe_ = 0;
-  bool force_neighbors_ = false;
+  std::size_t fracture_ = static_cast<std::size_t>(-1);  // stage V fracture criterion, if any
+  bool force_neighbors_ = false, fracture_suspended_ = false;
   std::int64_t rejected_ = 0;
   // The state at the start of the step, for an integrator that may reject it.
   struct StepStart {

@@ -17,6 +17,7 @@ QuasiStaticDriver::QuasiStaticDriver(const Scene& scene, World& world, PluginSet
     : scene_(scene), world_(world), plugins_(plugins), measure_(measure), forces_(forces), clock_(clock) {
   const Params& q = *scene_.quasi_static;
   fire_ = relaxes_by_fire(q);
+  proportional_ = q.has("predictor") && q.string("predictor") == "proportional";
   if (fire_) fire_params_ = FireParams::from(q), fire_tolerance_ = q.has("force_tolerance") ? q.number("force_tolerance") : 1e-6;
 }
 
@@ -143,6 +144,26 @@ void QuasiStaticDriver::affine_increment(double from, double to) {
     if (im[p] != 0.0) pos[p] += dlo + slope * (pos[p] - lo0);
 }
 
+// The proportional predictor (docs/physics.md "The proportional predictor"):
+// every free displacement and rotation from the reference configuration is
+// scaled by the ratio of the new load time to the last. All loadings move at
+// constant rates from zero load (setup checks), so a structure that responds
+// linearly with its present bonds has its new equilibrium exactly there,
+// whatever broke before; the relaxation is left with what the new load breaks
+// and with the geometric and contact nonlinearity. The prescribed components
+// are put at the new load time too.
+void QuasiStaticDriver::proportional_increment(double ratio) {
+  auto& P = world_.particles;
+  for (std::size_t p = 0; p < P.n; ++p) {
+    if (P.inv_mass_x[p] != 0.0) P.x[p] = P.x0[p] + ratio * (P.x[p] - P.x0[p]);
+    if (P.inv_mass_y[p] != 0.0) P.y[p] = P.y0[p] + ratio * (P.y[p] - P.y0[p]);
+    if (P.has_rotations && P.inv_inertia[p] != 0.0) P.theta[p] = P.theta0[p] + ratio * (P.theta[p] - P.theta0[p]);
+  }
+  for (auto& l : plugins_.loadings)
+    if (l->prescribes_motion()) l->apply(world_, clock_.now());
+  hold_prescribed();
+}
+
 // Steps until the load step is relaxed; false when the run must stop (result says why).
 bool QuasiStaticDriver::relax(DriverContext& c) {
   const Params& q = *scene_.quasi_static;
@@ -165,6 +186,10 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
   }
   std::size_t& breaks = state.relax_breaks;
   std::int64_t& since_break = state.relax_since_break;
+  // FIRE breaks bonds only at equilibrium (docs/physics.md "Breaks during
+  // relaxation"): its path is no motion of the material, and a bond it
+  // overstrains on the way must not break.
+  c.pipeline.suspend_fracture(fire_);
   for (;;) {
     if (!c.may_step()) return false;  // an interrupt mid-relaxation: the restart resumes it
     if (fire_) c.pipeline.set_dt(state.fire.dt);
@@ -172,27 +197,50 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
     if (fire_) fire_after_step(world_, state.fire, fire_params_, dt0_);
     const auto tu = std::chrono::steady_clock::now();
     ++state.relax_steps;
-    c.stops.after_step();
-    if (world_.broken_count() != breaks) breaks = world_.broken_count(), since_break = 0;
-    else ++since_break;
     bool done = false;
-    if (state.relax_steps >= quiet && since_break >= quiet && state.relax_steps % every == 0) {
-      if (fire_) {
-        done = state.relaxed = relaxed_now();
-      } else {
+    if (fire_) {
+      // At equilibrium, one round of the fracture criterion: nothing breaks,
+      // and the load step is relaxed; something breaks, and FIRE starts again
+      // from rest on the changed structure.
+      const bool last = state.relax_steps >= max_relax;
+      if ((state.relax_steps % every == 0 && relaxed_now()) || last) {
+        if (c.pipeline.check_fracture() == 0) {
+          done = true;
+          state.relaxed = !last || relaxed_now();
+        } else {
+          restart_fire();
+          done = last;  // recorded unrelaxed, with the breaks of its last round
+        }
+      }
+      c.stops.after_step();
+    } else {
+      c.stops.after_step();
+      if (world_.broken_count() != breaks) breaks = world_.broken_count(), since_break = 0;
+      else ++since_break;
+      if (state.relax_steps >= quiet && since_break >= quiet && state.relax_steps % every == 0) {
         const double ke = measure_.kinetic_energy(), ep = forces_.potential_energy();
         done = state.relaxed = ke <= ratio * ep || ke == 0.0;
       }
+      done = done || state.relax_steps >= max_relax;  // then recorded as not relaxed
     }
-    done = done || state.relax_steps >= max_relax;  // then recorded as not relaxed
     c.pipeline.updates().seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
     if (done) {
       state.in_relax = false;
+      c.pipeline.suspend_fracture(false);
       if (fire_) c.pipeline.set_dt(dt0_);  // the scene's Δt again, for the record and the next load step
       return true;
     }
     c.progress.update(world_, [this] { return measure_.strain(); });
   }
+}
+
+// After a round of breaks: the minimisation anew, from rest (FIRE's start).
+void QuasiStaticDriver::restart_fire() {
+  auto& P = world_.particles;
+  std::fill(P.vx.begin(), P.vx.end(), 0.0);
+  std::fill(P.vy.begin(), P.vy.end(), 0.0);
+  if (P.has_rotations) std::fill(P.omega.begin(), P.omega.end(), 0.0);
+  fire_start(state.fire, fire_params_, dt0_);
 }
 
 // FIRE: relaxed when the largest out-of-balance force or moment on a free
@@ -265,7 +313,9 @@ void QuasiStaticDriver::run(DriverContext& c) {
       const double t_from = clock_.load_time;
       ++state.load_step;
       clock_.load_time = load_time_per_step_ * static_cast<double>(state.load_step);
-      if (affine && measure_.strain_loading() >= 0) {
+      if (proportional_ && t_from > 0) {
+        proportional_increment(clock_.load_time / t_from);  // the first load step: affine or nothing
+      } else if (affine && measure_.strain_loading() >= 0) {
         // The imposed strains themselves: negative for a compressive stretch.
         const Loading& l = *plugins_.loadings[measure_.strain_loading()];
         affine_increment(l.imposed_strain(t_from), l.imposed_strain(clock_.load_time));

@@ -1,7 +1,9 @@
 #pragma once
 // The quasi-static driver (docs/scene-format.md "quasi_static"): apply a
-// strain increment, relax with the scene's damping until the kinetic energy is
-// a small fraction of the potential energy and nothing broke for quiet_steps,
+// strain increment (and predict the new state: affine, proportional), relax
+// with the scene's damping until the kinetic energy is a small fraction of the
+// potential energy and nothing broke for quiet_steps, or by FIRE until the
+// force residual holds and a round of the fracture criterion breaks nothing;
 // record, repeat; stop at max_strain, at broken_in_two or at an `until`
 // condition (saturation, full delamination). The loadings and walls see a load
 // clock that advances by one increment per load step and stands still while
@@ -59,8 +61,10 @@ class QuasiStaticDriver {
  private:
   double strain_per_load_time();
   void affine_increment(double from_strain, double to_strain);
+  void proportional_increment(double ratio);
   bool relax(DriverContext& c);
   bool relaxed_now();
+  void restart_fire();
   double force_scale();
 
   const Scene& scene_;
@@ -71,6 +75,7 @@ class QuasiStaticDriver {
   LoadClock& clock_;
   double load_time_per_step_ = 0;  // load time that raises the strain by strain_step
   bool fire_ = false;              // relaxation: fire (else damped dynamics)
+  bool proportional_ = false;      // predictor: proportional
   FireParams fire_params_;
   double fire_tolerance_ = 0, dt0_ = 0;
   const ModeEstimate* mode_ = nullptr;

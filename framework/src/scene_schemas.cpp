@@ -60,7 +60,7 @@ void describe_quasi_static(Schema& s) {
   s.number("kinetic_energy_ratio").unit("1").positive().fallback(1e-9).doc(
       "a load step is relaxed when the kinetic energy is at most this times the potential energy (and quiet_steps passed)");
   s.integer("quiet_steps").min(1).fallback(std::int64_t{100}).doc(
-      "a load step is relaxed only after this many steps without a new break (and at least this many steps)");
+      "damped: a load step is relaxed only after this many steps without a new break (and at least this many steps)");
   s.integer("max_relax_steps").min(1).fallback(std::int64_t{200000}).doc(
       "steps after which a load step is recorded even if not relaxed (its 'relaxed' column is 0, with a warning)");
   s.integer("check_every").min(1).fallback(std::int64_t{10}).doc("steps between two checks of the relaxation criterion");
@@ -68,12 +68,12 @@ void describe_quasi_static(Schema& s) {
   // resolves (scene.resolved.yaml, checkpoints) as before they existed.
   s.string("relaxation").choices({"damped", "fire"}).doc(
       "how a load step relaxes: damped (when absent: dynamics with the scene's damping until the kinetic_energy_ratio "
-      "holds) or fire (FIRE 2.0 minimisation with velocity_verlet, the scene's damping unused, until the force residual "
+      "holds) or fire (FIRE 2.0 minimisation with velocity_verlet, the scene's damping unused, bonds broken only at equilibrium, until the force residual "
       "falls below force_tolerance; docs/physics.md \"Relaxation by FIRE\")");
   s.number("force_tolerance").unit("1").positive().doc(
       "fire (when absent: 1e-6): a load step is relaxed when the largest out-of-balance force or moment on a free "
       "component (damping excluded) is at most this times the force scale: the largest axial force of an intact bond, "
-      "now or at any earlier check of the run (and quiet_steps passed)");
+      "now or at any earlier check of the run; bonds break only then, one round of the fracture criterion at a time");
   s.number("fire_dt_max").unit("1").positive().doc(
       "fire (when absent: 10): largest time step, times the integrator's dt (and never past 1/omega_max)");
   s.number("fire_dt_min").unit("1").positive().doc("fire (when absent: 0.02): smallest time step, times the integrator's dt");
@@ -88,6 +88,13 @@ void describe_quasi_static(Schema& s) {
   s.boolean("affine").fallback(false).doc(
       "also move every free particle by the homogeneous strain increment along the axis at the start of a load step, "
       "so relaxation starts near equilibrium (for uniform stretching; not for bending)");
+  // No fallback either: absent, the load step starts as it always has.
+  s.string("predictor").choices({"none", "proportional"}).doc(
+      "where a load step starts: none (when absent): from the last relaxed state (moved by the homogeneous "
+      "increment when affine is true); proportional: every free displacement and rotation from the reference "
+      "configuration scaled by the ratio of the new load to the last, the new equilibrium itself for bonds that are "
+      "linear in the load, whatever broke before (the first load step follows affine; docs/physics.md \"The "
+      "proportional predictor\")");
   s.list("until", [](Schema& u) {
      u.string("observable").required().doc("an observable column (kernel or analysis), e.g. segmentation_cracks");
      u.number("at_least").unit("").doc("stop once the observable reaches this value");

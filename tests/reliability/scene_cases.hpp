@@ -36,7 +36,7 @@ inline const SceneCase kSceneCases[] = {
                                   "quasi_static.method=one_break", "stop.max_steps=40"}, 5, 23},
     // FIRE relaxation: stop_early falls in the middle of a load step, whose
     // minimiser state (time step, mixing, counters) the checkpoint carries.
-    {"transverse_ply_fire", "transverse_ply_small.yaml", {"model.nx=30", "model.ny=4", "quasi_static.relaxation=fire",
+    {"transverse_ply_fire", "transverse_ply_small.yaml", {"model.nx=30", "model.ny=4", "quasi_static.relaxation=fire", "quasi_static.predictor=proportional",
                              "stop.max_steps=6000"}, 5, 2510},
     {"wood_rt_qs", "wood_rt.yaml", {"model.width=0.35e-3", "model.height=0.35e-3", "model.notch_depth=0.1e-3",
                                     "stop.max_steps=20000"}, 1, 12500},

@@ -19,3 +19,4 @@ fracdem_add_test(test_family_table SOURCES test_family_table.cpp)
 fracdem_add_test(test_shipped_vtk SOURCES test_shipped_vtk.cpp
   LIBRARIES VTK::IOXML VTK::CommonCore VTK::CommonDataModel yaml-cpp)
 fracdem_add_test(test_fire SOURCES test_fire.cpp)
+fracdem_add_test(test_quasi_static_methods SOURCES test_quasi_static_methods.cpp)

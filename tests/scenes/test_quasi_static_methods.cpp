@@ -1,0 +1,131 @@
+// The quasi-static methods against the exact reference (docs/physics.md
+// "Breaks during relaxation", "The proportional predictor"): on a lattice with
+// Weibull thresholds, the first break of FIRE and of damped relaxation
+// converges to the one_break driver's as the strain step shrinks; and the
+// proportional predictor starts each load step at its equilibrium, before and
+// after bonds broke, so such a load step relaxes at the first check.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "harness.hpp"
+
+namespace fs = std::filesystem;
+using fracdem::test::build;
+using fracdem::test::read_csv;
+using fracdem::test::Table;
+
+namespace {
+
+// A triangular lattice of central springs (k = 1, l0 = 1) pulled apart by its
+// end columns along x (free in y), with Weibull strain thresholds of scale
+// `scale`: the first break at a strain of about 0.6 scale (the weakest of
+// ~300 bonds, shape 4).
+std::string pulled(const std::string& qs, double scale) {
+  return fracdem::test::lattice(20, 6) +
+         "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: " + std::to_string(scale) +
+         ", shape: 4}}}]\n"
+         "integrator: {type: velocity_verlet, dt: 0.25}\n"
+         "loading:\n"
+         "  - {type: velocity, group: {x_below: 0.75}, v: [-1.0, 0], dofs: x}\n"
+         "  - {type: velocity, group: {x_above: 18.75}, v: [1.0, 0], dofs: x}\n"
+         "damping: {type: viscous, gamma: 0.3}\n"
+         "quasi_static: " + qs + "\n"
+         "output: [{type: csv, every: 1}]\n"
+         "stop: {}\n";
+}
+
+Table run(const std::string& scene, const std::string& name) {
+  auto b = build(scene);
+  const fs::path dir = fs::temp_directory_path() / ("fracdem_qsm_" + name + "_" + std::to_string(::getpid()));
+  const auto r = fracdem::test::run_quiet(b, dir.string());
+  EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
+  Table t = read_csv((dir / "observables.csv").string());
+  fs::remove_all(dir);
+  return t;
+}
+
+// The strain of the first row with a broken bond (NaN if none broke).
+double first_break(const Table& t) {
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t["broken_bonds"][k] > 0) return t["strain"][k];
+  return std::nan("");
+}
+
+}  // namespace
+
+TEST(QuasiStaticMethods, FirstBreakConvergesToTheExactReference) {
+  // one_break raises the load to where the weakest element reaches its
+  // threshold exactly: ε*. A method that breaks bonds only in equilibrium
+  // (FIRE) breaks at the first load step at or past ε*: ε* ≤ ε(h) < ε* + h up
+  // to its residual, which is far below h here (tolerance 1e-8 of the bond
+  // force, the strain to ~1e-8 relative). Damped relaxation breaks bonds on
+  // its way too: the released wave or an overshoot of the first swing can
+  // break the bond a little before ε*, so it is held to |ε(h) − ε*| ≤ h; it
+  // converges all the same.
+  const double scale = 1e-3;
+  const Table ref = run(pulled("{method: one_break, strain_step: 1.0e-5, max_strain: 1.0e-3, until: "
+                               "[{observable: broken_bonds, at_least: 1}]}",
+                               scale),
+                        "reference");
+  const double exact = first_break(ref);
+  ASSERT_TRUE(std::isfinite(exact)) << "no bond broke under one_break";
+  ASSERT_GT(exact, 1e-4);
+  for (const double h : {4.0e-5, 2.0e-5, 1.0e-5}) {
+    char qs[300];
+    std::snprintf(qs, sizeof qs,
+                  "{strain_step: %g, max_strain: 1.0e-3, relaxation: fire, force_tolerance: 1.0e-8, predictor: "
+                  "proportional, until: [{observable: broken_bonds, at_least: 1}]}",
+                  h);
+    const double fire = first_break(run(pulled(qs, scale), "fire"));
+    EXPECT_GE(fire, exact * (1 - 1e-7)) << "FIRE broke a bond before its equilibrium strain reached it, h = " << h;
+    EXPECT_LT(fire, exact + h) << "FIRE missed the first break by more than one step, h = " << h;
+    std::snprintf(qs, sizeof qs,
+                  "{strain_step: %g, max_strain: 1.0e-3, kinetic_energy_ratio: 1.0e-12, affine: true, until: "
+                  "[{observable: broken_bonds, at_least: 1}]}",
+                  h);
+    const double damped = first_break(run(pulled(qs, scale), "damped"));
+    EXPECT_LE(std::fabs(damped - exact), h) << "damped relaxation, h = " << h;
+    std::printf("h = %.0e: first break at %.8f (FIRE), %.8f (damped), %.8f exact\n", h, fire, damped, exact);
+  }
+}
+
+TEST(QuasiStaticMethods, ProportionalPredictorStartsAtTheNextEquilibrium) {
+  // Linear springs and loads at constant rates from zero: with its present
+  // bonds the lattice's equilibrium displacement is proportional to the load,
+  // so scaling the last one by the ratio of the loads is the new equilibrium,
+  // also after breaks. What is left is the geometric nonlinearity, a residual
+  // of about Δε·L ≈ 1e-4 of the force scale here, below force_tolerance 1e-3:
+  // a load step that breaks nothing relaxes at its first check. Near a
+  // mechanism (a piece about to come loose turns on a last bond) the response
+  // is not linear and a few load steps take longer; 95 % is the bar. Without
+  // the predictor (only the ends move) the same load steps take many checks.
+  const std::string common = "strain_step: 5.0e-6, max_strain: 1.5e-3, relaxation: fire, force_tolerance: 1.0e-3";
+  const Table with = run(pulled("{" + common + ", predictor: proportional, affine: true}", 1e-3), "predicted");
+  const Table without = run(pulled("{" + common + "}", 1e-3), "unpredicted");
+  ASSERT_GT(with["broken_bonds"].back(), 3.0) << "the lattice should have broken a few bonds";
+  // Load steps k >= 2 that break nothing: how many relax at the first check (10 steps).
+  struct Count {
+    std::size_t quiet = 0, first = 0, after_breaks = 0;
+  };
+  auto count = [](const Table& t) {
+    Count c;
+    for (std::size_t k = 2; k < t.size(); ++k) {
+      EXPECT_EQ(t["relaxed"][k], 1.0) << "load step " << k;
+      if (t["broken_bonds"][k] != t["broken_bonds"][k - 1]) continue;  // its breaks need relaxing
+      ++c.quiet;
+      c.first += t["relax_steps"][k] == 10.0;
+      c.after_breaks += t["broken_bonds"][k] > 0 && t["relax_steps"][k] == 10.0;
+    }
+    return c;
+  };
+  const Count w = count(with), wo = count(without);
+  EXPECT_GT(w.quiet, 100u);
+  EXPECT_GE(w.first, 0.95 * static_cast<double>(w.quiet)) << "with the predictor";
+  EXPECT_GT(w.after_breaks, 100u) << "the predictor must hold after breaks too";
+  EXPECT_LE(wo.first, 0.2 * static_cast<double>(wo.quiet)) << "without the predictor";
+  std::printf("first check: %zu of %zu quiet load steps with the predictor (%zu after breaks), %zu of %zu without\n",
+              w.first, w.quiet, w.after_breaks, wo.first, wo.quiet);
+}
