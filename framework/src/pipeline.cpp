@@ -35,7 +35,7 @@ Pipeline::Pipeline(const Scene& scene, World& world, PluginSet& plugins, ForceEv
   std::string history;
   for (std::size_t l = 0; l < plugins_.bond_laws.size(); ++l)
     if (plugins_.bond_laws[l]->has_history()) history += (history.empty() ? "" : ", ") + plugin_label(scene.bonds()[l]);
-  if (!history.empty()) stages_.push_back({"V bond history", history, [this] { commit_bond_history(); }});
+  if (!history.empty()) history_ = stages_.size(), stages_.push_back({"V bond history", history, [this] { commit_bond_history(); }});
   if (bond_energies) {
     std::string laws;
     for (auto& b : scene.bonds()) laws += (laws.empty() ? "" : ", ") + plugin_label(b);
@@ -123,7 +123,7 @@ void Pipeline::step(bool timed) {
   forces_.set_timed(timed);
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     if (!stages_[s].run) continue;  // VI and VII: the drivers'
-    if (s == fracture_ && fracture_suspended_) continue;
+    if (irreversible_suspended_ && (s == history_ || s == fracture_)) continue;
     const auto ts = timed ? Clock::now() : Clock::time_point{};
     stages_[s].run();
     if (s == 0) advance_clock();

@@ -40,11 +40,15 @@ class Pipeline {
   std::size_t commit_bond_history();  // stage "V bond history" alone; the bonds it ended
   void evaluate_bond_energies();      // stage "V bond energies" alone
   void apply_boundary_conditions();   // stage II.4 alone (prepare)
+  // The specimen's strain on the breaks recorded since the last stamp (done by
+  // step() and check_fracture(); a driver that breaks a bond itself calls it).
+  void stamp_breaks();
   // The Δt of the next step (FIRE relaxation); the clock's origin moves with it.
   void set_dt(double dt);
-  // Minimising relaxation (FIRE) checks fracture only at equilibrium: while
-  // suspended, step() skips stage V fracture criterion (check_fracture() still runs it).
-  void suspend_fracture(bool suspended) { fracture_suspended_ = suspended; }
+  // Minimising relaxation (FIRE) commits what is irreversible only at
+  // equilibrium: while suspended, step() skips stages V bond history and V
+  // fracture criterion (commit_bond_history() and check_fracture() still run them).
+  void suspend_irreversible(bool suspended) { irreversible_suspended_ = suspended; }
   // The specimen's strain, stamped on each break at the end of its step (BreakEvent::strain).
   void set_break_strain(std::function<double()> f) { break_strain_ = std::move(f); }
 
@@ -59,7 +63,6 @@ class Pipeline {
   void save_step_start();
   void restore_step_start();
   void advance_clock();
-  void stamp_breaks();
 
   World& world_;
   PluginSet& plugins_;
@@ -70,8 +73,9 @@ class Pipeline {
   std::function<double()> break_strain_;
   std::vector<Stage> stages_;
   std::size_t corrector_ = 0, updates_ = 0, observe_ = 0;
-  std::size_t fracture_ = static_cast<std::size_t>(-1);  // stage V fracture criterion, if any
-  bool force_neighbors_ = false, fracture_suspended_ = false;
+  // Stages V bond history and V fracture criterion, if the scene has them.
+  std::size_t history_ = static_cast<std::size_t>(-1), fracture_ = static_cast<std::size_t>(-1);
+  bool force_neighbors_ = false, irreversible_suspended_ = false;
   std::int64_t rejected_ = 0;
   // The state at the start of the step, for an integrator that may reject it.
   struct StepStart {

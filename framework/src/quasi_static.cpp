@@ -55,6 +55,18 @@ void QuasiStaticDriver::setup(const std::vector<std::string>& names) {
                                       std::to_string(fire_params_.dt_max));
   }
   dt0_ = plugins_.integrator->initial_dt();
+  // FIRE's rounds of breaks (break_at_equilibrium): most_critical where every
+  // fracture law gives critical loads, unless the scene says otherwise.
+  bool critical_loads = !plugins_.fracture.empty();
+  for (std::size_t k = 0; k < plugins_.fracture.size(); ++k) {
+    if (plugins_.fracture[k]->gives_critical_loads()) continue;
+    critical_loads = false;
+    if (fire_ && q.has("avalanche") && q.string("avalanche") == "most_critical")
+      fail_at(scene_, ".avalanche", "most_critical needs the critical load factor of every element, and " +
+                                        scene_.fracture()[k].path + " (" + scene_.fracture()[k].type +
+                                        ") gives none (FractureLaw::critical_load): use all_overloaded");
+  }
+  most_critical_ = fire_ && critical_loads && !(q.has("avalanche") && q.string("avalanche") == "all_overloaded");
   if (measure_.strain_loading() < 0 && measure_.low_group() < 0)
     fail_at(scene_, "", "no strain to step: the scene needs a stretch loading or two loading groups along measure.axis");
   load_time_per_step_ = q.number("strain_step") / strain_per_load_time();
@@ -186,10 +198,10 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
   }
   std::size_t& breaks = state.relax_breaks;
   std::int64_t& since_break = state.relax_since_break;
-  // FIRE breaks bonds only at equilibrium (docs/physics.md "Breaks during
-  // relaxation"): its path is no motion of the material, and a bond it
-  // overstrains on the way must not break.
-  c.pipeline.suspend_fracture(fire_);
+  // FIRE breaks bonds and commits history (slip) only at equilibrium
+  // (docs/physics.md "Breaks during relaxation"): its path is no motion of the
+  // material, and a bond it overstrains on the way must not break or slip.
+  c.pipeline.suspend_irreversible(fire_);
   for (;;) {
     if (!c.may_step()) return false;  // an interrupt mid-relaxation: the restart resumes it
     if (fire_) c.pipeline.set_dt(state.fire.dt);
@@ -199,12 +211,12 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
     ++state.relax_steps;
     bool done = false;
     if (fire_) {
-      // At equilibrium, one round of the fracture criterion: nothing breaks,
-      // and the load step is relaxed; something breaks, and FIRE starts again
-      // from rest on the changed structure.
+      // At equilibrium, one round of the history laws and the fracture
+      // criterion: nothing ends or breaks, and the load step is relaxed;
+      // something does, and FIRE starts again from rest on the changed structure.
       const bool last = state.relax_steps >= max_relax;
       if ((state.relax_steps % every == 0 && relaxed_now()) || last) {
-        if (c.pipeline.check_fracture() == 0) {
+        if (break_at_equilibrium(c.pipeline) == 0) {
           done = true;
           state.relaxed = !last || relaxed_now();
         } else {
@@ -226,12 +238,47 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
     c.pipeline.updates().seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
     if (done) {
       state.in_relax = false;
-      c.pipeline.suspend_fracture(false);
+      c.pipeline.suspend_irreversible(false);
       if (fire_) c.pipeline.set_dt(dt0_);  // the scene's Δt again, for the record and the next load step
       return true;
     }
     c.progress.update(world_, [this] { return measure_.strain(); });
   }
+}
+
+// One round at equilibrium: the history laws commit (and may end bonds), then
+// the fracture criterion. Where every fracture law gives the critical load
+// factor of an element (FractureLaw::critical_load: the factor λ* on its
+// present strain and end rotations at which check() would break it), only
+// the most overloaded element (smallest λ* < 1) breaks, as one_break breaks
+// an avalanche: the others may be relieved by its break. Otherwise every
+// element past its threshold breaks in this round. The number ended or broken.
+std::size_t QuasiStaticDriver::break_at_equilibrium(Pipeline& pipeline) {
+  const std::size_t ended = pipeline.commit_bond_history();
+  if (!most_critical_) return ended + pipeline.check_fracture();
+  double best = 1.0;  // overloaded: λ* < 1
+  std::uint32_t bt = 0, bb = 0;
+  BreakCause bc = BreakCause::Strain;
+  for (std::uint32_t t = 0; t < world_.bonds.size(); ++t) {
+    const BondTable& tab = world_.bonds[t];
+    const bool rot = !tab.phi_i.empty();
+    for (std::uint32_t b = 0; b < tab.size(); ++b) {
+      if (tab.broken[b]) continue;
+      for (const FractureLaw* f : plugins_.fracture) {
+        double lambda;
+        BreakCause cause;
+        // Strictly smaller: the first in table and bond order wins a tie.
+        if (f->critical_load(world_, t, b, tab.strain[b], rot ? tab.phi_i[b] : 0.0, rot ? tab.phi_j[b] : 0.0, lambda,
+                             cause) &&
+            lambda < best)
+          best = lambda, bt = t, bb = b, bc = cause;
+      }
+    }
+  }
+  if (best >= 1.0) return ended;
+  world_.break_bond(bt, bb, bc);
+  pipeline.stamp_breaks();
+  return ended + 1;
 }
 
 // After a round of breaks: the minimisation anew, from rest (FIRE's start).

@@ -19,6 +19,7 @@
 #include "forces.hpp"
 #include "load_clock.hpp"
 #include "measurement.hpp"
+#include "pipeline.hpp"
 #include "stability.hpp"
 
 namespace fracdem {
@@ -65,6 +66,7 @@ class QuasiStaticDriver {
   bool relax(DriverContext& c);
   bool relaxed_now();
   void restart_fire();
+  std::size_t break_at_equilibrium(Pipeline& pipeline);
   double force_scale();
 
   const Scene& scene_;
@@ -76,6 +78,7 @@ class QuasiStaticDriver {
   double load_time_per_step_ = 0;  // load time that raises the strain by strain_step
   bool fire_ = false;              // relaxation: fire (else damped dynamics)
   bool proportional_ = false;      // predictor: proportional
+  bool most_critical_ = false;     // FIRE breaks one element per round: every fracture law gives critical loads
   FireParams fire_params_;
   double fire_tolerance_ = 0, dt0_ = 0;
   const ModeEstimate* mode_ = nullptr;

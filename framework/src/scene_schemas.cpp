@@ -74,6 +74,11 @@ void describe_quasi_static(Schema& s) {
       "fire (when absent: 1e-6): a load step is relaxed when the largest out-of-balance force or moment on a free "
       "component (damping excluded) is at most this times the force scale: the largest axial force of an intact bond, "
       "now or at any earlier check of the run; bonds break only then, one round of the fracture criterion at a time");
+  s.string("avalanche").choices({"most_critical", "all_overloaded"}).doc(
+      "fire: what one round of breaks at equilibrium breaks: most_critical (when absent, where every fracture law "
+      "gives critical loads, e.g. strain_rotation): the one most overloaded element, then FIRE again, as one_break "
+      "breaks an avalanche; all_overloaded (when absent otherwise): every element past its threshold at once, fewer "
+      "rounds (docs/physics.md \"Breaks during relaxation\")");
   s.number("fire_dt_max").unit("1").positive().doc(
       "fire (when absent: 10): largest time step, times the integrator's dt (and never past 1/omega_max)");
   s.number("fire_dt_min").unit("1").positive().doc("fire (when absent: 0.02): smallest time step, times the integrator's dt");

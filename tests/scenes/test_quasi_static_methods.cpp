@@ -47,6 +47,19 @@ Table run(const std::string& scene, const std::string& name) {
   return t;
 }
 
+// The elements broken, in the order they broke, up to `n`.
+std::vector<std::uint64_t> broken_elements(const std::string& scene, const std::string& name, std::size_t n) {
+  auto b = build(scene);
+  const fs::path dir = fs::temp_directory_path() / ("fracdem_qsm_" + name + "_" + std::to_string(::getpid()));
+  const auto r = fracdem::test::run_quiet(b, dir.string());
+  EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
+  fs::remove_all(dir);
+  std::vector<std::uint64_t> ids;
+  for (const auto& e : b.world().breaks)
+    if (ids.size() < n) ids.push_back(e.element);
+  return ids;
+}
+
 // The strain of the first row with a broken bond (NaN if none broke).
 double first_break(const Table& t) {
   for (std::size_t k = 0; k < t.size(); ++k)
@@ -92,6 +105,29 @@ TEST(QuasiStaticMethods, FirstBreakConvergesToTheExactReference) {
   }
 }
 
+TEST(QuasiStaticMethods, FireBreaksAnAvalancheInTheExactOrder) {
+  // With avalanche most_critical (the default for strain_rotation) a round at
+  // equilibrium breaks only the most overloaded element, as one_break does:
+  // the same elements break in the same order, the avalanches included
+  // (where the load step's equilibrium strain passes several thresholds,
+  // one_break's order by critical load is FIRE's order by overload).
+  const std::size_t n = 16;  // the lattice parts in two at the 16th
+  const auto exact = broken_elements(pulled("{method: one_break, strain_step: 1.0e-5, max_strain: 1.0e-3, until: "
+                                            "[{observable: broken_bonds, at_least: 16}]}",
+                                            1e-3),
+                                     "order_reference", n);
+  ASSERT_EQ(exact.size(), n);
+  const auto fire = broken_elements(pulled("{strain_step: 1.0e-5, max_strain: 1.0e-3, relaxation: fire, force_tolerance: "
+                                           "1.0e-8, predictor: proportional, until: [{observable: broken_bonds, "
+                                           "at_least: 16}]}",
+                                           1e-3),
+                                    "order_fire", n);
+  ASSERT_EQ(fire.size(), n);
+  std::size_t same = 0;
+  while (same < n && fire[same] == exact[same]) ++same;
+  EXPECT_EQ(same, n) << "FIRE's break " << same << " is element " << fire[same] << ", one_break's " << exact[same];
+}
+
 TEST(QuasiStaticMethods, ProportionalPredictorStartsAtTheNextEquilibrium) {
   // Linear springs and loads at constant rates from zero: with its present
   // bonds the lattice's equilibrium displacement is proportional to the load,
@@ -128,4 +164,19 @@ TEST(QuasiStaticMethods, ProportionalPredictorStartsAtTheNextEquilibrium) {
   EXPECT_LE(wo.first, 0.2 * static_cast<double>(wo.quiet)) << "without the predictor";
   std::printf("first check: %zu of %zu quiet load steps with the predictor (%zu after breaks), %zu of %zu without\n",
               w.first, w.quiet, w.after_breaks, wo.first, wo.quiet);
+}
+
+TEST(QuasiStaticMethods, MostCriticalNeedsCriticalLoadsFromEveryFractureLaw) {
+  // energy_threshold gives no critical load factor: most_critical is refused,
+  // naming the key and the law; all_overloaded runs it.
+  std::string scene = pulled("{strain_step: 1.0e-4, max_strain: 2.0e-4, relaxation: fire, avalanche: most_critical}", 1e-3);
+  const std::string rule = "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: 0.001000, shape: 4}}}]";
+  ASSERT_NE(scene.find(rule), std::string::npos);
+  scene.replace(scene.find(rule), rule.size(), "fracture: [{type: energy_threshold, energy_max: 1.0}]");
+  const std::string e = fracdem::test::build_error(scene);
+  EXPECT_NE(e.find("quasi_static.avalanche"), std::string::npos) << e;
+  EXPECT_NE(e.find("energy_threshold"), std::string::npos) << e;
+  scene.replace(scene.find("most_critical"), 13, "all_overloaded");
+  const Table t = run(scene, "all_overloaded");
+  EXPECT_EQ(t.size(), 3u);
 }
