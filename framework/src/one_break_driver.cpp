@@ -100,7 +100,7 @@ OneBreakDriver::~OneBreakDriver() = default;
 
 void OneBreakDriver::setup() {
   check_linear_statics(scene_, world_, plugins_, true);
-  time_per_strain_ = qs_.load_time_per_step() / scene_.quasi_static->number("strain_step");
+  time_per_strain_ = qs_.load_time_per_strain();
   statics_ = std::make_unique<LinearStatics>(world_, plugins_);
 }
 
@@ -197,7 +197,7 @@ LinearPositions linear_equilibrium(Simulation& sim, double strain) {
     throw std::runtime_error("linear_equilibrium: the scene has no quasi_static block (its loadings' strain rate)");
   World& w = sim.world_;
   check_linear_statics(sim.scene_, w, sim.plugins_, false);
-  const double per_strain = sim.qs_->load_time_per_step() / sim.scene_.quasi_static->number("strain_step");
+  const double per_strain = sim.qs_->load_time_per_strain();
   LinearStatics ls(w, sim.plugins_);
   const auto s = ls.solve(w, sim.plugins_, ls.prescribed(w, sim.plugins_, per_strain));
   LinearPositions out;

@@ -69,7 +69,14 @@ void QuasiStaticDriver::setup(const std::vector<std::string>& names) {
   most_critical_ = fire_ && critical_loads && !(q.has("avalanche") && q.string("avalanche") == "all_overloaded");
   if (measure_.strain_loading() < 0 && measure_.low_group() < 0)
     fail_at(scene_, "", "no strain to step: the scene needs a stretch loading or two loading groups along measure.axis");
-  load_time_per_step_ = q.number("strain_step") / strain_per_load_time();
+  // strain_step has no schema requirement: one_break steps by events and does without it.
+  const bool one_break = q.has("method") && q.string("method") == "one_break";
+  if (!one_break && !q.has("strain_step"))
+    fail_at(scene_, ".strain_step", "the strain increment of each load step is required (only method one_break, which "
+                                    "steps from break to break, does without it)");
+  const double rate = strain_per_load_time();
+  load_time_per_strain_ = 1.0 / rate;
+  if (q.has("strain_step")) load_time_per_step_ = q.number("strain_step") / rate;
   // The until conditions name observables: check them now, before any step.
   const auto& until = q.list("until");
   for (std::size_t k = 0; k < until.size(); ++k) {

@@ -37,7 +37,8 @@ class QuasiStaticDriver {
   void hold_prescribed();
   void run(DriverContext& c);
 
-  double load_time_per_step() const { return load_time_per_step_; }
+  double load_time_per_step() const { return load_time_per_step_; }  // 0 under one_break (no strain_step)
+  double load_time_per_strain() const { return load_time_per_strain_; }
   // The reason an `until` condition stops the run after this row, or "".
   // `rows` names what a row is in the message ("load steps", "events").
   std::string until_reached(const Observables& o, const char* rows = "load steps");
@@ -76,6 +77,7 @@ class QuasiStaticDriver {
   const ForceEvaluator& forces_;
   LoadClock& clock_;
   double load_time_per_step_ = 0;  // load time that raises the strain by strain_step
+  double load_time_per_strain_ = 0;  // load time per unit strain
   bool fire_ = false;              // relaxation: fire (else damped dynamics)
   bool proportional_ = false;      // predictor: proportional
   bool most_critical_ = false;     // FIRE breaks one element per round: every fracture law gives critical loads

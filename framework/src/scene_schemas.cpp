@@ -52,10 +52,11 @@ void describe_quasi_static(Schema& s) {
   s.string("method").choices({"steps", "one_break"}).doc(
       "steps (when absent): strain steps of strain_step, each relaxed; one_break: the exact event-driven reference for bonds linear "
       "up to breaking and no contacts: the load raised to where the most critical element breaks, re-solved and the "
-      "avalanche broken at the same load, one row per event (strain_step and the relaxation keys are then unused; "
+      "avalanche broken at the same load, one row per event (strain_step may be left out and the relaxation keys are unused; "
       "docs/physics.md \"One break at a time\")");
-  s.number("strain_step").unit("1").positive().required().doc(
-      "strain increment of each load step: the loadings advance by the load time that raises the measured strain by this");
+  s.number("strain_step").unit("1").positive().doc(
+      "strain increment of each load step: the loadings advance by the load time that raises the measured strain by "
+      "this (required, except with method one_break)");
   s.number("max_strain").unit("1").positive().required().doc("stop once the strain of the next load step would pass this");
   s.number("kinetic_energy_ratio").unit("1").positive().fallback(1e-9).doc(
       "a load step is relaxed when the kinetic energy is at most this times the potential energy (and quiet_steps passed)");

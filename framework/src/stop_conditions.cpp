@@ -30,7 +30,11 @@ LimitProgress StopConditions::progress(std::int64_t load_step, const Observables
   if (load_step >= 0 && scene_.quasi_static) {
     const Params& q = *scene_.quasi_static;
     // The applied strain counts load steps, exactly; the measured one lags behind it while cracks open.
-    add(q.number("strain_step") * static_cast<double>(load_step) / q.number("max_strain"));
+    // one_break has no strain step: the measured strain of its last event.
+    if (!(q.has("method") && q.string("method") == "one_break"))
+      add(q.number("strain_step") * static_cast<double>(load_step) / q.number("max_strain"));
+    else if (const double* e = last ? last->find("strain") : nullptr)
+      add(std::fabs(*e) / q.number("max_strain"));
     for (const Params& u : q.list("until")) {
       const double* v = last ? last->find(u.string("observable")) : nullptr;
       if (u.has("at_least") && v && u.number("at_least") > 0) add(*v / u.number("at_least"));

@@ -180,3 +180,16 @@ TEST(QuasiStaticMethods, MostCriticalNeedsCriticalLoadsFromEveryFractureLaw) {
   const Table t = run(scene, "all_overloaded");
   EXPECT_EQ(t.size(), 3u);
 }
+
+TEST(QuasiStaticMethods, StrainStepIsRequiredExceptByOneBreak) {
+  // one_break steps from break to break: no strain step to give. Strain
+  // steps without one are refused before any step, naming the key.
+  const Table t = run(pulled("{method: one_break, max_strain: 1.0e-3, until: [{observable: broken_bonds, at_least: 3}]}",
+                             1e-3),
+                      "no_step");
+  ASSERT_GE(t.size(), 2u);
+  EXPECT_GE(t["broken_bonds"].back(), 3.0);
+  const std::string e = fracdem::test::build_error(pulled("{max_strain: 1.0e-3}", 1e-3));
+  EXPECT_NE(e.find("quasi_static.strain_step"), std::string::npos) << e;
+  EXPECT_NE(e.find("required"), std::string::npos) << e;
+}
