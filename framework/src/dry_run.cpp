@@ -49,7 +49,7 @@ std::string Simulation::describe_pipeline() const {
   os << "\n";
   if (qs_) {
     const Params& q = *scene_.quasi_static;
-    if (q.has("method") && q.string("method") == "one_break") {
+    if (steps_by_one_break(q)) {
       os << "  quasi-static driver: one_break, from break event to break event to " << q.number("max_strain")
          << " (exact linear statics, the most critical element first)\n";
     } else if (qs_->fire()) {
@@ -57,15 +57,14 @@ std::string Simulation::describe_pipeline() const {
          << " (load time " << qs_->load_time_per_step() << " per step), relaxed by FIRE until the force residual <= "
          << (q.has("force_tolerance") ? q.number("force_tolerance") : 1e-6)
          << " of the force scale, bonds broken at equilibrium"
-         << (q.has("predictor") && q.string("predictor") == "proportional" ? ", proportional predictor"
-                                                                           : (q.boolean("affine") ? ", affine increments" : ""))
+         << (qs_->proportional() ? ", proportional predictor" : (q.boolean("affine") ? ", affine increments" : ""))
          << "\n";
     } else {
       os << "  quasi-static driver: strain steps of " << q.number("strain_step") << " to " << q.number("max_strain")
          << " (load time " << qs_->load_time_per_step() << " per step), relaxed when E_kin <= "
          << q.number("kinetic_energy_ratio") << " E_pot after " << q.integer("quiet_steps") << " steps without a break"
          << (q.boolean("affine") ? ", affine increments" : "")
-         << (q.has("predictor") && q.string("predictor") == "proportional" ? ", proportional predictor" : "") << "\n";
+         << (qs_->proportional() ? ", proportional predictor" : "") << "\n";
     }
   }
   for (std::size_t k = 0; k < plugins_.analyses.size(); ++k)

@@ -105,23 +105,10 @@ void OneBreakDriver::setup() {
 }
 
 OneBreakDriver::Critical OneBreakDriver::most_critical(const LinearStatics::Solution& s) const {
-  Critical best{std::numeric_limits<double>::infinity(), 0, 0, BreakCause::Strain};
-  for (std::uint32_t t = 0; t < world_.bonds.size(); ++t) {
-    const auto& tab = world_.bonds[t];
-    for (std::uint32_t b = 0; b < tab.size(); ++b) {
-      if (tab.broken[b]) continue;
-      double eps, pi, pj;
-      statics_->element_response(world_, plugins_, s.unit, t, b, eps, pi, pj);
-      for (const FractureLaw* f : plugins_.fracture) {
-        double lambda;
-        BreakCause cause;
-        // Strictly smaller: the first in table and bond order wins a tie.
-        if (f->critical_load(world_, t, b, eps, pi, pj, lambda, cause) && lambda < best.lambda)
-          best = Critical{lambda, t, b, cause};
-      }
-    }
-  }
-  return best;
+  return most_critical_element(world_, plugins_.fracture, std::numeric_limits<double>::infinity(),
+                               [&](std::uint32_t t, std::uint32_t b, double& eps, double& pi, double& pj) {
+                                 statics_->element_response(world_, plugins_, s.unit, t, b, eps, pi, pj);
+                               });
 }
 
 // The state at load factor λ: the load clock, the loadings' prescribed

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "critical_element.hpp"
 #include "driver_context.hpp"
 #include "forces.hpp"
 #include "linear_statics.hpp"
@@ -42,11 +43,7 @@ class OneBreakDriver {
   void run(DriverContext& c);
 
  private:
-  struct Critical {
-    double lambda;
-    std::uint32_t table, bond;
-    BreakCause cause;
-  };
+  using Critical = CriticalElement;
   Critical most_critical(const LinearStatics::Solution& s) const;
   void go_to(const LinearStatics::Solution& s, double lambda);
   void break_element(const Critical& e);

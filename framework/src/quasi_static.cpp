@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "build_error.hpp"
+#include "critical_element.hpp"
 
 namespace fracdem {
 
@@ -70,8 +71,7 @@ void QuasiStaticDriver::setup(const std::vector<std::string>& names) {
   if (measure_.strain_loading() < 0 && measure_.low_group() < 0)
     fail_at(scene_, "", "no strain to step: the scene needs a stretch loading or two loading groups along measure.axis");
   // strain_step has no schema requirement: one_break steps by events and does without it.
-  const bool one_break = q.has("method") && q.string("method") == "one_break";
-  if (!one_break && !q.has("strain_step"))
+  if (!steps_by_one_break(q) && !q.has("strain_step"))
     fail_at(scene_, ".strain_step", "the strain increment of each load step is required (only method one_break, which "
                                     "steps from break to break, does without it)");
   const double rate = strain_per_load_time();
@@ -263,27 +263,15 @@ bool QuasiStaticDriver::relax(DriverContext& c) {
 std::size_t QuasiStaticDriver::break_at_equilibrium(Pipeline& pipeline) {
   const std::size_t ended = pipeline.commit_bond_history();
   if (!most_critical_) return ended + pipeline.check_fracture();
-  double best = 1.0;  // overloaded: λ* < 1
-  std::uint32_t bt = 0, bb = 0;
-  BreakCause bc = BreakCause::Strain;
-  for (std::uint32_t t = 0; t < world_.bonds.size(); ++t) {
-    const BondTable& tab = world_.bonds[t];
-    const bool rot = !tab.phi_i.empty();
-    for (std::uint32_t b = 0; b < tab.size(); ++b) {
-      if (tab.broken[b]) continue;
-      for (const FractureLaw* f : plugins_.fracture) {
-        double lambda;
-        BreakCause cause;
-        // Strictly smaller: the first in table and bond order wins a tie.
-        if (f->critical_load(world_, t, b, tab.strain[b], rot ? tab.phi_i[b] : 0.0, rot ? tab.phi_j[b] : 0.0, lambda,
-                             cause) &&
-            lambda < best)
-          best = lambda, bt = t, bb = b, bc = cause;
-      }
-    }
-  }
-  if (best >= 1.0) return ended;
-  world_.break_bond(bt, bb, bc);
+  // Overloaded: λ* < 1 on the present strain and end rotations.
+  const CriticalElement e = most_critical_element(
+      world_, plugins_.fracture, 1.0, [this](std::uint32_t t, std::uint32_t b, double& eps, double& pi, double& pj) {
+        const BondTable& tab = world_.bonds[t];
+        const bool rot = !tab.phi_i.empty();
+        eps = tab.strain[b], pi = rot ? tab.phi_i[b] : 0.0, pj = rot ? tab.phi_j[b] : 0.0;
+      });
+  if (e.lambda >= 1.0) return ended;
+  world_.break_bond(e.table, e.bond, e.cause);
   pipeline.stamp_breaks();
   return ended + 1;
 }
@@ -318,6 +306,8 @@ double QuasiStaticDriver::force_scale() {
   state.fire.peak_force = std::max(state.fire.peak_force, s);
   return state.fire.peak_force > 0 ? state.fire.peak_force : 1.0;
 }
+
+bool steps_by_one_break(const Params& q) { return q.has("method") && q.string("method") == "one_break"; }
 
 std::string QuasiStaticDriver::until_reached(const Observables& o, const char* rows) {
   const auto& until = scene_.quasi_static->list("until");

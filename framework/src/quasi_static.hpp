@@ -24,6 +24,9 @@
 
 namespace fracdem {
 
+// quasi_static.method is one_break (absent: steps).
+bool steps_by_one_break(const Params& quasi_static);
+
 class QuasiStaticDriver {
  public:
   QuasiStaticDriver(const Scene& scene, World& world, PluginSet& plugins, const Measurement& measure,
@@ -56,6 +59,7 @@ class QuasiStaticDriver {
   } state;
 
   bool fire() const { return fire_; }
+  bool proportional() const { return proportional_; }  // predictor: proportional
   // The scene's highest natural frequency (health.cpp), measured before the
   // first step: FIRE's time step stays below 1/ω_max.
   void set_mode(const ModeEstimate* mode) { mode_ = mode; }

@@ -36,7 +36,7 @@ Simulation::Simulation(const Scene& scene, PluginCatalog& catalog)
   // The until conditions name observables: checked before any step (the
   // analyses evaluate once here, as they always have).
   if (qs_) qs_->setup(measure_.observe().names), qs_->set_mode(&health_.mode());
-  if (qs_ && scene.quasi_static->has("method") && scene.quasi_static->string("method") == "one_break") {
+  if (qs_ && steps_by_one_break(*scene.quasi_static)) {
     one_break_ = std::make_unique<OneBreakDriver>(scene, world_, plugins_, measure_, forces_, clock_, *qs_);
     one_break_->setup();
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "fracdem/plugin.hpp"
+#include "quasi_static.hpp"
 
 namespace fracdem {
 
@@ -31,7 +32,7 @@ LimitProgress StopConditions::progress(std::int64_t load_step, const Observables
     const Params& q = *scene_.quasi_static;
     // The applied strain counts load steps, exactly; the measured one lags behind it while cracks open.
     // one_break has no strain step: the measured strain of its last event.
-    if (!(q.has("method") && q.string("method") == "one_break"))
+    if (!steps_by_one_break(q))
       add(q.number("strain_step") * static_cast<double>(load_step) / q.number("max_strain"));
     else if (const double* e = last ? last->find("strain") : nullptr)
       add(std::fabs(*e) / q.number("max_strain"));

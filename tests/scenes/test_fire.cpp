@@ -6,42 +6,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "harness.hpp"
 #include "linear_statics.hpp"
+#include "pulled_lattice.hpp"
 
-namespace fs = std::filesystem;
 using fracdem::test::build;
 using fracdem::test::build_error;
-using fracdem::test::read_csv;
 using fracdem::test::Table;
 
 namespace {
 
-// A triangular lattice of central springs (k = 1, l0 = 1) pulled apart by its
-// end columns, prescribed along x only: the free particles find their own
-// place in x and y.
 std::string pulled(const std::string& qs, const std::string& more = "") {
-  return fracdem::test::lattice(20, 6) + more +
-         "integrator: {type: velocity_verlet, dt: 0.25}\n"
-         "loading:\n"
-         "  - {type: velocity, group: {x_below: 0.75}, v: [-1.0, 0], dofs: x}\n"
-         "  - {type: velocity, group: {x_above: 18.75}, v: [1.0, 0], dofs: x}\n"
-         "damping: {type: viscous, gamma: 0.3}\n"
-         "quasi_static: " + qs + "\n"
-         "output: [{type: csv, every: 1}]\n"
-         "stop: {}\n";
+  return fracdem::test::pulled_lattice(qs, more);
 }
 
-Table run(fracdem::test::Built& b, const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("fracdem_fire_" + name + "_" + std::to_string(::getpid()));
-  const auto r = fracdem::test::run_quiet(b, dir.string());
-  EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
-  Table t = read_csv((dir / "observables.csv").string());
-  fs::remove_all(dir);
-  return t;
-}
+Table run(fracdem::test::Built& b, const std::string& name) { return fracdem::test::run_observed(b, "fire_" + name); }
 
 }  // namespace
 

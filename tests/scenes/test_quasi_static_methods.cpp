@@ -8,52 +8,32 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "harness.hpp"
+#include "pulled_lattice.hpp"
 
-namespace fs = std::filesystem;
 using fracdem::test::build;
-using fracdem::test::read_csv;
 using fracdem::test::Table;
 
 namespace {
 
-// A triangular lattice of central springs (k = 1, l0 = 1) pulled apart by its
-// end columns along x (free in y), with Weibull strain thresholds of scale
-// `scale`: the first break at a strain of about 0.6 scale (the weakest of
-// ~300 bonds, shape 4).
+// The pulled lattice (pulled_lattice.hpp) with Weibull strain thresholds of
+// scale `scale`: the first break at a strain of about 0.6 scale (the weakest
+// of ~300 bonds, shape 4).
 std::string pulled(const std::string& qs, double scale) {
-  return fracdem::test::lattice(20, 6) +
-         "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: " + std::to_string(scale) +
-         ", shape: 4}}}]\n"
-         "integrator: {type: velocity_verlet, dt: 0.25}\n"
-         "loading:\n"
-         "  - {type: velocity, group: {x_below: 0.75}, v: [-1.0, 0], dofs: x}\n"
-         "  - {type: velocity, group: {x_above: 18.75}, v: [1.0, 0], dofs: x}\n"
-         "damping: {type: viscous, gamma: 0.3}\n"
-         "quasi_static: " + qs + "\n"
-         "output: [{type: csv, every: 1}]\n"
-         "stop: {}\n";
+  return fracdem::test::pulled_lattice(
+      qs, "fracture: [{type: strain_rotation, eps_max: {weibull: {scale: " + std::to_string(scale) + ", shape: 4}}}]\n");
 }
 
 Table run(const std::string& scene, const std::string& name) {
   auto b = build(scene);
-  const fs::path dir = fs::temp_directory_path() / ("fracdem_qsm_" + name + "_" + std::to_string(::getpid()));
-  const auto r = fracdem::test::run_quiet(b, dir.string());
-  EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
-  Table t = read_csv((dir / "observables.csv").string());
-  fs::remove_all(dir);
-  return t;
+  return fracdem::test::run_observed(b, "qsm_" + name);
 }
 
 // The elements broken, in the order they broke, up to `n`.
 std::vector<std::uint64_t> broken_elements(const std::string& scene, const std::string& name, std::size_t n) {
   auto b = build(scene);
-  const fs::path dir = fs::temp_directory_path() / ("fracdem_qsm_" + name + "_" + std::to_string(::getpid()));
-  const auto r = fracdem::test::run_quiet(b, dir.string());
-  EXPECT_EQ(r.status, fracdem::RunStatus::Completed) << r.stop_reason;
-  fs::remove_all(dir);
+  fracdem::test::run_observed(b, "qsm_" + name);
   std::vector<std::uint64_t> ids;
   for (const auto& e : b.world().breaks)
     if (ids.size() < n) ids.push_back(e.element);
